@@ -1,0 +1,138 @@
+//! `samara inertia`.
+
+use crate::CaseArgs;
+use samara::config::GeometryConfig;
+use samara::thesis::{table_2_1, table_2_2};
+use samara::Seed;
+
+/// Prints the mass properties of the resolved case.
+pub fn run(case: &CaseArgs, json: bool) -> anyhow::Result<()> {
+    let cfg = case.resolve()?;
+    let seed = Seed::from_config(&cfg)?;
+    let report = seed.mass.report(seed.geometry.r_n);
+    if json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    print!("{}", table(&cfg, &seed));
+    Ok(())
+}
+
+/// The readable table; the thesis's Tables 2.1/2.2 beside ours when the
+/// geometry is the thesis's.
+pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
+    use std::fmt::Write;
+    let m = &seed.mass;
+    let thesis = cfg.geometry == GeometryConfig::default();
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Mass properties of `{}` (masses in rho_s c^3, inertia in rho_s c^5, lengths in c)",
+        cfg.case_name()
+    );
+    let _ = writeln!(
+        s,
+        "inertia: {}   cg: {}",
+        source_name(m.inertia_source),
+        source_name(m.cg_source)
+    );
+    let _ = writeln!(s);
+    let row = |s: &mut String, name: &str, ours: f64, theirs: Option<f64>| {
+        let _ = match theirs {
+            Some(t) if thesis => {
+                writeln!(s, "  {name:<22} {ours:>12.7} {t:>12.4} {:>+12.7}", ours - t)
+            }
+            _ => writeln!(s, "  {name:<22} {ours:>12.7}"),
+        };
+    };
+    if thesis {
+        let _ = writeln!(
+            s,
+            "  {:<22} {:>12} {:>12} {:>12}",
+            "quantity", "samara", "thesis", "difference"
+        );
+    } else {
+        let _ = writeln!(s, "  {:<22} {:>12}", "quantity", "samara");
+    }
+    row(
+        &mut s,
+        "m_w1 (quarter circle)",
+        m.m_wing_quarter,
+        Some(table_2_1::M_W1),
+    );
+    row(
+        &mut s,
+        "m_w2 (trapezium)",
+        m.m_wing_trapezium,
+        Some(table_2_1::M_W2),
+    );
+    row(&mut s, "m_nut", m.m_nut, Some(table_2_1::M_NUT));
+    row(&mut s, "m_LER (rod)", m.m_rod, Some(table_2_1::M_LER));
+    row(&mut s, "m_s (total)", m.m_total, Some(table_2_1::M_S));
+    row(&mut s, "V_s (volume)", m.volume, None);
+    row(&mut s, "x_G", m.cg_c.x, Some(table_2_1::CG[0]));
+    row(&mut s, "y_G", m.cg_c.y, Some(table_2_1::CG[1]));
+    row(
+        &mut s,
+        "I_px (chordwise)",
+        m.principal.i_px,
+        Some(table_2_2::I_PX),
+    );
+    row(
+        &mut s,
+        "I_py (spanwise)",
+        m.principal.i_py,
+        Some(table_2_2::I_PY),
+    );
+    row(
+        &mut s,
+        "I_pz (normal)",
+        m.principal.i_pz,
+        Some(table_2_2::I_PZ),
+    );
+    row(
+        &mut s,
+        "gamma [deg]",
+        m.principal.gamma_deg,
+        Some(table_2_2::GAMMA_DEG),
+    );
+    row(
+        &mut s,
+        "Norberg (x_G + r_n)/c",
+        m.cg_c.x + seed.geometry.r_n,
+        None,
+    );
+    let _ = writeln!(s);
+    let _ = writeln!(
+        s,
+        "  inertia tensor about G, B axes (I_xy = -integral of x y dm):"
+    );
+    for i in 0..3 {
+        let _ = writeln!(
+            s,
+            "    [{:>12.8} {:>12.8} {:>12.8}]",
+            m.inertia_b[(i, 0)],
+            m.inertia_b[(i, 1)],
+            m.inertia_b[(i, 2)]
+        );
+    }
+    if thesis {
+        let _ = writeln!(s);
+        let _ = writeln!(
+            s,
+            "  The thesis's Table 2.2 inertia does not follow from its own geometry (MODEL §10.3);"
+        );
+        let _ = writeln!(
+            s,
+            "  preset `thesis` imposes it, preset `thesis-geometry` uses the exact values."
+        );
+    }
+    s
+}
+
+fn source_name(s: samara::mass::Source) -> &'static str {
+    match s {
+        samara::mass::Source::Geometry => "computed from the geometry",
+        samara::mass::Source::Override => "imposed (override)",
+    }
+}

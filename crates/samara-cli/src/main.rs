@@ -1,0 +1,82 @@
+//! `samara`: the command-line front end. Parses arguments, calls the
+//! library, prints. Exit status 0 on success, 2 on bad input (the message
+//! names the key or flag), 1 on other failures.
+
+mod inertia;
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Simulator of the autorotating descent of winged seeds.
+#[derive(Parser)]
+#[command(name = "samara", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Mass properties: masses, CG, inertia tensor, principal axes.
+    Inertia {
+        #[command(flatten)]
+        case: CaseArgs,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print the fully resolved configuration as TOML.
+    Config {
+        #[command(flatten)]
+        case: CaseArgs,
+    },
+}
+
+/// How a case is described: preset, then file, then overrides.
+#[derive(Args, Clone, Default)]
+pub struct CaseArgs {
+    /// Built-in preset to start from: thesis (default) or thesis-geometry.
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+    /// TOML configuration file laid over the preset.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Override one key, e.g. --set geometry.rod.dx=0.1 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+}
+
+impl CaseArgs {
+    /// Resolves the configuration.
+    pub fn resolve(&self) -> samara::Result<samara::Config> {
+        samara::config::resolve(self.preset.as_deref(), self.config.as_deref(), &self.sets)
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Inertia { case, json } => inertia::run(&case, json),
+        Command::Config { case } => case
+            .resolve()
+            .map(|c| print!("{}", c.to_toml_string()))
+            .map_err(anyhow::Error::from),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(exit_code(&e))
+        }
+    }
+}
+
+/// 2 for the user's input, 1 for everything else.
+fn exit_code(e: &anyhow::Error) -> u8 {
+    match e.downcast_ref::<samara::Error>() {
+        Some(se) if se.is_input() => 2,
+        Some(_) => 1,
+        None => 1,
+    }
+}

@@ -1,0 +1,884 @@
+//! Configuration: plain serde structs with defaults, presets, and key-path
+//! overrides.
+//!
+//! A configuration is resolved in three layers: the preset (`thesis` unless the
+//! document or the caller names another), then the TOML document, then the
+//! `key.path=value` overrides, each layer replacing only the keys it names.
+//! Unknown keys and wrong types are errors naming the full key path.
+//!
+//! All lengths are in units of the maximum chord `c`, times in `sqrt(c/g)`,
+//! masses in `rho_s c^3` and inertias in `rho_s c^5` (MODEL §1).
+
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Names of the built-in presets, in the order they are listed to users.
+pub const PRESETS: &[&str] = &["thesis", "thesis-geometry"];
+
+/// The whole configuration of a case.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Config {
+    /// Preset the configuration is built on (`"thesis"` or
+    /// `"thesis-geometry"`). Default `"thesis"`.
+    pub preset: String,
+    /// Case name, used for output folder names (`out/run-<name>`). Default:
+    /// the preset name.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Seed geometry (`[geometry]`, `[geometry.rod]`).
+    pub geometry: GeometryConfig,
+    /// Mass-property overrides (`[mass]`).
+    pub mass: MassConfig,
+    /// The surrounding fluid (`[fluid]`).
+    pub fluid: FluidConfig,
+    /// Blade-element aerodynamics (`[aero]`).
+    pub aero: AeroConfig,
+    /// Initial conditions (`[initial]`).
+    pub initial: InitialConfig,
+    /// Time integration (`[integrator]`).
+    pub integrator: IntegratorConfig,
+    /// Post-processing and outcome classification (`[analysis]`).
+    pub analysis: AnalysisConfig,
+    /// What a run writes (`[output]`).
+    pub output: OutputConfig,
+    /// Optional dimensional scales for SI output (`[units]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub units: Option<UnitsConfig>,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config::preset("thesis").expect("built-in preset")
+    }
+}
+
+/// `[geometry]`: the parametric seed of MODEL §3.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GeometryConfig {
+    /// Nut semi-major axis `r_n` (nut radius in the wing plane) [c]. Default 0.3.
+    pub nut_radius: f64,
+    /// Nut oblateness `h_n/r_n` (semi-minor axis along z over `r_n`), in (0, 1]. Default 0.44.
+    pub nut_oblateness: f64,
+    /// Spanwise position of the maximum chord `R = y*/b`, in (0, 1). Default 0.54.
+    pub max_chord_position: f64,
+    /// Wing thickness `t_w` [c]. Default 0.0035.
+    pub wing_thickness: f64,
+    /// Nut density over seed density `rho_nut/rho_s`. Default 1.
+    pub nut_density_ratio: f64,
+    /// The leading-edge rod (`[geometry.rod]`).
+    pub rod: RodConfig,
+}
+
+impl Default for GeometryConfig {
+    fn default() -> Self {
+        GeometryConfig {
+            nut_radius: 0.3,
+            nut_oblateness: 0.44,
+            max_chord_position: 0.54,
+            wing_thickness: 0.0035,
+            nut_density_ratio: 1.0,
+            rod: RodConfig::default(),
+        }
+    }
+}
+
+/// `[geometry.rod]`: the leading-edge rod (LER).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RodConfig {
+    /// Whether the seed has a rod at all. Default true.
+    pub enabled: bool,
+    /// Rod diameter `D_LER` [c]. Default 0.03.
+    pub diameter: f64,
+    /// Rod length over span, `L_LER/b`. Default 0.8.
+    pub length_fraction: f64,
+    /// Chordwise displacement of the rod centroid from its nominal position
+    /// `x = -r_n` (positive towards the trailing edge) [c]. Default 0.
+    pub dx: f64,
+    /// Spanwise displacement of the rod centroid from its nominal position
+    /// `y = 0.4 b` (positive towards the tip) [c]. Default 0.
+    pub dy: f64,
+    /// Rod density over seed density `rho_LER/rho_s`. Default 5 (MODEL §10.1).
+    pub density_ratio: f64,
+    /// Rod mass fraction `f = m_LER/m_s` (MODEL §4.7). When set, the rod and
+    /// nut densities are tuned so that the total mass and all volumes stay
+    /// those of the densities above. Default: unset.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mass_fraction: Option<f64>,
+}
+
+impl Default for RodConfig {
+    fn default() -> Self {
+        RodConfig {
+            enabled: true,
+            diameter: 0.03,
+            length_fraction: 0.8,
+            dx: 0.0,
+            dy: 0.0,
+            density_ratio: 5.0,
+            mass_fraction: None,
+        }
+    }
+}
+
+/// Where the inertia tensor comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum InertiaSource {
+    /// Exact integration of the geometry (MODEL §4.3).
+    Geometry,
+    /// Imposed principal moments and `gamma` (`[mass.principal]`).
+    Principal,
+    /// Imposed full tensor in B axes (`[mass.tensor]`).
+    Tensor,
+}
+
+/// Where the centre of gravity comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CgSource {
+    /// Computed from the parts (MODEL §4.2).
+    Geometry,
+    /// Imposed `(mass.cg_x, mass.cg_y)` in the C frame.
+    Fixed,
+}
+
+/// `[mass]`: overrides of the computed mass properties (MODEL §4.5). The
+/// overrides are independent: imposing the CG does not change the inertia
+/// and vice versa. The aerodynamics always use the geometry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MassConfig {
+    /// `"geometry"` (exact, default of `thesis-geometry`), `"principal"`
+    /// (default of `thesis`) or `"tensor"`.
+    pub inertia: InertiaSource,
+    /// Imposed principal moments and angle, used when `inertia = "principal"`.
+    /// Default: the thesis's Table 2.2.
+    pub principal: PrincipalInertia,
+    /// Imposed tensor about G in B axes, used when `inertia = "tensor"`.
+    /// Default: Table 2.2 expressed in B axes.
+    pub tensor: TensorInertia,
+    /// `"geometry"` (default) or `"fixed"` (use `cg_x`, `cg_y`).
+    pub cg: CgSource,
+    /// Imposed CG x in the C frame [c], used when `cg = "fixed"`. Default -0.018647 (nominal).
+    pub cg_x: f64,
+    /// Imposed CG y in the C frame [c], used when `cg = "fixed"`. Default 0.191464 (nominal).
+    pub cg_y: f64,
+    /// Imposed total mass `m_s` [rho_s c^3]. Default: unset (from the geometry).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub total: Option<f64>,
+}
+
+impl Default for MassConfig {
+    fn default() -> Self {
+        MassConfig {
+            inertia: InertiaSource::Geometry,
+            principal: PrincipalInertia::default(),
+            tensor: TensorInertia::default(),
+            cg: CgSource::Geometry,
+            cg_x: -0.018647,
+            cg_y: 0.191464,
+            total: None,
+        }
+    }
+}
+
+/// `[mass.principal]`: principal moments [rho_s c^5] and the angle `gamma`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PrincipalInertia {
+    /// Chordwise principal moment `I_px`. Default 0.0201.
+    #[serde(rename = "I_px")]
+    pub i_px: f64,
+    /// Spanwise principal moment `I_py`. Default 0.0017.
+    #[serde(rename = "I_py")]
+    pub i_py: f64,
+    /// Normal principal moment `I_pz`. Default 0.0215.
+    #[serde(rename = "I_pz")]
+    pub i_pz: f64,
+    /// Rotation about `+z` from `y_C` to the spanwise principal axis [deg],
+    /// positive towards the leading edge (MODEL §4.4). Default 9.5797.
+    pub gamma_deg: f64,
+}
+
+impl Default for PrincipalInertia {
+    fn default() -> Self {
+        PrincipalInertia {
+            i_px: 0.0201,
+            i_py: 0.0017,
+            i_pz: 0.0215,
+            gamma_deg: 9.5797,
+        }
+    }
+}
+
+/// `[mass.tensor]`: tensor elements about G in B axes [rho_s c^5]
+/// (`xy` is `-∫ x y dm`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TensorInertia {
+    /// `I_xx`. Default 0.0195904.
+    pub xx: f64,
+    /// `I_yy`. Default 0.0022096.
+    pub yy: f64,
+    /// `I_zz`. Default 0.0215.
+    pub zz: f64,
+    /// `I_xy`. Default 0.0030194.
+    pub xy: f64,
+    /// `I_xz`. Default 0.
+    pub xz: f64,
+    /// `I_yz`. Default 0.
+    pub yz: f64,
+}
+
+impl Default for TensorInertia {
+    fn default() -> Self {
+        TensorInertia {
+            xx: 0.0195904,
+            yy: 0.0022096,
+            zz: 0.0215,
+            xy: 0.0030194,
+            xz: 0.0,
+            yz: 0.0,
+        }
+    }
+}
+
+/// `[fluid]`: the quiescent fluid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FluidConfig {
+    /// Seed density over fluid density `rho = rho_s/rho_f`. Default 300.
+    pub density_ratio: f64,
+    /// Whether buoyancy (`V_s` in fluid units) offsets gravity. Default true.
+    pub buoyancy: bool,
+}
+
+impl Default for FluidConfig {
+    fn default() -> Self {
+        FluidConfig {
+            density_ratio: 300.0,
+            buoyancy: true,
+        }
+    }
+}
+
+/// Name of the polar in `aero.polar`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PolarKind {
+    /// Dickinson, Lehmann & Sane (1999) revolving-wing fits, folded to the full circle.
+    Dickinson1999,
+    /// `C_L = a sin 2α`, `C_D = b − c cos 2α` (`[aero.sinusoidal]`).
+    Sinusoidal,
+    /// A CSV table (`aero.table`).
+    Table,
+}
+
+/// `[aero]`: blade-element aerodynamics (MODEL §5).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AeroConfig {
+    /// Whether aerodynamic loads act at all (false: a rigid body in vacuum,
+    /// for physics checks). Default true.
+    pub enabled: bool,
+    /// Number of equal span strips `N`. Default 100.
+    pub strips: usize,
+    /// `"dickinson1999"` (default), `"sinusoidal"` or `"table"`.
+    pub polar: PolarKind,
+    /// Constant quarter-chord pitching-moment coefficient `C_m`, used unless
+    /// the table gives a `cm` column. Default -0.01.
+    pub cm: f64,
+    /// Parameters of the sinusoidal polar (`[aero.sinusoidal]`).
+    pub sinusoidal: SinusoidalConfig,
+    /// CSV file `alpha_deg, cl, cd[, cm]` for `polar = "table"`; relative
+    /// paths are taken from the directory of the configuration file, or the
+    /// working directory for `--set`. Default: unset.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub table: Option<PathBuf>,
+}
+
+impl Default for AeroConfig {
+    fn default() -> Self {
+        AeroConfig {
+            enabled: true,
+            strips: 100,
+            polar: PolarKind::Dickinson1999,
+            cm: -0.01,
+            sinusoidal: SinusoidalConfig::default(),
+            table: None,
+        }
+    }
+}
+
+/// `[aero.sinusoidal]`: `C_L = a sin 2α`, `C_D = b − c cos 2α`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SinusoidalConfig {
+    /// Lift amplitude `a`. Default 1.8.
+    pub a: f64,
+    /// Mean drag `b`. Default 1.9.
+    pub b: f64,
+    /// Drag amplitude `c`. Default 1.5.
+    pub c: f64,
+}
+
+impl Default for SinusoidalConfig {
+    fn default() -> Self {
+        SinusoidalConfig {
+            a: 1.8,
+            b: 1.9,
+            c: 1.5,
+        }
+    }
+}
+
+/// `[initial]`: initial conditions (MODEL §6.1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InitialConfig {
+    /// Initial spin about the up-pointing `z_B` of the flat-lying seed
+    /// [sqrt(g/c)]. Default 1.0. Ignored when `state` is given.
+    pub omega0: f64,
+    /// Optional full initial state, replacing the nominal one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub state: Option<InitialState>,
+}
+
+impl Default for InitialConfig {
+    fn default() -> Self {
+        InitialConfig {
+            omega0: 1.0,
+            state: None,
+        }
+    }
+}
+
+/// `[initial.state]`: a full initial state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialState {
+    /// CG position in the lab frame [c].
+    pub x_lab: [f64; 3],
+    /// CG velocity in the lab frame [sqrt(g c)].
+    pub u_lab: [f64; 3],
+    /// Attitude quaternion `(w, x, y, z)` mapping body to lab vectors;
+    /// normalised on use.
+    pub q: [f64; 4],
+    /// Angular velocity in the body frame [sqrt(g/c)].
+    pub omega_body: [f64; 3],
+}
+
+/// Integration method (`integrator.method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MethodKind {
+    /// 4-step Adams–Bashforth, started with three RK4 steps (default).
+    Ab4,
+    /// Classical fixed-step Runge–Kutta 4.
+    Rk4,
+    /// Dormand–Prince 5(4) at fixed step (its 5th-order solution, no control).
+    Dp5,
+    /// Dormand–Prince 5(4) with error control and dense output.
+    Adaptive,
+}
+
+impl MethodKind {
+    /// The name used in configuration files.
+    pub fn name(self) -> &'static str {
+        match self {
+            MethodKind::Ab4 => "ab4",
+            MethodKind::Rk4 => "rk4",
+            MethodKind::Dp5 => "dp5",
+            MethodKind::Adaptive => "adaptive",
+        }
+    }
+}
+
+/// `[integrator]`: time integration (MODEL §6.2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct IntegratorConfig {
+    /// `"ab4"` (default), `"rk4"`, `"dp5"` or `"adaptive"`.
+    pub method: MethodKind,
+    /// Time step of the fixed-step methods, and the analysis sampling
+    /// interval of the adaptive one [sqrt(c/g)]. Default 0.01.
+    pub dt: f64,
+    /// End time [sqrt(c/g)]. Default 60.
+    pub t_end: f64,
+    /// Relative tolerance of the adaptive method. Default 1e-8.
+    pub rtol: f64,
+    /// Absolute tolerance of the adaptive method. Default 1e-10.
+    pub atol: f64,
+    /// Write every n-th analysis sample to `timeseries.csv`. Default 1.
+    pub output_every: usize,
+}
+
+impl Default for IntegratorConfig {
+    fn default() -> Self {
+        IntegratorConfig {
+            method: MethodKind::Ab4,
+            dt: 0.01,
+            t_end: 60.0,
+            rtol: 1e-8,
+            atol: 1e-10,
+            output_every: 1,
+        }
+    }
+}
+
+/// `[analysis]`: steady averages and outcome classification (MODEL §7.2–7.3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AnalysisConfig {
+    /// Number `K` of complete revolutions ending at the end of the run over
+    /// which steady values are averaged. Default 1.
+    pub average_revolutions: usize,
+    /// Number of revolutions in the judged window at the end of the run (the
+    /// last quarter of the run when fewer were done). Default 5.
+    pub judge_revolutions: usize,
+    /// Minimum number of revolutions for autorotation. Default 3.
+    pub min_revolutions: f64,
+    /// Tip speed ratio below which the spin counts as lost. Default 0.5.
+    pub lambda_min: f64,
+    /// Coning angle magnitude above which the seed counts as tumbling [deg]. Default 75.
+    pub beta_max_deg: f64,
+    /// Relative difference of the last two revolution averages of `w_d` and
+    /// `Ω` below which autorotation counts as steady. Default 1e-3.
+    pub steady_tol: f64,
+    /// Stop early once the run is classified steady. Default false.
+    pub stop_when_steady: bool,
+    /// Stop early once the seed has been tumbling (or without spin) for
+    /// `tumble_time` without interruption. Default true.
+    pub stop_when_tumbling: bool,
+    /// Persistence that makes tumbling or spin loss certain [sqrt(c/g)]. Default 5.
+    pub tumble_time: f64,
+}
+
+impl Default for AnalysisConfig {
+    fn default() -> Self {
+        AnalysisConfig {
+            average_revolutions: 1,
+            judge_revolutions: 5,
+            min_revolutions: 3.0,
+            lambda_min: 0.5,
+            beta_max_deg: 75.0,
+            steady_tol: 1e-3,
+            stop_when_steady: false,
+            stop_when_tumbling: true,
+            tumble_time: 5.0,
+        }
+    }
+}
+
+/// `[output]`: what `samara run` writes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputConfig {
+    /// Write `timeseries.csv`. Default true.
+    pub timeseries: bool,
+    /// Draw figures and `report.html`. Default true.
+    pub plots: bool,
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        OutputConfig {
+            timeseries: true,
+            plots: true,
+        }
+    }
+}
+
+/// `[units]`: dimensional scales; when present, runs add SI columns and an
+/// SI summary. The solver itself stays non-dimensional.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct UnitsConfig {
+    /// Maximum chord `c` [m]. Default 0.01.
+    pub chord_m: f64,
+    /// Gravitational acceleration [m/s^2]. Default 9.81.
+    pub g: f64,
+    /// Fluid density [kg/m^3]. Default 1.204 (air at 20 °C).
+    pub fluid_density: f64,
+}
+
+impl Default for UnitsConfig {
+    fn default() -> Self {
+        UnitsConfig {
+            chord_m: 0.01,
+            g: 9.81,
+            fluid_density: 1.204,
+        }
+    }
+}
+
+impl Config {
+    /// The configuration of a built-in preset.
+    pub fn preset(name: &str) -> Result<Config> {
+        let mut cfg = Config {
+            preset: name.to_string(),
+            name: None,
+            geometry: GeometryConfig::default(),
+            mass: MassConfig::default(),
+            fluid: FluidConfig::default(),
+            aero: AeroConfig::default(),
+            initial: InitialConfig::default(),
+            integrator: IntegratorConfig::default(),
+            analysis: AnalysisConfig::default(),
+            output: OutputConfig::default(),
+            units: None,
+        };
+        match name {
+            "thesis" => cfg.mass.inertia = InertiaSource::Principal,
+            "thesis-geometry" => cfg.mass.inertia = InertiaSource::Geometry,
+            other => {
+                return Err(Error::Config(format!(
+                    "preset = \"{other}\": unknown preset (known: {})",
+                    PRESETS.join(", ")
+                )))
+            }
+        }
+        Ok(cfg)
+    }
+
+    /// Case name: `name` if set, else the preset.
+    pub fn case_name(&self) -> &str {
+        self.name.as_deref().unwrap_or(&self.preset)
+    }
+
+    /// The configuration as a TOML table (for merging and key-path edits).
+    pub fn to_table(&self) -> toml::Table {
+        toml::Table::try_from(self).expect("configuration always serialises")
+    }
+
+    /// The configuration as a TOML document (the `config.toml` of a run).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string_pretty(self).expect("configuration always serialises")
+    }
+
+    /// Builds a configuration from a TOML table that may be partial: the
+    /// preset it names (or `default_preset`) is the base, the table's keys
+    /// replace the base's.
+    pub fn from_table(table: &toml::Table, default_preset: Option<&str>) -> Result<Config> {
+        let preset = match table.get("preset") {
+            Some(toml::Value::String(s)) => s.clone(),
+            Some(other) => {
+                return Err(Error::Config(format!(
+                    "preset = {other}: must be a string naming a preset ({})",
+                    PRESETS.join(", ")
+                )))
+            }
+            None => default_preset.unwrap_or("thesis").to_string(),
+        };
+        let mut merged = Config::preset(&preset)?.to_table();
+        merge_tables(&mut merged, table);
+        merged.insert("preset".into(), toml::Value::String(preset));
+        let value = toml::Value::Table(merged);
+        let cfg: Config = serde_path_to_error::deserialize(value).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            Error::Config(describe_de_error(&path, &inner.to_string()))
+        })?;
+        Ok(cfg)
+    }
+
+    /// Parses a TOML document (see [`Config::from_table`]).
+    pub fn from_toml_str(text: &str, default_preset: Option<&str>) -> Result<Config> {
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            Error::Config(format!("not valid TOML: {}", e.message().trim()))
+        })?;
+        Config::from_table(&table, default_preset)
+    }
+
+    /// Reads a TOML file; `preset`, when given, replaces the file's `preset`
+    /// key. A relative `aero.table` path is made relative to the file's
+    /// directory.
+    pub fn from_file(path: &Path, preset: Option<&str>) -> Result<Config> {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            Error::Config(format!(
+                "{}: cannot read the configuration file: {e}",
+                path.display()
+            ))
+        })?;
+        let in_file = |e: Error| Error::Config(format!("{}: {e}", path.display()));
+        let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            Error::Config(format!(
+                "{}: not valid TOML: {}",
+                path.display(),
+                e.message().trim()
+            ))
+        })?;
+        if let Some(p) = preset {
+            table.insert("preset".into(), toml::Value::String(p.to_string()));
+        }
+        let mut cfg = Config::from_table(&table, None).map_err(in_file)?;
+        if let (Some(table), Some(dir)) = (&cfg.aero.table, path.parent()) {
+            if table.is_relative() {
+                cfg.aero.table = Some(dir.join(table));
+            }
+        }
+        Ok(cfg)
+    }
+
+    /// Applies `key.path=value` overrides (the CLI's `--set`). The value is
+    /// read as a TOML value (number, boolean, array, quoted string); anything
+    /// that does not parse as one is taken as a bare string.
+    pub fn with_overrides<S: AsRef<str>>(&self, sets: &[S]) -> Result<Config> {
+        if sets.is_empty() {
+            return Ok(self.clone());
+        }
+        let mut table = self.to_table();
+        for s in sets {
+            let (key, value) = parse_assignment(s.as_ref())?;
+            set_key(&mut table, &key, value)?;
+        }
+        let preset = match table.get("preset") {
+            Some(toml::Value::String(p)) => Some(p.clone()),
+            _ => None,
+        };
+        // A `--set preset=...` changes the base: keep what differs from the
+        // old preset and lay it over the new one.
+        if preset.as_deref() != Some(self.preset.as_str()) {
+            let old_base = Config::preset(&self.preset)?.to_table();
+            let delta = diff_tables(&table, &old_base);
+            return Config::from_table(&delta, None);
+        }
+        Config::from_table(&table, Some(&self.preset))
+    }
+
+    /// Sets one numeric key path, e.g. `geometry.rod.dx`.
+    pub fn with_number(&self, key: &str, value: f64) -> Result<Config> {
+        let mut table = self.to_table();
+        let v = if is_integer_key(key) && value.fract() == 0.0 && value.abs() < 1e15 {
+            toml::Value::Integer(value as i64)
+        } else {
+            toml::Value::Float(value)
+        };
+        set_key(&mut table, key, v)?;
+        Config::from_table(&table, Some(&self.preset))
+    }
+
+    /// Reads a numeric key path (integers as f64). `None` when the key is
+    /// unset or not a number.
+    pub fn get_number(&self, key: &str) -> Option<f64> {
+        let table = self.to_table();
+        let mut cur: &toml::Value = table.get(key.split('.').next()?)?;
+        for part in key.split('.').skip(1) {
+            cur = cur.as_table()?.get(part)?;
+        }
+        match cur {
+            toml::Value::Float(f) => Some(*f),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        }
+    }
+}
+
+/// Keys whose values are integers in the schema.
+fn is_integer_key(key: &str) -> bool {
+    matches!(
+        key,
+        "aero.strips"
+            | "integrator.output_every"
+            | "analysis.average_revolutions"
+            | "analysis.judge_revolutions"
+    )
+}
+
+/// Recursively overlays `over` onto `base`: tables merge, other values replace.
+pub fn merge_tables(base: &mut toml::Table, over: &toml::Table) {
+    for (k, v) in over {
+        match (base.get_mut(k), v) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge_tables(b, o),
+            _ => {
+                base.insert(k.clone(), v.clone());
+            }
+        }
+    }
+}
+
+/// Splits `key.path=value` and parses the value.
+pub fn parse_assignment(s: &str) -> Result<(String, toml::Value)> {
+    let (key, raw) = s
+        .split_once('=')
+        .ok_or_else(|| Error::Config(format!("--set {s}: expected key.path=value")))?;
+    let key = key.trim();
+    if key.is_empty() || key.split('.').any(|p| p.trim().is_empty()) {
+        return Err(Error::Config(format!("--set {s}: empty key path")));
+    }
+    Ok((key.to_string(), parse_value(raw.trim())))
+}
+
+/// Reads a TOML value; a bare word becomes a string.
+pub fn parse_value(raw: &str) -> toml::Value {
+    let doc = format!("v = {raw}");
+    match doc.parse::<toml::Table>() {
+        Ok(mut t) if t.len() == 1 => t
+            .remove("v")
+            .unwrap_or(toml::Value::String(raw.to_string())),
+        _ => toml::Value::String(raw.to_string()),
+    }
+}
+
+/// Sets a dotted key path in a table, creating intermediate tables.
+pub fn set_key(table: &mut toml::Table, key: &str, value: toml::Value) -> Result<()> {
+    let parts: Vec<&str> = key.split('.').collect();
+    let mut cur = table;
+    for (i, part) in parts.iter().enumerate() {
+        if i + 1 == parts.len() {
+            cur.insert((*part).to_string(), value);
+            return Ok(());
+        }
+        let entry = cur
+            .entry((*part).to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        cur = match entry {
+            toml::Value::Table(t) => t,
+            _ => {
+                return Err(Error::Config(format!(
+                    "{key}: `{}` is a value, not a section",
+                    parts[..=i].join(".")
+                )))
+            }
+        };
+    }
+    Ok(())
+}
+
+/// Turns a serde message into one that leads with the key path.
+fn describe_de_error(path: &str, msg: &str) -> String {
+    // The TOML layer appends its own location on a new line; the path says it.
+    let msg = msg.split('\n').next().unwrap_or(msg).trim();
+    if let Some(rest) = msg.strip_prefix("unknown field `") {
+        let field = rest.split('`').next().unwrap_or("");
+        let full = if path.is_empty() || path == "." {
+            field.to_string()
+        } else if path.ends_with(field) {
+            path.to_string()
+        } else {
+            format!("{path}.{field}")
+        };
+        let expected = rest
+            .split_once("expected ")
+            .map(|(_, e)| format!(" (expected {})", e.trim()))
+            .unwrap_or_default();
+        return format!("{full}: unknown key{expected}");
+    }
+    if let Some(rest) = msg.strip_prefix("unknown variant `") {
+        let variant = rest.split('`').next().unwrap_or("");
+        let expected = rest
+            .split_once("expected ")
+            .map(|(_, e)| format!(" (expected {e})"))
+            .unwrap_or_default();
+        return format!("{path} = \"{variant}\": unknown value{expected}");
+    }
+    if path.is_empty() || path == "." {
+        msg.to_string()
+    } else {
+        format!("{path}: {msg}")
+    }
+}
+
+/// Resolves the configuration the CLI describes: preset, optional file, then
+/// `--set` overrides, in that order. A `--preset` flag wins over the file's
+/// `preset` key.
+pub fn resolve(preset: Option<&str>, file: Option<&Path>, sets: &[String]) -> Result<Config> {
+    let base = match file {
+        Some(path) => Config::from_file(path, preset)?,
+        None => Config::preset(preset.unwrap_or("thesis"))?,
+    };
+    base.with_overrides(sets)
+}
+
+/// The keys of `a` whose values differ from those in `b`.
+fn diff_tables(a: &toml::Table, b: &toml::Table) -> toml::Table {
+    let mut out = toml::Table::new();
+    for (k, v) in a {
+        match (v, b.get(k)) {
+            (toml::Value::Table(ta), Some(toml::Value::Table(tb))) => {
+                let d = diff_tables(ta, tb);
+                if !d.is_empty() {
+                    out.insert(k.clone(), toml::Value::Table(d));
+                }
+            }
+            (v, Some(w)) if v == w => {}
+            _ => {
+                out.insert(k.clone(), v.clone());
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_is_thesis_and_round_trips() {
+        let cfg = Config::default();
+        assert_eq!(cfg.preset, "thesis");
+        assert_eq!(cfg.mass.inertia, InertiaSource::Principal);
+        let text = cfg.to_toml_string();
+        let back = Config::from_toml_str(&text, None).unwrap();
+        assert_eq!(cfg, back);
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_path() {
+        let err = Config::from_toml_str("[geometry.rod]\nlength = 3\n", None).unwrap_err();
+        let msg = err.to_string();
+        assert!(msg.starts_with("geometry.rod.length: unknown key"), "{msg}");
+        let err = Config::from_toml_str("colour = 3\n", None).unwrap_err();
+        assert!(err.to_string().starts_with("colour: unknown key"), "{err}");
+    }
+
+    #[test]
+    fn wrong_type_is_named_with_its_path() {
+        let err = Config::default()
+            .with_overrides(&["geometry.rod.dx=abc"])
+            .unwrap_err();
+        assert!(err.to_string().starts_with("geometry.rod.dx:"), "{err}");
+    }
+
+    #[test]
+    fn overrides_and_presets() {
+        let cfg = Config::default()
+            .with_overrides(&[
+                "geometry.rod.dx=0.1",
+                "fluid.density_ratio=250",
+                "aero.polar=sinusoidal",
+            ])
+            .unwrap();
+        assert_eq!(cfg.geometry.rod.dx, 0.1);
+        assert_eq!(cfg.fluid.density_ratio, 250.0);
+        assert_eq!(cfg.aero.polar, PolarKind::Sinusoidal);
+        let g = Config::default()
+            .with_overrides(&["preset=thesis-geometry"])
+            .unwrap();
+        assert_eq!(g.preset, "thesis-geometry");
+        assert_eq!(g.mass.inertia, InertiaSource::Geometry);
+        let err = Config::preset("nope").unwrap_err();
+        assert!(err.to_string().contains("unknown preset"));
+        let f = Config::default()
+            .with_overrides(&["geometry.rod.mass_fraction=0.2"])
+            .unwrap();
+        assert_eq!(f.geometry.rod.mass_fraction, Some(0.2));
+    }
+
+    #[test]
+    fn numbers_by_key_path() {
+        let cfg = Config::default().with_number("aero.strips", 40.0).unwrap();
+        assert_eq!(cfg.aero.strips, 40);
+        assert_eq!(cfg.get_number("aero.strips"), Some(40.0));
+        assert_eq!(cfg.get_number("geometry.rod.dx"), Some(0.0));
+        assert_eq!(cfg.get_number("geometry.rod.mass_fraction"), None);
+        let cfg = cfg.with_number("geometry.rod.mass_fraction", 0.2).unwrap();
+        assert_eq!(cfg.get_number("geometry.rod.mass_fraction"), Some(0.2));
+        assert!(Config::default().with_number("geometry.nope", 1.0).is_err());
+    }
+}

@@ -1,0 +1,93 @@
+//! Typed errors of the library.
+//!
+//! Every error that comes from user input names the configuration key path
+//! (or file and line) it is about, so the command-line front end can print it
+//! as it is and exit with status 2.
+
+use std::path::PathBuf;
+
+/// Result type of the library.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Everything that can go wrong in samara.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A value that parses but breaks a physical or logical rule.
+    #[error("{key} = {value}: {rule}")]
+    Invalid {
+        /// Configuration key path, e.g. `geometry.max_chord_position`.
+        key: String,
+        /// The offending value as the user would write it.
+        value: String,
+        /// The rule it breaks.
+        rule: String,
+    },
+    /// A configuration document that does not fit the schema (unknown key,
+    /// wrong type, unknown preset, malformed `--set`).
+    #[error("{0}")]
+    Config(String),
+    /// A polar table that cannot be used.
+    #[error("polar table {}: {msg}", path.display())]
+    PolarTable {
+        /// File the table came from.
+        path: PathBuf,
+        /// What is wrong, with the line number where it applies.
+        msg: String,
+    },
+    /// A study, sweep or continuation request that cannot be carried out as
+    /// asked (malformed grid, unknown study, resume mismatch).
+    #[error("{0}")]
+    Request(String),
+    /// A numerical procedure that did not converge or met a singular system.
+    #[error("{0}")]
+    Numerical(String),
+    /// Reading or writing a file.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// Drawing a figure.
+    #[error("plot {name}: {msg}")]
+    Plot {
+        /// Figure name.
+        name: String,
+        /// Backend message.
+        msg: String,
+    },
+}
+
+impl Error {
+    /// Shorthand for [`Error::Invalid`].
+    pub fn invalid(
+        key: impl Into<String>,
+        value: impl std::fmt::Display,
+        rule: impl Into<String>,
+    ) -> Self {
+        Error::Invalid {
+            key: key.into(),
+            value: value.to_string(),
+            rule: rule.into(),
+        }
+    }
+
+    /// Wraps an I/O error with the path it concerns.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+
+    /// True when the error is the user's input (exit status 2 in the CLI),
+    /// false when it is the machine's (I/O, numerics: exit status 1).
+    pub fn is_input(&self) -> bool {
+        matches!(
+            self,
+            Error::Invalid { .. } | Error::Config(_) | Error::PolarTable { .. } | Error::Request(_)
+        )
+    }
+}

@@ -1,0 +1,31 @@
+//! # samara
+//!
+//! A simulator of the autorotating descent of winged seeds (maple-type
+//! samaras): a parametric seed with exact mass properties, blade-element
+//! aerodynamics with pluggable polars, 6-DOF rigid-body dynamics, correct
+//! high-order integrators, flight analysis, parametric sweeps, steady
+//! autorotation as an equilibrium with its stability, and figures.
+//!
+//! The physics stages run in a fixed order:
+//! [`geometry`] → [`mass`] → [`aero`] (together the immutable [`Seed`]) →
+//! [`dynamics`] → [`integrate`] → [`analysis`], driven by [`sim::simulate`].
+//! On top sit [`study`] (sweeps), [`steady`] (equilibria and continuation),
+//! [`plot`] and [`report`].
+//!
+//! Everything is non-dimensional (MODEL §1): lengths in the maximum chord
+//! `c`, velocities in `sqrt(g c)`, times in `sqrt(c/g)`.
+
+#![warn(missing_docs)]
+
+pub mod aero;
+pub mod config;
+pub mod error;
+pub mod geometry;
+pub mod mass;
+pub mod polar;
+pub mod seed;
+pub mod thesis;
+
+pub use config::Config;
+pub use error::{Error, Result};
+pub use seed::Seed;

@@ -1,0 +1,407 @@
+//! Section polars `C_L(α)`, `C_D(α)`, `C_m(α)` (MODEL §5.1), swappable.
+//!
+//! Every polar is evaluated from the relative-wind components `(W_x, W_z)` in
+//! the strip's `x–z` plane rather than from `α`, so that the sinusoidal one
+//! needs no trigonometry at all (`sin 2α = 2 W_x W_z/|W|²`,
+//! `cos 2α = (W_x² − W_z²)/|W|²`).
+
+use crate::config::{AeroConfig, PolarKind};
+use crate::error::{Error, Result};
+use std::path::{Path, PathBuf};
+
+/// A polar evaluated from the wind components; `w2 = W_x² + W_z² > 0`.
+pub trait PolarEval {
+    /// `[C_L, C_D, C_m]` for the wind `(wx, wz)`.
+    fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3];
+}
+
+/// The polars samara knows.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Polar {
+    /// Dickinson, Lehmann & Sane (1999) fits folded to the full circle, with
+    /// a constant `C_m`.
+    Dickinson1999(Dickinson1999),
+    /// `C_L = a sin 2α`, `C_D = b − c cos 2α`, constant `C_m`.
+    Sinusoidal(Sinusoidal),
+    /// Linear interpolation in a user table.
+    Table(TablePolar),
+}
+
+impl Polar {
+    /// Builds the polar the configuration names (reading the table file if
+    /// any).
+    pub fn from_config(cfg: &AeroConfig) -> Result<Polar> {
+        if !cfg.cm.is_finite() {
+            return Err(Error::invalid("aero.cm", cfg.cm, "must be a finite number"));
+        }
+        Ok(match cfg.polar {
+            PolarKind::Dickinson1999 => Polar::Dickinson1999(Dickinson1999 { cm: cfg.cm }),
+            PolarKind::Sinusoidal => {
+                let s = cfg.sinusoidal;
+                for (k, v) in [("a", s.a), ("b", s.b), ("c", s.c)] {
+                    if !v.is_finite() {
+                        return Err(Error::invalid(
+                            format!("aero.sinusoidal.{k}"),
+                            v,
+                            "must be a finite number",
+                        ));
+                    }
+                }
+                Polar::Sinusoidal(Sinusoidal {
+                    a: s.a,
+                    b: s.b,
+                    c: s.c,
+                    cm: cfg.cm,
+                })
+            }
+            PolarKind::Table => {
+                let path = cfg.table.as_ref().ok_or_else(|| {
+                    Error::Config("aero.table: missing (aero.polar = \"table\" needs aero.table = \"file.csv\")".into())
+                })?;
+                Polar::Table(TablePolar::from_file(path, cfg.cm)?)
+            }
+        })
+    }
+
+    /// `[C_L, C_D, C_m]` at the angle of attack `alpha` [rad].
+    pub fn at_alpha(&self, alpha: f64) -> [f64; 3] {
+        let (s, c) = alpha.sin_cos();
+        match self {
+            Polar::Dickinson1999(p) => p.eval(c, s, 1.0),
+            Polar::Sinusoidal(p) => p.eval(c, s, 1.0),
+            Polar::Table(p) => p.eval(c, s, 1.0),
+        }
+    }
+
+    /// Short name for reports.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Polar::Dickinson1999(_) => "dickinson1999",
+            Polar::Sinusoidal(_) => "sinusoidal",
+            Polar::Table(_) => "table",
+        }
+    }
+}
+
+/// Folds an angle [deg] in (−180, 180] to the flat-plate quarter [0, 90]:
+/// returns the folded angle and the sign `C_L` takes.
+#[inline]
+fn fold_flat_plate(alpha_deg: f64) -> (f64, f64) {
+    let abs = alpha_deg.abs();
+    let sign = if alpha_deg > 0.0 {
+        1.0
+    } else if alpha_deg < 0.0 {
+        -1.0
+    } else {
+        0.0
+    };
+    if abs > 90.0 {
+        (180.0 - abs, -sign)
+    } else {
+        (abs, sign)
+    }
+}
+
+/// Dickinson et al. (1999): `C_L = 0.225 + 1.58 sin(2.13 a − 7.20)`,
+/// `C_D = 1.92 − 1.55 cos(2.04 a − 9.82)`, `a` in degrees in [0, 90],
+/// extended to the circle as a symmetric flat plate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dickinson1999 {
+    /// Constant pitching-moment coefficient.
+    pub cm: f64,
+}
+
+impl Dickinson1999 {
+    /// The fits on the folded angle `a` [deg] in [0, 90]: `(C_L, C_D)`
+    /// before the sign of `C_L` is applied.
+    #[inline]
+    pub fn fit(a_deg: f64) -> (f64, f64) {
+        let cl = 0.225 + 1.58 * (2.13 * a_deg - 7.20).to_radians().sin();
+        let cd = 1.92 - 1.55 * (2.04 * a_deg - 9.82).to_radians().cos();
+        (cl, cd)
+    }
+}
+
+impl PolarEval for Dickinson1999 {
+    #[inline]
+    fn eval(&self, wx: f64, wz: f64, _w2: f64) -> [f64; 3] {
+        let (a, sign) = fold_flat_plate(wz.atan2(wx).to_degrees());
+        let (cl, cd) = Dickinson1999::fit(a);
+        // A symmetric plate carries no lift when the wind runs along it.
+        let cl = if a == 0.0 { 0.0 } else { sign * cl };
+        [cl, cd, self.cm]
+    }
+}
+
+/// `C_L = a sin 2α`, `C_D = b − c cos 2α`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sinusoidal {
+    /// Lift amplitude.
+    pub a: f64,
+    /// Mean drag.
+    pub b: f64,
+    /// Drag amplitude.
+    pub c: f64,
+    /// Constant pitching-moment coefficient.
+    pub cm: f64,
+}
+
+impl PolarEval for Sinusoidal {
+    #[inline]
+    fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
+        let inv = 1.0 / w2;
+        let sin2 = 2.0 * wx * wz * inv;
+        let cos2 = (wx * wx - wz * wz) * inv;
+        [self.a * sin2, self.b - self.c * cos2, self.cm]
+    }
+}
+
+/// A tabulated polar, linearly interpolated in `α` [deg].
+///
+/// The table must cover the full circle `[−180°, 180°]`, or exactly the
+/// quarter `[0°, 90°]`, in which case it is folded to the circle as a
+/// symmetric flat plate, like `dickinson1999`. Tables covering anything
+/// else are rejected (no extrapolation model is guessed for the user).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TablePolar {
+    /// File the table came from.
+    pub path: PathBuf,
+    alpha: Vec<f64>,
+    cl: Vec<f64>,
+    cd: Vec<f64>,
+    cm: Option<Vec<f64>>,
+    cm_const: f64,
+    quarter: bool,
+    /// `(first angle, spacing)` when the angles are equally spaced.
+    uniform: Option<(f64, f64)>,
+}
+
+impl TablePolar {
+    /// Reads `alpha_deg, cl, cd[, cm]` rows. An optional header line, blank
+    /// lines and `#` comments are skipped.
+    pub fn from_file(path: &Path, cm_const: f64) -> Result<TablePolar> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::PolarTable {
+            path: path.to_path_buf(),
+            msg: format!("cannot read: {e}"),
+        })?;
+        TablePolar::parse(&text, path, cm_const)
+    }
+
+    /// Parses table text (see [`TablePolar::from_file`]).
+    pub fn parse(text: &str, path: &Path, cm_const: f64) -> Result<TablePolar> {
+        let err = |msg: String| Error::PolarTable {
+            path: path.to_path_buf(),
+            msg,
+        };
+        let (mut alpha, mut cl, mut cd, mut cm) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let mut ncols: Option<usize> = None;
+        let mut seen_data = false;
+        for (i, raw) in text.lines().enumerate() {
+            let line_no = i + 1;
+            let line = raw.split('#').next().unwrap_or("").trim();
+            if line.is_empty() {
+                continue;
+            }
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            let parsed: Vec<Option<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
+            if !seen_data
+                && parsed.iter().any(Option::is_none)
+                && fields.iter().any(|f| f.chars().any(char::is_alphabetic))
+            {
+                // A header row such as `alpha_deg, cl, cd, cm`.
+                let names: Vec<String> = fields.iter().map(|f| f.to_ascii_lowercase()).collect();
+                if !(names.len() == 3 || names.len() == 4) {
+                    return Err(err(format!(
+                        "line {line_no}: header must name 3 or 4 columns (alpha_deg, cl, cd[, cm])"
+                    )));
+                }
+                ncols = Some(names.len());
+                continue;
+            }
+            seen_data = true;
+            if !(fields.len() == 3 || fields.len() == 4) {
+                return Err(err(format!(
+                    "line {line_no}: expected 3 or 4 comma-separated values (alpha_deg, cl, cd[, cm]), found {}",
+                    fields.len()
+                )));
+            }
+            match ncols {
+                Some(n) if n != fields.len() => {
+                    return Err(err(format!(
+                        "line {line_no}: {} values, but the table has {n} columns",
+                        fields.len()
+                    )))
+                }
+                _ => ncols = Some(fields.len()),
+            }
+            let mut vals = [0.0; 4];
+            for (k, (f, p)) in fields.iter().zip(&parsed).enumerate() {
+                match p {
+                    Some(v) if v.is_finite() => vals[k] = *v,
+                    _ => return Err(err(format!("line {line_no}: `{f}` is not a finite number"))),
+                }
+            }
+            if let Some(&last) = alpha.last() {
+                if vals[0] == last {
+                    return Err(err(format!(
+                        "line {line_no}: duplicate angle {} deg",
+                        vals[0]
+                    )));
+                }
+                if vals[0] < last {
+                    return Err(err(format!(
+                        "line {line_no}: angles must increase ({} deg after {last} deg)",
+                        vals[0]
+                    )));
+                }
+            }
+            alpha.push(vals[0]);
+            cl.push(vals[1]);
+            cd.push(vals[2]);
+            if fields.len() == 4 {
+                cm.push(vals[3]);
+            }
+        }
+        if alpha.len() < 2 {
+            return Err(err("needs at least two rows".into()));
+        }
+        let (lo, hi) = (alpha[0], alpha[alpha.len() - 1]);
+        let tol = 1e-9;
+        let quarter = if lo <= -180.0 + tol && hi >= 180.0 - tol {
+            false
+        } else if (lo - 0.0).abs() <= tol && (hi - 90.0).abs() <= tol {
+            true
+        } else {
+            return Err(err(format!(
+                "covers [{lo}, {hi}] deg; a table must cover the full circle [-180, 180] deg, \
+                 or exactly [0, 90] deg (then folded as a symmetric flat plate)"
+            )));
+        };
+        let step = (hi - lo) / (alpha.len() - 1) as f64;
+        let uniform = alpha
+            .iter()
+            .enumerate()
+            .all(|(k, &a)| (a - (lo + k as f64 * step)).abs() <= 1e-9 * step.max(1.0))
+            .then_some((lo, step));
+        Ok(TablePolar {
+            path: path.to_path_buf(),
+            alpha,
+            cl,
+            cd,
+            cm: (!cm.is_empty()).then_some(cm),
+            cm_const,
+            quarter,
+            uniform,
+        })
+    }
+
+    /// Whether the table gives its own `C_m`.
+    pub fn has_cm(&self) -> bool {
+        self.cm.is_some()
+    }
+
+    /// Interpolates the table at `a` [deg] inside its range.
+    #[inline]
+    fn interp(&self, a: f64) -> [f64; 3] {
+        let n = self.alpha.len();
+        let a = a.clamp(self.alpha[0], self.alpha[n - 1]);
+        let i = match self.uniform {
+            Some((lo, step)) => (((a - lo) / step) as usize).min(n - 2),
+            None => self.alpha.partition_point(|&x| x <= a).clamp(1, n - 1) - 1,
+        };
+        let (a0, a1) = (self.alpha[i], self.alpha[i + 1]);
+        let t = (a - a0) / (a1 - a0);
+        let lerp = |v: &[f64]| v[i] + t * (v[i + 1] - v[i]);
+        let cm = self.cm.as_deref().map_or(self.cm_const, lerp);
+        [lerp(&self.cl), lerp(&self.cd), cm]
+    }
+}
+
+impl PolarEval for TablePolar {
+    #[inline]
+    fn eval(&self, wx: f64, wz: f64, _w2: f64) -> [f64; 3] {
+        let alpha = wz.atan2(wx).to_degrees();
+        if self.quarter {
+            let (a, sign) = fold_flat_plate(alpha);
+            let [cl, cd, cm] = self.interp(a);
+            [if a == 0.0 { 0.0 } else { sign * cl }, cd, cm]
+        } else {
+            self.interp(alpha)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn dk() -> Polar {
+        Polar::Dickinson1999(Dickinson1999 { cm: -0.01 })
+    }
+
+    #[test]
+    fn dickinson_at_45_degrees() {
+        // MODEL §5.1: C_L(45°) = 1.8046, C_D(45°) = 1.7037.
+        let [cl, cd, cm] = dk().at_alpha(45f64.to_radians());
+        assert!((cl - 1.8046).abs() < 5e-5, "{cl}");
+        assert!((cd - 1.7037).abs() < 5e-5, "{cd}");
+        assert_eq!(cm, -0.01);
+    }
+
+    #[test]
+    fn dickinson_symmetry_and_fold() {
+        let p = dk();
+        for deg in [1.0, 10.0, 33.0, 60.0, 89.0, 95.0, 120.0, 170.0, 179.0] {
+            let a = f64::to_radians(deg);
+            let [clp, cdp, _] = p.at_alpha(a);
+            let [clm, cdm, _] = p.at_alpha(-a);
+            assert_relative_eq!(clp, -clm, epsilon = 1e-12);
+            assert_relative_eq!(cdp, cdm, epsilon = 1e-12);
+            // Fold at ±90°: C_L(180° − a) = −C_L(a), C_D even about 90°.
+            let [clf, cdf, _] = p.at_alpha(std::f64::consts::PI - a);
+            assert_relative_eq!(clf, -clp, epsilon = 1e-9);
+            assert_relative_eq!(cdf, cdp, epsilon = 1e-9);
+        }
+        assert_eq!(p.at_alpha(0.0)[0], 0.0);
+        assert_eq!(p.at_alpha(std::f64::consts::PI)[0], 0.0);
+        // The fit's values at the ends of its range (MODEL §5.1).
+        assert!((Dickinson1999::fit(0.0).0 - 0.0270).abs() < 5e-5);
+        assert!((Dickinson1999::fit(90.0).0 - 0.1010).abs() < 5e-5);
+    }
+
+    #[test]
+    fn table_errors_name_the_line() {
+        let p = Path::new("t.csv");
+        let e =
+            TablePolar::parse("alpha_deg,cl,cd\n-180,0,1\n0,0,NaN\n180,0,1\n", p, 0.0).unwrap_err();
+        assert!(e.to_string().contains("line 3"), "{e}");
+        let e = TablePolar::parse("-180,0,1\n10,0,1\n5,0,1\n180,0,1\n", p, 0.0).unwrap_err();
+        assert!(
+            e.to_string().contains("line 3") && e.to_string().contains("increase"),
+            "{e}"
+        );
+        let e = TablePolar::parse("-180,0,1\n10,0,1\n10,0,1\n180,0,1\n", p, 0.0).unwrap_err();
+        assert!(e.to_string().contains("duplicate"), "{e}");
+        let e = TablePolar::parse("-90,0,1\n90,0,1\n", p, 0.0).unwrap_err();
+        assert!(e.to_string().contains("full circle"), "{e}");
+    }
+
+    #[test]
+    fn table_interpolates_and_folds() {
+        let p = Path::new("t.csv");
+        let t = TablePolar::parse("0,0,0\n90,1,2\n", p, -0.02).unwrap();
+        let [cl, cd, cm] = t.eval(1.0, 1.0, 2.0);
+        assert_relative_eq!(cl, 0.5, epsilon = 1e-12);
+        assert_relative_eq!(cd, 1.0, epsilon = 1e-12);
+        assert_eq!(cm, -0.02);
+        let [cl, _, _] = t.eval(-1.0, 1.0, 2.0); // 135° folds to 45°, lift flips
+        assert_relative_eq!(cl, -0.5, epsilon = 1e-12);
+        // Non-uniform table with its own C_m.
+        let t =
+            TablePolar::parse("-180,0,1,0\n0,0,1,0.1\n30,1,1,0.2\n180,0,1,0\n", p, 0.0).unwrap();
+        let [cl, _, cm] = t.eval(15f64.to_radians().cos(), 15f64.to_radians().sin(), 1.0);
+        assert_relative_eq!(cl, 0.5, epsilon = 1e-9);
+        assert_relative_eq!(cm, 0.15, epsilon = 1e-9);
+    }
+}

@@ -1,0 +1,116 @@
+//! The immutable model of one seed: geometry, mass properties, strips and
+//! polar, and the dynamic constants derived from them. Built once from a
+//! configuration by running the stages `geometry → mass → aero` in order.
+
+use crate::aero::Aero;
+use crate::config::Config;
+use crate::error::{Error, Result};
+use crate::geometry::Geometry;
+use crate::mass::{with_rod_mass_fraction, MassProperties};
+use nalgebra::{Matrix3, Vector3};
+
+/// A seed ready to fly. Nothing in it changes during a simulation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Seed {
+    /// The validated geometry (C frame), with the densities actually used.
+    pub geometry: Geometry,
+    /// Mass properties (CG in C, inertia about G in B).
+    pub mass: MassProperties,
+    /// Strips (relative to G, B axes) and polar.
+    pub aero: Aero,
+    /// Density ratio `rho = rho_s/rho_f`.
+    pub density_ratio: f64,
+    /// Whether buoyancy acts.
+    pub buoyancy: bool,
+    /// Dynamic mass `rho m_s` [rho_f c³].
+    pub dyn_mass: f64,
+    /// Net weight `rho m_s − V_s` (gravity minus buoyancy) [rho_f g c³].
+    pub net_weight: f64,
+    /// Dynamic inertia `rho I` about G in B [rho_f c⁵].
+    pub inertia_dyn: Matrix3<f64>,
+    /// Its inverse.
+    pub inertia_dyn_inv: Matrix3<f64>,
+    /// Distance from G to the wing tip `r_t` [c].
+    pub tip_radius: f64,
+    /// Reference area of the coefficients, the wing area `S` [c²].
+    pub ref_area: f64,
+}
+
+impl Seed {
+    /// Runs `geometry → mass → aero` on a configuration.
+    pub fn from_config(cfg: &Config) -> Result<Seed> {
+        let mut geometry = Geometry::new(&cfg.geometry)?;
+        if let Some(f) = cfg.geometry.rod.mass_fraction {
+            geometry = with_rod_mass_fraction(&geometry, f)?;
+        }
+        let mass = MassProperties::exact(&geometry).with_overrides(&cfg.mass)?;
+        let aero = Aero::new(&geometry, &mass.cg_c, &cfg.aero)?;
+        let rho = cfg.fluid.density_ratio;
+        if !(rho.is_finite() && rho > 0.0) {
+            return Err(Error::invalid(
+                "fluid.density_ratio",
+                rho,
+                "must be a finite number > 0",
+            ));
+        }
+        Ok(Seed::assemble(
+            geometry,
+            mass,
+            aero,
+            rho,
+            cfg.fluid.buoyancy,
+        ))
+    }
+
+    /// Puts the parts together and derives the dynamic constants.
+    pub fn assemble(
+        geometry: Geometry,
+        mass: MassProperties,
+        aero: Aero,
+        rho: f64,
+        buoyancy: bool,
+    ) -> Seed {
+        let dyn_mass = rho * mass.m_total;
+        let net_weight = if buoyancy {
+            dyn_mass - mass.volume
+        } else {
+            dyn_mass
+        };
+        let inertia_dyn = rho * mass.inertia_b;
+        // Overrides are validated positive definite, so the inverse exists.
+        let inertia_dyn_inv = inertia_dyn.try_inverse().unwrap_or_else(Matrix3::zeros);
+        let (tx, ty) = geometry.tip();
+        let tip_radius = (Vector3::new(tx, ty, 0.0) - mass.cg_c).norm();
+        let ref_area = geometry.wing_area();
+        Seed {
+            geometry,
+            mass,
+            aero,
+            density_ratio: rho,
+            buoyancy,
+            dyn_mass,
+            net_weight,
+            inertia_dyn,
+            inertia_dyn_inv,
+            tip_radius,
+            ref_area,
+        }
+    }
+
+    /// The same seed with another inertia tensor about G in B axes (used by
+    /// the inertia homotopy); everything else is kept.
+    pub fn with_inertia(&self, inertia_b: Matrix3<f64>) -> Seed {
+        let mut mass = self.mass.clone();
+        mass.inertia_b = inertia_b;
+        mass.inertia_c = inertia_b + crate::mass::parallel_axis(mass.m_total, &mass.cg_c);
+        mass.principal = crate::mass::Principal::of(&inertia_b);
+        mass.inertia_source = crate::mass::Source::Override;
+        Seed::assemble(
+            self.geometry.clone(),
+            mass,
+            self.aero.clone(),
+            self.density_ratio,
+            self.buoyancy,
+        )
+    }
+}
