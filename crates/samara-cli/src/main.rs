@@ -3,6 +3,8 @@
 //! names the key or flag), 1 on other failures.
 
 mod inertia;
+mod progress;
+mod run;
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -18,6 +20,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Simulate the descent of a seed (default: the thesis case) and write an output folder.
+    Run(run::RunArgs),
     /// Mass properties: masses, CG, inertia tensor, principal axes.
     Inertia {
         #[command(flatten)]
@@ -57,6 +61,7 @@ impl CaseArgs {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Run(args) => run::run(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),
         Command::Config { case } => case
             .resolve()

@@ -13,6 +13,8 @@ use nalgebra::Vector3;
 /// Largest strip count accepted.
 pub const MAX_STRIPS: usize = 100_000;
 
+use crate::polar::LANES;
+
 /// The span strips of one seed, stored as parallel arrays.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Strips {
@@ -28,7 +30,9 @@ pub struct Strips {
     pub rx: Vec<f64>,
     /// Quarter-chord point relative to G, y component in B [c].
     pub ry: Vec<f64>,
-    /// `½ c_j Δy`: force per `|W| × (coefficient-weighted wind)`.
+    /// `½ c_j Δy`: force per `|W| × (coefficient-weighted wind)`; the
+    /// arrays `rx, ry, kf, km` are padded to a multiple of the lane count
+    /// with zero-chord strips that carry no load.
     kf: Vec<f64>,
     /// `½ c_j² Δy`: pitching moment per `|W|² C_m`.
     km: Vec<f64>,
@@ -66,6 +70,12 @@ impl Strips {
             s.ry.push(y - cg_c.y);
             s.kf.push(0.5 * c * dy);
             s.km.push(0.5 * c * c * dy);
+        }
+        while s.kf.len() % LANES != 0 {
+            s.rx.push(0.0);
+            s.ry.push(0.0);
+            s.kf.push(0.0);
+            s.km.push(0.0);
         }
         Ok(s)
     }
@@ -138,9 +148,9 @@ impl Aero {
             return Loads::default();
         }
         match &self.polar {
-            Polar::Dickinson1999(p) => accumulate(&self.strips, p, u_b, omega_b, None),
-            Polar::Sinusoidal(p) => accumulate(&self.strips, p, u_b, omega_b, None),
-            Polar::Table(p) => accumulate(&self.strips, p, u_b, omega_b, None),
+            Polar::Dickinson1999(p) => accumulate_lanes(&self.strips, p, u_b, omega_b),
+            Polar::Sinusoidal(p) => accumulate_lanes(&self.strips, p, u_b, omega_b),
+            Polar::Table(p) => accumulate_lanes(&self.strips, p, u_b, omega_b),
         }
     }
 
@@ -168,7 +178,64 @@ impl Aero {
     }
 }
 
-/// The strip loop, monomorphised per polar. With `r_j = (rx, ry, 0)`:
+/// The hot strip loop, monomorphised per polar: the same sums as
+/// [`accumulate`], taken over groups of independent lanes. A strip with no
+/// wind is evaluated at a harmless dummy wind and carries no load because
+/// its force and moment scale with `|W|`.
+#[inline(always)]
+fn accumulate_lanes<P: PolarEval>(
+    s: &Strips,
+    polar: &P,
+    u: &Vector3<f64>,
+    w: &Vector3<f64>,
+) -> Loads {
+    let (ux, uz) = (u.x, u.z);
+    let (wx, wy, wz) = (w.x, w.y, w.z);
+    let mut acc = [[0.0f64; LANES]; 5];
+    for (((rx, ry), kf), km) in
+        s.rx.chunks_exact(LANES)
+            .zip(s.ry.chunks_exact(LANES))
+            .zip(s.kf.chunks_exact(LANES))
+            .zip(s.km.chunks_exact(LANES))
+    {
+        let mut wind_x = [0.0; LANES];
+        let mut wind_z = [0.0; LANES];
+        let mut w2 = [0.0; LANES];
+        for l in 0..LANES {
+            wind_x[l] = -(ux - wz * ry[l]);
+            wind_z[l] = -(uz + wx * ry[l] - wy * rx[l]);
+            w2[l] = wind_x[l] * wind_x[l] + wind_z[l] * wind_z[l];
+        }
+        let (mut ex, mut ez, mut e2) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        for l in 0..LANES {
+            let calm = w2[l] == 0.0;
+            ex[l] = if calm { 1.0 } else { wind_x[l] };
+            ez[l] = if calm { 0.0 } else { wind_z[l] };
+            e2[l] = if calm { 1.0 } else { w2[l] };
+        }
+        let mut coef = [[0.0; LANES]; 3];
+        polar.eval_lanes(&ex, &ez, &e2, &mut coef);
+        for l in 0..LANES {
+            let (cl, cd, cm) = (coef[0][l], coef[1][l], coef[2][l]);
+            let k = kf[l] * w2[l].sqrt();
+            let fx = k * (cd * wind_x[l] - cl * wind_z[l]);
+            let fz = k * (cl * wind_x[l] + cd * wind_z[l]);
+            acc[0][l] += fx;
+            acc[1][l] += fz;
+            acc[2][l] += ry[l] * fz;
+            acc[3][l] += km[l] * w2[l] * cm - rx[l] * fz;
+            acc[4][l] -= ry[l] * fx;
+        }
+    }
+    let sum = |a: &[f64; LANES]| a.iter().sum::<f64>();
+    Loads {
+        force: Vector3::new(sum(&acc[0]), 0.0, sum(&acc[1])),
+        moment: Vector3::new(sum(&acc[2]), sum(&acc[3]), sum(&acc[4])),
+    }
+}
+
+/// The reference strip loop (one strip at a time, with per-strip detail),
+/// monomorphised per polar. With `r_j = (rx, ry, 0)`:
 /// `v = u + ω × r`, spanwise part dropped; `W = −v`;
 /// `f = ½ c Δy |W| [C_L (−W_z, 0, W_x) + C_D (W_x, 0, W_z)]`;
 /// `r × f = (ry f_z, −rx f_z, −ry f_x)`; `m = ½ |W|² c² Δy C_m ŷ`.

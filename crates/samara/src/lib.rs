@@ -18,12 +18,17 @@
 #![warn(missing_docs)]
 
 pub mod aero;
+pub mod analysis;
 pub mod config;
+pub mod dynamics;
 pub mod error;
 pub mod geometry;
+pub mod integrate;
 pub mod mass;
+pub mod output;
 pub mod polar;
 pub mod seed;
+pub mod sim;
 pub mod thesis;
 
 pub use config::Config;

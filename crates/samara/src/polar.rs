@@ -9,10 +9,32 @@ use crate::config::{AeroConfig, PolarKind};
 use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
 
+/// Number of strips a polar evaluates at once in the hot loop.
+pub const LANES: usize = 16;
+
 /// A polar evaluated from the wind components; `w2 = W_x² + W_z² > 0`.
 pub trait PolarEval {
     /// `[C_L, C_D, C_m]` for the wind `(wx, wz)`.
     fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3];
+
+    /// The same for [`LANES`] independent winds at once (`cl`, `cd`, `cm`
+    /// written to `out`). Polars override it with branch-free code the
+    /// compiler can vectorise.
+    #[inline(always)]
+    fn eval_lanes(
+        &self,
+        wx: &[f64; LANES],
+        wz: &[f64; LANES],
+        w2: &[f64; LANES],
+        out: &mut [[f64; LANES]; 3],
+    ) {
+        for l in 0..LANES {
+            let [cl, cd, cm] = self.eval(wx[l], wz[l], w2[l]);
+            out[0][l] = cl;
+            out[1][l] = cd;
+            out[2][l] = cm;
+        }
+    }
 }
 
 /// The polars samara knows.
@@ -66,6 +88,13 @@ impl Polar {
     /// `[C_L, C_D, C_m]` at the angle of attack `alpha` [rad].
     pub fn at_alpha(&self, alpha: f64) -> [f64; 3] {
         let (s, c) = alpha.sin_cos();
+        // sin(±π) is not exactly zero in floating point; the wind there runs
+        // exactly along the plate.
+        let s = if alpha.abs() == std::f64::consts::PI {
+            0.0
+        } else {
+            s
+        };
         match self {
             Polar::Dickinson1999(p) => p.eval(c, s, 1.0),
             Polar::Sinusoidal(p) => p.eval(c, s, 1.0),
@@ -124,13 +153,184 @@ impl Dickinson1999 {
 
 impl PolarEval for Dickinson1999 {
     #[inline]
-    fn eval(&self, wx: f64, wz: f64, _w2: f64) -> [f64; 3] {
-        let (a, sign) = fold_flat_plate(wz.atan2(wx).to_degrees());
-        let (cl, cd) = Dickinson1999::fit(a);
-        // A symmetric plate carries no lift when the wind runs along it.
-        let cl = if a == 0.0 { 0.0 } else { sign * cl };
-        [cl, cd, self.cm]
+    fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
+        dickinson_core(wx, wz, w2, self.cm)
     }
+
+    #[inline(always)]
+    fn eval_lanes(
+        &self,
+        wx: &[f64; LANES],
+        wz: &[f64; LANES],
+        w2: &[f64; LANES],
+        out: &mut [[f64; LANES]; 3],
+    ) {
+        for l in 0..LANES {
+            let [cl, cd, cm] = dickinson_core(wx[l], wz[l], w2[l], self.cm);
+            out[0][l] = cl;
+            out[1][l] = cd;
+            out[2][l] = cm;
+        }
+    }
+}
+
+/// `sin, cos` of `c_L = 0.13·π/4 − 7.20°`, the centre of the lift fit's
+/// small phase (checked against libm in the tests).
+const DK_SIN_CL: f64 = -0.023_559_764_833_610_157;
+const DK_COS_CL: f64 = 0.999_722_430_218_000_6;
+/// `sin, cos` of `c_D = 0.04·π/4 − 9.82°`, the centre of the drag fit's.
+const DK_SIN_CD: f64 = -0.139_518_761_239_673_7;
+const DK_COS_CD: f64 = 0.990_219_427_835_137_4;
+
+/// The Dickinson fits without a libm call, branch-free so the lane loop
+/// vectorises. With `u = |W_x|`, `v = |W_z|` the folded angle is
+/// `a = atan2(v, u)` and `cos 2a`, `sin 2a` follow exactly from `(u, v)`.
+/// Then `2.13 a − 7.20° = 2a + c_L + 0.13 (a − π/4)` and
+/// `2.04 a − 9.82° = 2a + c_D + 0.04 (a − π/4)`: constant phases plus
+/// small angles (|·| ≤ 0.103) whose sine and cosine short Taylor series
+/// give to rounding. Agrees with [`Dickinson1999::fit`] to ~1e-15 (tested).
+#[inline(always)]
+fn dickinson_core(wx: f64, wz: f64, w2: f64, cm: f64) -> [f64; 3] {
+    use std::f64::consts::FRAC_PI_4;
+    let (u, v) = (wx.abs(), wz.abs());
+    let a = atan2_first_quadrant(v, u);
+    let inv = 1.0 / w2;
+    let cos2a = (u * u - v * v) * inv;
+    let sin2a = 2.0 * u * v * inv;
+    let d = a - FRAC_PI_4;
+    let (sb, cb) = sin_cos_small(0.13 * d);
+    let (sd, cd) = sin_cos_small_tiny(0.04 * d);
+    let s_l = sin2a * DK_COS_CL + cos2a * DK_SIN_CL;
+    let c_l = cos2a * DK_COS_CL - sin2a * DK_SIN_CL;
+    let s_d = sin2a * DK_COS_CD + cos2a * DK_SIN_CD;
+    let c_d = cos2a * DK_COS_CD - sin2a * DK_SIN_CD;
+    let sin_lift = s_l * cb + c_l * sb;
+    let cos_drag = c_d * cd - s_d * sd;
+    // The sign of α, flipped past ±90°; no lift with the wind along the plate.
+    let sgn = f64::from(u8::from(wz > 0.0)) - f64::from(u8::from(wz < 0.0));
+    let sgn = if wx < 0.0 { -sgn } else { sgn };
+    [sgn * (0.225 + 1.58 * sin_lift), 1.92 - 1.55 * cos_drag, cm]
+}
+
+/// `atan2(v, u)` for `u, v ≥ 0`, not both zero, in [0, π/2], to rounding.
+/// With `x = min/max ≤ 1`, the nearest of the centres `φ = 0°, 15°, 30°,
+/// 45°` is taken out (`atan x = φ + atan((x − tan φ)/(1 + x tan φ))`, one
+/// division), leaving `|y| ≤ tan 7.5°` for 10 Taylor terms (first omitted
+/// term below 1e-18).
+#[inline(always)]
+pub fn atan2_first_quadrant(v: f64, u: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, FRAC_PI_6};
+    const TAN_7_5: f64 = 0.131_652_497_587_395_83;
+    const TAN_22_5: f64 = 0.414_213_562_373_095_03;
+    const TAN_37_5: f64 = 0.767_326_987_978_960_4;
+    const TAN_15: f64 = 0.267_949_192_431_122_7;
+    const TAN_30: f64 = 0.577_350_269_189_625_7;
+    const PI_12: f64 = std::f64::consts::PI / 12.0;
+    let (mn, mx) = (u.min(v), u.max(v));
+    let (t, phi) = if mn > TAN_37_5 * mx {
+        (1.0, FRAC_PI_4)
+    } else if mn > TAN_22_5 * mx {
+        (TAN_30, FRAC_PI_6)
+    } else if mn > TAN_7_5 * mx {
+        (TAN_15, PI_12)
+    } else {
+        (0.0, 0.0)
+    };
+    let y = (mn - t * mx) / (mx + t * mn);
+    let at = phi + y * atan_series(y * y);
+    if v > u {
+        FRAC_PI_2 - at
+    } else {
+        at
+    }
+}
+
+/// `a b + c`, fused where the target has FMA (one rounding instead of two),
+/// plain otherwise (a software fused multiply-add would be far slower).
+#[inline(always)]
+fn fma(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(target_feature = "fma")]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        a * b + c
+    }
+}
+
+/// `atan(y)/y = Σ (−y²)^k/(2k+1)`, k = 0..9, for `|y| ≤ tan 7.5°`.
+#[inline(always)]
+fn atan_series(z: f64) -> f64 {
+    const C: [f64; 10] = [
+        1.0,
+        -1.0 / 3.0,
+        1.0 / 5.0,
+        -1.0 / 7.0,
+        1.0 / 9.0,
+        -1.0 / 11.0,
+        1.0 / 13.0,
+        -1.0 / 15.0,
+        1.0 / 17.0,
+        -1.0 / 19.0,
+    ];
+    let mut p = C[9];
+    for k in (0..9).rev() {
+        p = fma(z, p, C[k]);
+    }
+    p
+}
+
+/// `(sin x, cos x)` for `|x| ≤ 0.103` by Taylor series to `x⁹`/`x¹⁰`
+/// (first omitted terms below 1e-18).
+#[inline(always)]
+fn sin_cos_small(x: f64) -> (f64, f64) {
+    let z = x * x;
+    let s = x * fma(
+        z,
+        fma(
+            z,
+            fma(z, fma(z, 1.0 / 362_880.0, -1.0 / 5040.0), 1.0 / 120.0),
+            -1.0 / 6.0,
+        ),
+        1.0,
+    );
+    let c = fma(
+        z,
+        fma(
+            z,
+            fma(
+                z,
+                fma(z, fma(z, -1.0 / 3_628_800.0, 1.0 / 40_320.0), -1.0 / 720.0),
+                1.0 / 24.0,
+            ),
+            -0.5,
+        ),
+        1.0,
+    );
+    (s, c)
+}
+
+/// `(sin x, cos x)` for `|x| ≤ 0.032` by Taylor series to `x⁷`/`x⁸`
+/// (first omitted terms below 1e-19).
+#[inline(always)]
+fn sin_cos_small_tiny(x: f64) -> (f64, f64) {
+    let z = x * x;
+    let s = x * fma(
+        z,
+        fma(z, fma(z, -1.0 / 5040.0, 1.0 / 120.0), -1.0 / 6.0),
+        1.0,
+    );
+    let c = fma(
+        z,
+        fma(
+            z,
+            fma(z, fma(z, 1.0 / 40_320.0, -1.0 / 720.0), 1.0 / 24.0),
+            -0.5,
+        ),
+        1.0,
+    );
+    (s, c)
 }
 
 /// `C_L = a sin 2α`, `C_D = b − c cos 2α`.
@@ -368,6 +568,57 @@ mod tests {
         // The fit's values at the ends of its range (MODEL §5.1).
         assert!((Dickinson1999::fit(0.0).0 - 0.0270).abs() < 5e-5);
         assert!((Dickinson1999::fit(90.0).0 - 0.1010).abs() < 5e-5);
+    }
+
+    #[test]
+    fn fast_dickinson_matches_the_libm_fit() {
+        let p = Dickinson1999 { cm: 0.0 };
+        let mut worst: f64 = 0.0;
+        for k in 0..=200_000 {
+            let alpha = -std::f64::consts::PI + k as f64 * std::f64::consts::TAU / 200_000.0;
+            let (s, c) = alpha.sin_cos();
+            for scale in [1e-3, 1.0, 37.0] {
+                let (wx, wz) = (scale * c, scale * s);
+                let [cl, cd, _] = p.eval(wx, wz, wx * wx + wz * wz);
+                let deg = wz.atan2(wx).to_degrees();
+                let (a, sign) = fold_flat_plate(deg);
+                if a < 1e-9 {
+                    // At the extension's own jump (wind along the plate) the
+                    // side a rounding lands on is arbitrary; checked exactly below.
+                    continue;
+                }
+                let (rl, rd) = Dickinson1999::fit(a);
+                let rl = if a == 0.0 { 0.0 } else { sign * rl };
+                worst = worst.max((cl - rl).abs()).max((cd - rd).abs());
+            }
+        }
+        assert!(worst < 2e-14, "worst difference {worst:e}");
+        // Exactly along the plate: no lift; exactly across: the fit at 90°.
+        assert_eq!(p.eval(-2.0, 0.0, 4.0)[0], 0.0);
+        assert_eq!(p.eval(2.0, 0.0, 4.0)[0], 0.0);
+        let [cl, _, _] = p.eval(0.0, 1.0, 1.0);
+        assert!((cl - Dickinson1999::fit(90.0).0).abs() < 1e-14);
+        let [cl, _, _] = p.eval(0.0, -1.0, 1.0);
+        assert!((cl + Dickinson1999::fit(90.0).0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn dickinson_phase_constants() {
+        let cl = 0.13 * std::f64::consts::FRAC_PI_4 - 7.20f64.to_radians();
+        let cd = 0.04 * std::f64::consts::FRAC_PI_4 - 9.82f64.to_radians();
+        assert!((DK_SIN_CL - cl.sin()).abs() < 1e-17 && (DK_COS_CL - cl.cos()).abs() < 1e-16);
+        assert!((DK_SIN_CD - cd.sin()).abs() < 1e-17 && (DK_COS_CD - cd.cos()).abs() < 1e-16);
+    }
+
+    #[test]
+    fn atan2_first_quadrant_is_exact_to_rounding() {
+        let mut worst: f64 = 0.0;
+        for k in 0..=100_000 {
+            let t = k as f64 / 100_000.0 * std::f64::consts::FRAC_PI_2;
+            let (v, u) = (t.sin(), t.cos());
+            worst = worst.max((atan2_first_quadrant(v, u) - v.atan2(u)).abs());
+        }
+        assert!(worst < 1e-15, "{worst:e}");
     }
 
     #[test]

@@ -209,9 +209,11 @@ proptest! {
         let mut d = Vec::new();
         let l = a.loads_detailed(&u, &w, &mut d);
         let plain = a.loads(&u, &w);
-        prop_assert_eq!(l, plain);
         let r = reference_loads(&a, &u, &w);
         let scale = 1.0 + load_norm(&r);
+        // The fast lane loop sums in another order than the detailed loop.
+        prop_assert!((plain.force - l.force).norm() <= 1e-13 * scale);
+        prop_assert!((plain.moment - l.moment).norm() <= 1e-13 * scale);
         prop_assert!((l.force - r.force).norm() <= 1e-12 * scale);
         prop_assert!((l.moment - r.moment).norm() <= 1e-12 * scale);
         let mut m = Vector3::zeros();

@@ -1,0 +1,195 @@
+//! `samara run`: drop a seed and tell the user how it flies.
+
+use crate::progress::Progress;
+use crate::CaseArgs;
+use samara::analysis::Outcome;
+use samara::output::{RunReport, RunWriter};
+use samara::sim::{self, Observer};
+use samara::Seed;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Options of `samara run`.
+#[derive(clap::Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Output folder (default: out/run-<case name>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print summary.json to stdout instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Do not draw figures or report.html.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+struct WithProgress<'a> {
+    writer: &'a mut RunWriter,
+    bar: Progress,
+}
+
+impl Observer for WithProgress<'_> {
+    fn sample(&mut self, f: &samara::analysis::Flight) {
+        self.writer.sample(f);
+    }
+    fn progress(&mut self, t: f64, t_end: f64) {
+        self.bar.set((1000.0 * (t / t_end).clamp(0.0, 1.0)) as u64);
+    }
+}
+
+/// Runs the case.
+pub fn run(args: &RunArgs) -> anyhow::Result<()> {
+    let mut cfg = args.case.resolve()?;
+    if args.no_plots {
+        cfg.output.plots = false;
+    }
+    let seed = Seed::from_config(&cfg)?;
+    sim::validate(&cfg.integrator)?;
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("run-{}", cfg.case_name())));
+    let mut writer = RunWriter::create(&dir, &cfg)?;
+    let bar = Progress::new(
+        1000,
+        "{elapsed_precise} [{bar:40}] {percent}% of t_end, {eta} left",
+        args.quiet,
+    );
+    let mut obs = WithProgress {
+        writer: &mut writer,
+        bar,
+    };
+    let result = sim::simulate(&seed, &cfg, &mut obs)?;
+    obs.bar.finish();
+    let report = writer.finish(&cfg, &seed, &result)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{}", table(&report));
+        println!("output: {}", dir.display());
+    }
+    if report.outcome == Outcome::Diverged {
+        eprintln!(
+            "warning: the run diverged: {}",
+            report.reason.as_deref().unwrap_or("non-finite state")
+        );
+    }
+    Ok(())
+}
+
+/// Picks one row of a comparison.
+type Pick = fn(&samara::output::Comparison) -> Option<&samara::output::Compare>;
+
+/// The printed summary.
+pub fn table(r: &RunReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "samara run: `{}` (preset {})", r.case, r.preset);
+    let outcome = match (r.outcome, r.regime) {
+        (Outcome::Autorotating, Some(reg)) => format!("autorotating ({})", reg.as_str()),
+        (o, _) => o.as_str().replace('_', " "),
+    };
+    let _ = writeln!(s, "outcome: {outcome}");
+    if let Some(reason) = &r.reason {
+        let _ = writeln!(s, "reason:  {reason}");
+    }
+    if let Some(e) = &r.early_stop {
+        let _ = writeln!(s, "stopped early: {e}");
+    }
+    let _ = writeln!(
+        s,
+        "flight:  t = {:.2}, {:.2} revolutions, {} steps of {} ({} right-hand sides), {:.1} ms wall with output",
+        r.t_final,
+        r.revolutions,
+        r.timing.steps,
+        r.timing.method,
+        r.timing.rhs_evals,
+        r.timing.wall_s * 1e3
+    );
+    let _ = writeln!(s);
+    match &r.steady {
+        Some(st) => {
+            let refs = &r.comparisons;
+            let _ = write!(s, "  {:<22} {:>10}", "steady (last rev.)", "samara");
+            for c in refs {
+                let head = if c.source.starts_with("thesis") {
+                    "thesis 3.1"
+                } else {
+                    "MODEL §8"
+                };
+                let _ = write!(s, " {head:>11} {:>9}", "diff");
+            }
+            let _ = writeln!(s);
+            let rows: [(&str, f64, Pick); 6] = [
+                ("w_d [sqrt(gc)]", st.w_d, |c| Some(&c.w_d)),
+                ("Omega [sqrt(g/c)]", st.omega, |c| Some(&c.omega)),
+                ("lambda", st.lambda, |c| Some(&c.lambda)),
+                ("beta [deg]", st.beta_deg, |c| Some(&c.beta_deg)),
+                ("theta [deg]", st.theta_deg, |c| Some(&c.theta_deg)),
+                ("R_g [c]", st.r_gyration.unwrap_or(f64::NAN), |c| {
+                    c.r_gyration.as_ref()
+                }),
+            ];
+            for (name, v, pick) in rows {
+                let _ = write!(s, "  {name:<22} {:>10}", fmt(v));
+                for c in refs {
+                    match pick(c) {
+                        Some(x) => {
+                            let _ = write!(s, " {:>11} {:>+9.4}", fmt(x.reference), x.difference);
+                        }
+                        None => {
+                            let _ = write!(s, " {:>11} {:>9}", "", "");
+                        }
+                    }
+                }
+                let _ = writeln!(s);
+            }
+            if let Some(a) = &r.amplitude {
+                let _ = writeln!(
+                    s,
+                    "  peak-to-peak over the last {:.0} revolutions: w_d {:.4}, Omega {:.4}, beta {:.3} deg, theta {:.3} deg",
+                    r.window.map_or(0.0, |w| w.revolutions.round()),
+                    a.w_d,
+                    a.omega,
+                    a.beta_deg,
+                    a.theta_deg
+                );
+            }
+            if let Some(si) = r.si.as_ref().and_then(|x| x.steady.as_ref()) {
+                let _ = writeln!(
+                    s,
+                    "  SI: descent {:.3} m/s, spin {:.2} rev/s ({:.0} rpm)",
+                    si.w_d_m_s,
+                    si.omega_rev_s,
+                    si.omega_rev_s * 60.0
+                );
+            }
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "  no steady values: a seed that does not autorotate has no physical steady state in this model"
+            );
+            if let Some(w) = &r.window {
+                let _ = writeln!(
+                    s,
+                    "  judged window t = {:.2}..{:.2}: max |beta| = {:.1} deg, {:.2} revolutions",
+                    w.t_start, w.t_end, w.max_abs_beta_deg, w.revolutions
+                );
+            }
+        }
+    }
+    s
+}
+
+fn fmt(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.4}")
+    } else {
+        "-".into()
+    }
+}

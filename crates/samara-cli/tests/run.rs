@@ -1,0 +1,310 @@
+//! `samara run` end to end: the output folder contract, outcomes, and bad
+//! input (exit status 2 naming the key, never a panic).
+
+use proptest::prelude::*;
+use std::path::Path;
+use std::process::Command;
+
+fn samara(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_samara"))
+        .args(args)
+        .output()
+        .expect("run samara");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn default_run_writes_the_folder_and_matches_the_reference() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let (code, stdout, err) = samara(&[
+        "run",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+        "--no-plots",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(
+        v,
+        json(&out.join("summary.json")),
+        "--json prints summary.json"
+    );
+    assert_eq!(v["outcome"], "autorotating");
+    assert_eq!(v["regime"], "steady");
+    assert!(v["reason"].is_null());
+    let st = &v["steady"];
+    let f = |k: &str| st[k].as_f64().unwrap();
+    assert!((f("w_d") / 2.7926 - 1.0).abs() < 5e-3);
+    assert!((f("omega") / 3.5405 - 1.0).abs() < 5e-3);
+    assert!((f("lambda") / 2.539 - 1.0).abs() < 5e-3);
+    assert!((f("beta_deg") - 17.02).abs() < 0.1);
+    assert!((f("theta_deg") - -17.13).abs() < 0.1);
+    assert!(f("r_gyration") > 0.0 && f("revolutions") > 25.0);
+    for k in ["w_d", "omega", "beta_deg", "theta_deg"] {
+        assert!(v["amplitude"][k].as_f64().unwrap() >= 0.0);
+    }
+    assert!((v["mass"]["mass"]["total"].as_f64().unwrap() - 0.0614505).abs() < 1e-7);
+    assert!(v["timing"]["wall_s"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["timing"]["rhs_evals"].as_u64(), Some(6010));
+    // The time series: named columns, one row per sample, no NaN.
+    let ts = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = ts.lines().next().unwrap().split(',').collect();
+    for col in [
+        "t", "x", "y", "z", "u", "v", "w", "qw", "qx", "qy", "qz", "p", "q", "r", "w_d", "omega",
+    ] {
+        assert!(header.contains(&col), "missing column {col}");
+    }
+    for col in ["beta_deg", "theta_deg", "psi_deg", "lambda", "r_gyration"] {
+        assert!(header.contains(&col), "missing column {col}");
+    }
+    assert_eq!(ts.lines().count(), 6002, "header + 6001 samples");
+    assert!(!ts.contains("NaN") && !ts.contains("inf"));
+    let span = std::fs::read_to_string(out.join("span.csv")).unwrap();
+    assert_eq!(span.lines().count(), 101);
+    // config.toml repeats the run exactly.
+    let again = dir.path().join("again");
+    let (code, stdout2, _) = samara(&[
+        "run",
+        "--config",
+        out.join("config.toml").to_str().unwrap(),
+        "--out",
+        again.to_str().unwrap(),
+        "--json",
+        "--no-plots",
+    ]);
+    assert_eq!(code, 0);
+    let w: serde_json::Value = serde_json::from_str(&stdout2).unwrap();
+    assert_eq!(v["steady"], w["steady"]);
+    assert_eq!(
+        std::fs::read_to_string(again.join("timeseries.csv")).unwrap(),
+        ts,
+        "same configuration, same numbers"
+    );
+}
+
+#[test]
+fn table_shows_thesis_and_spec_references() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, out, err) = samara(&["run", "--out", dir.path().to_str().unwrap(), "--no-plots"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("autorotating (steady)"), "{out}");
+    assert!(
+        out.contains("thesis 3.1") && out.contains("-20.4000"),
+        "{out}"
+    );
+    assert!(out.contains("MODEL §8"), "{out}");
+}
+
+#[test]
+fn thesis_geometry_is_not_autorotating_with_a_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, out, _) = samara(&[
+        "run",
+        "--preset",
+        "thesis-geometry",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--json",
+        "--no-plots",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["outcome"], "not_autorotating");
+    assert!(v["reason"].as_str().unwrap().contains("tumbling"));
+    assert!(v["steady"].is_null());
+}
+
+#[test]
+fn diverged_run_exits_0_with_a_message_and_no_nan() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, out, err) = samara(&[
+        "run",
+        "--set",
+        "integrator.dt=2",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--json",
+        "--no-plots",
+    ]);
+    assert_eq!(code, 0, "a completed-but-diverged run is a result");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["outcome"], "diverged");
+    assert!(err.contains("diverged"), "{err}");
+    let ts = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+    assert!(!ts.to_lowercase().contains("nan") && !ts.contains("inf"));
+}
+
+#[test]
+fn si_units_add_columns_and_a_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = dir.path().join("si.toml");
+    std::fs::write(&cfg, "[units]\nchord_m = 0.02\n[integrator]\nt_end = 20\n").unwrap();
+    let (code, out, err) = samara(&[
+        "run",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.path().join("o").to_str().unwrap(),
+        "--json",
+        "--no-plots",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let w = v["steady"]["w_d"].as_f64().unwrap();
+    let w_si = v["si"]["steady"]["w_d_m_s"].as_f64().unwrap();
+    assert!((w_si - w * (9.81f64 * 0.02).sqrt()).abs() < 1e-12);
+    let ts = std::fs::read_to_string(dir.path().join("o/timeseries.csv")).unwrap();
+    assert!(ts
+        .lines()
+        .next()
+        .unwrap()
+        .ends_with("w_d_m_s,omega_rad_s,omega_rev_s,r_gyration_m"));
+}
+
+#[test]
+fn bad_configuration_exits_2_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dir.path().to_str().unwrap();
+    for (set, key) in [
+        ("integrator.dt=0", "integrator.dt"),
+        ("integrator.dt=-1", "integrator.dt"),
+        ("integrator.t_end=nan", "integrator.t_end"),
+        ("integrator.method=euler", "integrator.method"),
+        ("integrator.output_every=0", "integrator.output_every"),
+        ("integrator.dt=1e-12", "integrator.dt"),
+        ("integrator.rtol=0", "integrator.rtol"),
+        ("initial.omega0=inf", "initial.omega0"),
+        ("initial.omega0=fast", "initial.omega0"),
+        ("integrator.stepsize=1", "integrator.stepsize"),
+        ("aero.strips=-3", "aero.strips"),
+        ("aero.strips=1.5", "aero.strips"),
+        ("units.chord_m=-1", "units.chord_m"),
+        ("analysis.beta_max_deg=-5", "analysis.beta_max_deg"),
+    ] {
+        let (code, _, err) = samara(&["run", "--out", o, "--no-plots", "--set", set]);
+        assert_eq!(code, 2, "{set}: {err}");
+        assert!(err.contains(key), "{set}: {err}");
+        assert!(!err.contains("panicked"));
+    }
+}
+
+#[test]
+fn bad_polar_input_exits_2_naming_the_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dir.path().join("o");
+    let o = o.to_str().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let nan = write("nan.csv", "-180,0,1\n0,nan,1\n180,0,1\n");
+    let unsorted = write("unsorted.csv", "-180,0,1\n10,0,1\n5,0,1\n180,0,1\n");
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            vec![
+                "aero.polar=table".into(),
+                "aero.table=/no/such/polar.csv".into(),
+            ],
+            "/no/such/polar.csv",
+        ),
+        (
+            vec!["aero.polar=table".into(), format!("aero.table=\"{nan}\"")],
+            "line 2",
+        ),
+        (
+            vec![
+                "aero.polar=table".into(),
+                format!("aero.table=\"{unsorted}\""),
+            ],
+            "line 3",
+        ),
+        (vec!["aero.polar=table".into()], "aero.table"),
+        (vec!["aero.polar=xfoil".into()], "aero.polar"),
+    ];
+    for (sets, needle) in cases {
+        let mut args = vec!["run", "--out", o, "--no-plots"];
+        for s in &sets {
+            args.push("--set");
+            args.push(s);
+        }
+        let (code, _, err) = samara(&args);
+        assert_eq!(code, 2, "{sets:?}: {err}");
+        assert!(err.contains(needle), "{sets:?}: {err}");
+    }
+}
+
+const KEYS: &[&str] = &[
+    "geometry.nut_radius",
+    "geometry.max_chord_position",
+    "geometry.rod.dx",
+    "geometry.rod.dy",
+    "geometry.rod.mass_fraction",
+    "mass.inertia",
+    "mass.principal.gamma_deg",
+    "mass.cg",
+    "fluid.density_ratio",
+    "aero.strips",
+    "aero.polar",
+    "aero.cm",
+    "initial.omega0",
+    "integrator.method",
+    "integrator.dt",
+    "analysis.judge_revolutions",
+    "preset",
+    "nonsense.key",
+    "geometry",
+];
+
+const VALUES: &[&str] = &[
+    "0",
+    "-1",
+    "1e308",
+    "-1e-308",
+    "nan",
+    "inf",
+    "\"x\"",
+    "[1,2]",
+    "{a=1}",
+    "true",
+    "0.3",
+    "100000",
+    "=",
+    "",
+    "thesis-geometry",
+    "tensor",
+    "fixed",
+    "rk4",
+    "adaptive",
+    "sinusoidal",
+    "1e-9",
+    "9999999999999999999",
+];
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+
+    /// Random overrides never make samara panic: it runs (0) or refuses (2).
+    #[test]
+    fn random_overrides_never_panic(k in 0..KEYS.len(), v in 0..VALUES.len(), k2 in 0..KEYS.len(), v2 in 0..VALUES.len()) {
+        let dir = tempfile::tempdir().unwrap();
+        let a = format!("{}={}", KEYS[k], VALUES[v]);
+        let b = format!("{}={}", KEYS[k2], VALUES[v2]);
+        let (code, _, err) = samara(&[
+            "run", "--quiet", "--no-plots", "--out", dir.path().to_str().unwrap(),
+            "--set", "integrator.t_end=0.3", "--set", &a, "--set", &b,
+        ]);
+        prop_assert!(code == 0 || code == 2, "{a} {b}: exit {code}: {err}");
+        prop_assert!(!err.contains("panicked"), "{a} {b}: {err}");
+    }
+}

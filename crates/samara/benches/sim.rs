@@ -1,0 +1,63 @@
+//! The simulator's hot paths: one right-hand-side evaluation of the 6-DOF
+//! equations, one flight-analysis sample, and the whole default run
+//! (thesis case, 6000 AB4 steps at N = 100, dickinson1999).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use samara::analysis::Analyzer;
+use samara::config::Config;
+use samara::dynamics::{Dynamics, State};
+use samara::integrate::OdeSystem;
+use samara::sim::{simulate, NoObserver};
+use samara::Seed;
+use std::hint::black_box;
+
+fn near_steady_state() -> State {
+    let cfg = Config::default()
+        .with_overrides(&["integrator.t_end=40"])
+        .unwrap();
+    let seed = Seed::from_config(&cfg).unwrap();
+    simulate(&seed, &cfg, &mut NoObserver).unwrap().final_state
+}
+
+fn bench(c: &mut Criterion) {
+    let cfg = Config::default();
+    let seed = Seed::from_config(&cfg).unwrap();
+    let sys = Dynamics::new(&seed);
+    let y = near_steady_state().to_vec();
+    c.bench_function("rhs_eval_dickinson_n100", |b| {
+        b.iter(|| sys.eval(0.0, black_box(&y)))
+    });
+    let mut sin_cfg = Config::default();
+    sin_cfg.aero.polar = samara::config::PolarKind::Sinusoidal;
+    let sin_seed = Seed::from_config(&sin_cfg).unwrap();
+    let sin_sys = Dynamics::new(&sin_seed);
+    c.bench_function("rhs_eval_sinusoidal_n100", |b| {
+        b.iter(|| sin_sys.eval(0.0, black_box(&y)))
+    });
+
+    let state = State::from_vec(&y);
+    let (_, loads) = sys.eval(0.0, &y);
+    let mut an = Analyzer::new(&seed, &cfg.analysis);
+    let mut t = 0.0;
+    c.bench_function("analysis_sample", |b| {
+        b.iter(|| {
+            t += 0.01;
+            an.push(black_box(t), black_box(&state), black_box(&loads))
+        })
+    });
+
+    let mut group = c.benchmark_group("default_run");
+    group.sample_size(30);
+    group.bench_function("thesis_ab4_6000_steps", |b| {
+        b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
+    });
+    group.bench_function("thesis_geometry_until_tumbling", |b| {
+        let cfg = Config::preset("thesis-geometry").unwrap();
+        let seed = Seed::from_config(&cfg).unwrap();
+        b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

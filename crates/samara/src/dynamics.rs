@@ -1,0 +1,212 @@
+//! Stage 4: 6-DOF rigid-body dynamics (MODEL §6), non-dimensional.
+//!
+//! State layout (13 numbers): CG position `x_lab` (3), CG velocity `u_lab`
+//! (3), attitude quaternion `q = (w, x, y, z)` mapping body to lab vectors
+//! (4), angular velocity `omega_body` (3). The lab `z` axis points down.
+
+use crate::aero::Loads;
+use crate::config::InitialConfig;
+use crate::error::{Error, Result};
+use crate::integrate::OdeSystem;
+use crate::seed::Seed;
+use nalgebra::{Matrix3, SVector, Vector3};
+
+/// Number of state components.
+pub const STATE_DIM: usize = 13;
+
+/// The state as a flat vector for the integrators.
+pub type StateVec = SVector<f64, STATE_DIM>;
+
+/// The state of the seed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// CG position in the lab frame [c].
+    pub x_lab: Vector3<f64>,
+    /// CG velocity in the lab frame [sqrt(g c)].
+    pub u_lab: Vector3<f64>,
+    /// Attitude quaternion `(w, x, y, z)`, body → lab.
+    pub q: [f64; 4],
+    /// Angular velocity in the body frame [sqrt(g/c)].
+    pub omega_body: Vector3<f64>,
+}
+
+impl State {
+    /// The nominal initial state (MODEL §6.1) or the configured full state.
+    pub fn initial(cfg: &InitialConfig) -> Result<State> {
+        if let Some(s) = &cfg.state {
+            let all = s
+                .x_lab
+                .iter()
+                .chain(&s.u_lab)
+                .chain(&s.q)
+                .chain(&s.omega_body);
+            if let Some(bad) = all.clone().find(|v| !v.is_finite()) {
+                return Err(Error::invalid(
+                    "initial.state",
+                    bad,
+                    "every component must be a finite number",
+                ));
+            }
+            let n = s.q.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if n < 1e-12 {
+                return Err(Error::invalid(
+                    "initial.state.q",
+                    format!("{:?}", s.q),
+                    "must not be zero",
+                ));
+            }
+            return Ok(State {
+                x_lab: Vector3::from(s.x_lab),
+                u_lab: Vector3::from(s.u_lab),
+                q: [s.q[0] / n, s.q[1] / n, s.q[2] / n, s.q[3] / n],
+                omega_body: Vector3::from(s.omega_body),
+            });
+        }
+        if !cfg.omega0.is_finite() {
+            return Err(Error::invalid(
+                "initial.omega0",
+                cfg.omega0,
+                "must be a finite number",
+            ));
+        }
+        // A rotation of π about y_L: x_B = −x_L, y_B = y_L, z_B = −z_L (up).
+        Ok(State {
+            x_lab: Vector3::zeros(),
+            u_lab: Vector3::zeros(),
+            q: [0.0, 0.0, 1.0, 0.0],
+            omega_body: Vector3::new(0.0, 0.0, cfg.omega0),
+        })
+    }
+
+    /// Packs into the integrator's vector.
+    pub fn to_vec(&self) -> StateVec {
+        let mut y = StateVec::zeros();
+        y.fixed_rows_mut::<3>(0).copy_from(&self.x_lab);
+        y.fixed_rows_mut::<3>(3).copy_from(&self.u_lab);
+        for k in 0..4 {
+            y[6 + k] = self.q[k];
+        }
+        y.fixed_rows_mut::<3>(10).copy_from(&self.omega_body);
+        y
+    }
+
+    /// Unpacks from the integrator's vector.
+    pub fn from_vec(y: &StateVec) -> State {
+        State {
+            x_lab: y.fixed_rows::<3>(0).into(),
+            u_lab: y.fixed_rows::<3>(3).into(),
+            q: [y[6], y[7], y[8], y[9]],
+            omega_body: y.fixed_rows::<3>(10).into(),
+        }
+    }
+
+    /// The rotation matrix body → lab.
+    pub fn rotation(&self) -> Matrix3<f64> {
+        rotation(&self.q)
+    }
+}
+
+/// Rotation matrix of a quaternion `(w, x, y, z)`, normalised on the fly so
+/// that a slightly non-unit `q` (inside a step) still gives a rotation.
+#[inline]
+pub fn rotation(q: &[f64; 4]) -> Matrix3<f64> {
+    let [w, x, y, z] = *q;
+    let s = 2.0 / (w * w + x * x + y * y + z * z);
+    Matrix3::new(
+        1.0 - s * (y * y + z * z),
+        s * (x * y - w * z),
+        s * (x * z + w * y),
+        s * (x * y + w * z),
+        1.0 - s * (x * x + z * z),
+        s * (y * z - w * x),
+        s * (x * z - w * y),
+        s * (y * z + w * x),
+        1.0 - s * (x * x + y * y),
+    )
+}
+
+/// The equations of motion of one seed.
+#[derive(Debug, Clone, Copy)]
+pub struct Dynamics<'a> {
+    /// The seed.
+    pub seed: &'a Seed,
+}
+
+impl<'a> Dynamics<'a> {
+    /// Equations of motion of `seed`.
+    pub fn new(seed: &'a Seed) -> Self {
+        Dynamics { seed }
+    }
+}
+
+impl OdeSystem<STATE_DIM> for Dynamics<'_> {
+    type Aux = Loads;
+
+    /// `dx/dt = u`; `rho m du/dt = Q F + (rho m − V) ẑ_L`;
+    /// `dq/dt = ½ q ⊗ (0, ω)`; `rho I dω/dt = M − ω × (rho I ω)`.
+    #[inline]
+    fn eval(&self, _t: f64, y: &StateVec) -> (StateVec, Loads) {
+        let seed = self.seed;
+        let q = [y[6], y[7], y[8], y[9]];
+        let r = rotation(&q);
+        let u_lab = Vector3::new(y[3], y[4], y[5]);
+        let omega = Vector3::new(y[10], y[11], y[12]);
+        let u_body = r.transpose() * u_lab;
+        let loads = seed.aero.loads(&u_body, &omega);
+        let mut acc = r * loads.force;
+        acc.z += seed.net_weight;
+        acc /= seed.dyn_mass;
+        let [w, x, yq, z] = q;
+        let (p, qq, rr) = (omega.x, omega.y, omega.z);
+        let h = seed.inertia_dyn * omega;
+        let omega_dot = seed.inertia_dyn_inv * (loads.moment - omega.cross(&h));
+        let mut d = StateVec::zeros();
+        d[0] = u_lab.x;
+        d[1] = u_lab.y;
+        d[2] = u_lab.z;
+        d[3] = acc.x;
+        d[4] = acc.y;
+        d[5] = acc.z;
+        d[6] = -0.5 * (x * p + yq * qq + z * rr);
+        d[7] = 0.5 * (w * p + yq * rr - z * qq);
+        d[8] = 0.5 * (w * qq + z * p - x * rr);
+        d[9] = 0.5 * (w * rr + x * qq - yq * p);
+        d[10] = omega_dot.x;
+        d[11] = omega_dot.y;
+        d[12] = omega_dot.z;
+        (d, loads)
+    }
+
+    /// Renormalises the quaternion.
+    #[inline]
+    fn project(&self, y: &mut StateVec) {
+        let n = (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
+        if n > 0.0 && n.is_finite() {
+            for k in 6..10 {
+                y[k] /= n;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn initial_attitude_is_flat_upper_surface_up() {
+        let s = State::initial(&InitialConfig::default()).unwrap();
+        let r = s.rotation();
+        assert!((r * Vector3::x() - -Vector3::x()).norm() < 1e-15);
+        assert!((r * Vector3::y() - Vector3::y()).norm() < 1e-15);
+        assert!((r * Vector3::z() - -Vector3::z()).norm() < 1e-15);
+        assert_eq!(State::from_vec(&s.to_vec()), s);
+    }
+
+    #[test]
+    fn rotation_is_orthonormal_for_non_unit_quaternions() {
+        let r = rotation(&[1.3, -0.2, 0.7, 0.4]);
+        assert!((r.transpose() * r - Matrix3::identity()).norm() < 1e-14);
+        assert!((r.determinant() - 1.0).abs() < 1e-14);
+    }
+}

@@ -1,0 +1,502 @@
+//! Run folders: `timeseries.csv` (streamed), `span.csv`, `summary.json`,
+//! `config.toml`. Written only when a caller asks for them.
+
+use crate::analysis::{Amplitude, Flight, Outcome, Regime, Steady, Window};
+use crate::config::{Config, GeometryConfig, UnitsConfig};
+use crate::error::{Error, Result};
+use crate::mass::MassReport;
+use crate::seed::Seed;
+use crate::sim::{Observer, RunResult};
+use crate::thesis;
+use serde::Serialize;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// Column names of `timeseries.csv` (non-dimensional; SI columns follow
+/// when `[units]` is given, see [`SI_COLUMNS`]).
+pub const COLUMNS: &[&str] = &[
+    "t",
+    "x",
+    "y",
+    "z",
+    "u",
+    "v",
+    "w",
+    "qw",
+    "qx",
+    "qy",
+    "qz",
+    "p",
+    "q",
+    "r",
+    "w_d",
+    "omega",
+    "omega_abs",
+    "beta_deg",
+    "theta_deg",
+    "psi_deg",
+    "lambda",
+    "icr_x",
+    "icr_y",
+    "icr_z",
+    "r_gyration",
+    "cf_x",
+    "cf_y",
+    "cf_z",
+    "cm_x",
+    "cm_y",
+    "cm_z",
+    "fx",
+    "fy",
+    "fz",
+    "mx",
+    "my",
+    "mz",
+    "tip_x",
+    "tip_y",
+    "tip_z",
+];
+
+/// SI columns appended when `[units]` is given.
+pub const SI_COLUMNS: &[&str] = &[
+    "t_s",
+    "x_m",
+    "y_m",
+    "z_m",
+    "w_d_m_s",
+    "omega_rad_s",
+    "omega_rev_s",
+    "r_gyration_m",
+];
+
+/// Dimensional scales from `[units]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Scales {
+    /// Length [m].
+    pub length_m: f64,
+    /// Velocity `sqrt(g c)` [m/s].
+    pub velocity_m_s: f64,
+    /// Time `sqrt(c/g)` [s].
+    pub time_s: f64,
+    /// Angular velocity `sqrt(g/c)` [rad/s].
+    pub rate_rad_s: f64,
+    /// Seed material density `rho rho_f` [kg/m³].
+    pub seed_density: f64,
+}
+
+impl Scales {
+    /// The scales of `[units]` for a seed of density ratio `rho`.
+    pub fn new(u: &UnitsConfig, rho: f64) -> Result<Scales> {
+        for (k, v) in [
+            ("units.chord_m", u.chord_m),
+            ("units.g", u.g),
+            ("units.fluid_density", u.fluid_density),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::invalid(k, v, "must be a finite number > 0"));
+            }
+        }
+        Ok(Scales {
+            length_m: u.chord_m,
+            velocity_m_s: (u.g * u.chord_m).sqrt(),
+            time_s: (u.chord_m / u.g).sqrt(),
+            rate_rad_s: (u.g / u.chord_m).sqrt(),
+            seed_density: rho * u.fluid_density,
+        })
+    }
+}
+
+/// Appends a number (shortest round-trip form) or, for a missing or
+/// non-finite value, nothing: an empty CSV field, never `NaN`.
+fn push_num(line: &mut String, buf: &mut ryu::Buffer, v: Option<f64>) {
+    if let Some(x) = v.filter(|x| x.is_finite()) {
+        line.push_str(buf.format_finite(x));
+    }
+}
+
+fn num(x: f64) -> String {
+    let mut s = String::new();
+    push_num(&mut s, &mut ryu::Buffer::new(), Some(x));
+    s
+}
+
+/// Writes a run folder; as an [`Observer`] it streams `timeseries.csv`.
+pub struct RunWriter {
+    dir: PathBuf,
+    csv: Option<BufWriter<File>>,
+    scales: Option<Scales>,
+    error: Option<Error>,
+    line: String,
+}
+
+impl RunWriter {
+    /// Creates `dir` (and parents), writes `config.toml` and opens
+    /// `timeseries.csv` when the configuration asks for it.
+    pub fn create(dir: &Path, cfg: &Config) -> Result<RunWriter> {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        let path = dir.join("config.toml");
+        std::fs::write(&path, cfg.to_toml_string()).map_err(|e| Error::io(&path, e))?;
+        let scales = match &cfg.units {
+            Some(u) => Some(Scales::new(u, cfg.fluid.density_ratio)?),
+            None => None,
+        };
+        let csv = if cfg.output.timeseries {
+            let path = dir.join("timeseries.csv");
+            let mut w = BufWriter::new(File::create(&path).map_err(|e| Error::io(&path, e))?);
+            let mut header = COLUMNS.join(",");
+            if scales.is_some() {
+                header.push(',');
+                header.push_str(&SI_COLUMNS.join(","));
+            }
+            writeln!(w, "{header}").map_err(|e| Error::io(&path, e))?;
+            Some(w)
+        } else {
+            // A stale series from an earlier run in the same folder would mislead.
+            let _ = std::fs::remove_file(dir.join("timeseries.csv"));
+            None
+        };
+        Ok(RunWriter {
+            dir: dir.to_path_buf(),
+            csv,
+            scales,
+            error: None,
+            line: String::with_capacity(1024),
+        })
+    }
+
+    /// The folder.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    fn row(&mut self, f: &Flight) {
+        let s = &f.state;
+        let deg = 180.0 / std::f64::consts::PI;
+        let mut cells: [Option<f64>; 48] = [None; 48];
+        let mut n = 0;
+        let mut put = |v: Option<f64>| {
+            cells[n] = v;
+            n += 1;
+        };
+        put(Some(f.t));
+        s.x_lab.iter().for_each(|&v| put(Some(v)));
+        s.u_lab.iter().for_each(|&v| put(Some(v)));
+        s.q.iter().for_each(|&v| put(Some(v)));
+        s.omega_body.iter().for_each(|&v| put(Some(v)));
+        put(Some(f.w_d));
+        put(Some(f.omega));
+        put(Some(f.omega_abs));
+        put(Some(f.beta * deg));
+        put(Some(f.theta * deg));
+        put(Some(f.psi * deg));
+        put(f.lambda);
+        (0..3).for_each(|i| put(f.icr_lab.map(|v| v[i])));
+        put(f.r_g);
+        (0..3).for_each(|i| put(f.cf.map(|v| v[i])));
+        (0..3).for_each(|i| put(f.cm.map(|v| v[i])));
+        f.loads.force.iter().for_each(|&v| put(Some(v)));
+        f.loads.moment.iter().for_each(|&v| put(Some(v)));
+        f.tip_lab.iter().for_each(|&v| put(Some(v)));
+        if let Some(sc) = &self.scales {
+            put(Some(f.t * sc.time_s));
+            s.x_lab.iter().for_each(|&v| put(Some(v * sc.length_m)));
+            put(Some(f.w_d * sc.velocity_m_s));
+            put(Some(f.omega * sc.rate_rad_s));
+            put(Some(f.omega * sc.rate_rad_s / std::f64::consts::TAU));
+            put(f.r_g.map(|r| r * sc.length_m));
+        }
+        let l = &mut self.line;
+        l.clear();
+        let mut buf = ryu::Buffer::new();
+        for (i, c) in cells[..n].iter().enumerate() {
+            if i > 0 {
+                l.push(',');
+            }
+            push_num(l, &mut buf, *c);
+        }
+        l.push('\n');
+    }
+
+    /// Writes `span.csv` and `summary.json`, flushes the time series, and
+    /// returns the summary it wrote.
+    pub fn finish(mut self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        if let Some(mut w) = self.csv.take() {
+            let path = self.dir.join("timeseries.csv");
+            w.flush().map_err(|e| Error::io(&path, e))?;
+        }
+        write_span(&self.dir.join("span.csv"), result)?;
+        let report = RunReport::new(cfg, seed, result)?;
+        let path = self.dir.join("summary.json");
+        let text = serde_json::to_string_pretty(&report).expect("summary serialises");
+        std::fs::write(&path, text + "\n").map_err(|e| Error::io(&path, e))?;
+        Ok(report)
+    }
+}
+
+impl Observer for RunWriter {
+    fn sample(&mut self, f: &Flight) {
+        if self.error.is_some() || self.csv.is_none() {
+            return;
+        }
+        self.row(f);
+        if let Some(w) = self.csv.as_mut() {
+            if let Err(e) = w.write_all(self.line.as_bytes()) {
+                self.error = Some(Error::io(self.dir.join("timeseries.csv"), e));
+            }
+        }
+    }
+}
+
+/// Column names of `span.csv`.
+pub const SPAN_COLUMNS: &[&str] = &[
+    "j",
+    "y",
+    "chord",
+    "alpha_deg",
+    "cl",
+    "cd",
+    "cm",
+    "q",
+    "fx",
+    "fz",
+    "pitch_moment",
+];
+
+fn write_span(path: &Path, result: &RunResult) -> Result<()> {
+    let mut w = BufWriter::new(File::create(path).map_err(|e| Error::io(path, e))?);
+    let io = |e| Error::io(path, e);
+    writeln!(w, "{}", SPAN_COLUMNS.join(",")).map_err(io)?;
+    for (j, s) in result.span.iter().enumerate() {
+        writeln!(
+            w,
+            "{j},{},{},{},{},{},{},{},{},{},{}",
+            num(s.y_c),
+            num(s.chord),
+            num(s.alpha.to_degrees()),
+            num(s.cl),
+            num(s.cd),
+            num(s.cm),
+            num(s.q),
+            num(s.force.x),
+            num(s.force.z),
+            num(s.pitch_moment)
+        )
+        .map_err(io)?;
+    }
+    w.flush().map_err(io)
+}
+
+/// Work and wall time.
+#[derive(Debug, Clone, Serialize)]
+pub struct Timing {
+    /// Wall time of integration and analysis [s].
+    pub wall_s: f64,
+    /// Right-hand-side evaluations.
+    pub rhs_evals: u64,
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected steps (adaptive).
+    pub rejected: u64,
+    /// Method.
+    pub method: &'static str,
+}
+
+/// One comparison row: ours, theirs, difference.
+#[derive(Debug, Clone, Serialize)]
+pub struct Compare {
+    /// samara's value.
+    pub samara: f64,
+    /// The reference value.
+    pub reference: f64,
+    /// `samara − reference`.
+    pub difference: f64,
+}
+
+fn cmp(ours: f64, theirs: f64) -> Compare {
+    Compare {
+        samara: ours,
+        reference: theirs,
+        difference: ours - theirs,
+    }
+}
+
+/// Steady values beside a reference (thesis Table 3.1 or MODEL §8).
+#[derive(Debug, Clone, Serialize)]
+pub struct Comparison {
+    /// Where the reference values come from.
+    pub source: &'static str,
+    /// Descent speed.
+    pub w_d: Compare,
+    /// Spin rate.
+    pub omega: Compare,
+    /// Tip speed ratio.
+    pub lambda: Compare,
+    /// Coning [deg].
+    pub beta_deg: Compare,
+    /// Pitch [deg].
+    pub theta_deg: Compare,
+    /// Radius of gyration [c] (thesis only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub r_gyration: Option<Compare>,
+}
+
+impl Comparison {
+    /// Against thesis Table 3.1 (pitch in this project's sign convention).
+    pub fn thesis_table_3_1(s: &Steady) -> Comparison {
+        use thesis::table_3_1 as t;
+        Comparison {
+            source:
+                "thesis Table 3.1 (present simulation with LER; theta as -20.4 deg, MODEL §10.7)",
+            w_d: cmp(s.w_d, t::W_D),
+            omega: cmp(s.omega, t::OMEGA),
+            lambda: cmp(s.lambda, t::LAMBDA),
+            beta_deg: cmp(s.beta_deg, t::BETA_DEG),
+            theta_deg: cmp(s.theta_deg, t::THETA_DEG),
+            r_gyration: s.r_gyration.map(|r| cmp(r, t::R_G)),
+        }
+    }
+
+    /// Against the specification's reference steady state of `thesis`.
+    pub fn model_8(s: &Steady) -> Comparison {
+        use thesis::model_8 as m;
+        Comparison {
+            source: "MODEL §8 (independent implementations of the specification)",
+            w_d: cmp(s.w_d, m::W_D),
+            omega: cmp(s.omega, m::OMEGA),
+            lambda: cmp(s.lambda, m::LAMBDA),
+            beta_deg: cmp(s.beta_deg, m::BETA_DEG),
+            theta_deg: cmp(s.theta_deg, m::THETA_DEG),
+            r_gyration: None,
+        }
+    }
+}
+
+/// Steady values in SI units.
+#[derive(Debug, Clone, Serialize)]
+pub struct SiSteady {
+    /// Descent speed [m/s].
+    pub w_d_m_s: f64,
+    /// Spin [rad/s].
+    pub omega_rad_s: f64,
+    /// Spin [rev/s].
+    pub omega_rev_s: f64,
+    /// Radius of gyration [m].
+    pub r_gyration_m: Option<f64>,
+}
+
+/// SI view of a run.
+#[derive(Debug, Clone, Serialize)]
+pub struct SiReport {
+    /// The scales used.
+    pub scales: Scales,
+    /// Seed mass [kg].
+    pub mass_kg: f64,
+    /// Span [m].
+    pub span_m: f64,
+    /// Steady values, when autorotating.
+    pub steady: Option<SiSteady>,
+    /// Simulated time [s].
+    pub t_final_s: f64,
+}
+
+/// `summary.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunReport {
+    /// Case name.
+    pub case: String,
+    /// Preset the case is built on.
+    pub preset: String,
+    /// `"autorotating"`, `"not_autorotating"` or `"diverged"`.
+    pub outcome: Outcome,
+    /// Why not autorotating, or why diverged.
+    pub reason: Option<String>,
+    /// `"steady"` or `"oscillating"` when autorotating.
+    pub regime: Option<Regime>,
+    /// Peak-to-peak of `w_d`, `omega`, `beta_deg`, `theta_deg` over the judged window.
+    pub amplitude: Option<Amplitude>,
+    /// Steady values (averages over the last K revolutions), when autorotating.
+    pub steady: Option<Steady>,
+    /// The judged window; its means are window means, not steady values.
+    pub window: Option<Window>,
+    /// Revolutions completed.
+    pub revolutions: f64,
+    /// Time reached.
+    pub t_final: f64,
+    /// Why the run ended before `t_end`, if it did.
+    pub early_stop: Option<String>,
+    /// Mass properties, as `samara inertia --json`.
+    pub mass: MassReport,
+    /// Work and wall time.
+    pub timing: Timing,
+    /// Comparisons with published values when the seed is the thesis's.
+    pub comparisons: Vec<Comparison>,
+    /// SI view, when `[units]` is given.
+    pub si: Option<SiReport>,
+}
+
+/// Whether the case is the thesis's nominal seed in the thesis's fluid.
+pub fn is_thesis_seed(cfg: &Config) -> bool {
+    cfg.geometry == GeometryConfig::default() && cfg.fluid == crate::config::FluidConfig::default()
+}
+
+impl RunReport {
+    /// Assembles the report of a finished run.
+    pub fn new(cfg: &Config, seed: &Seed, r: &RunResult) -> Result<RunReport> {
+        let s = &r.summary;
+        let mut comparisons = Vec::new();
+        if let (true, Some(st)) = (is_thesis_seed(cfg), &s.steady) {
+            comparisons.push(Comparison::thesis_table_3_1(st));
+            if cfg.preset == "thesis"
+                && cfg.mass == Config::preset("thesis").expect("preset").mass
+                && cfg.aero == crate::config::AeroConfig::default()
+            {
+                comparisons.push(Comparison::model_8(st));
+            }
+        }
+        let si = match &cfg.units {
+            Some(u) => {
+                let sc = Scales::new(u, cfg.fluid.density_ratio)?;
+                Some(SiReport {
+                    mass_kg: seed.mass.m_total * sc.seed_density * sc.length_m.powi(3),
+                    span_m: seed.geometry.b * sc.length_m,
+                    steady: s.steady.as_ref().map(|st| SiSteady {
+                        w_d_m_s: st.w_d * sc.velocity_m_s,
+                        omega_rad_s: st.omega * sc.rate_rad_s,
+                        omega_rev_s: st.omega * sc.rate_rad_s / std::f64::consts::TAU,
+                        r_gyration_m: st.r_gyration.map(|g| g * sc.length_m),
+                    }),
+                    t_final_s: s.t_final * sc.time_s,
+                    scales: sc,
+                })
+            }
+            None => None,
+        };
+        Ok(RunReport {
+            case: cfg.case_name().to_string(),
+            preset: cfg.preset.clone(),
+            outcome: s.outcome,
+            reason: s.reason.clone(),
+            regime: s.regime,
+            amplitude: s.window.map(|w| w.amplitude),
+            steady: s.steady,
+            window: s.window,
+            revolutions: s.revolutions,
+            t_final: s.t_final,
+            early_stop: s.early_stop.clone(),
+            mass: seed.mass.report(seed.geometry.r_n),
+            timing: Timing {
+                wall_s: r.wall_s,
+                rhs_evals: r.stats.rhs_evals,
+                steps: r.stats.steps,
+                rejected: r.stats.rejected,
+                method: r.method.name(),
+            },
+            comparisons,
+            si,
+        })
+    }
+}

@@ -1,0 +1,135 @@
+//! Whole flights against the reference steady state.
+//!
+//! Source: MODEL §8 — the `thesis` preset's steady autorotation found by two
+//! independent implementations of the specification: `w_d = 2.79260`,
+//! `Ω = 3.54054`, `β = 17.023°`, `θ = −17.128°`, `λ = 2.5386`; MODEL §6.1
+//! (`Ω_0 = 1` and `3` reach the same state, `0.3` tumbles) and §10.4
+//! (`thesis-geometry` has no steady autorotation).
+
+use samara::analysis::{Outcome, Regime};
+use samara::config::Config;
+use samara::sim::{run, Collect, NoObserver};
+
+fn flight(preset: &str, sets: &[&str]) -> samara::sim::RunResult {
+    let cfg = Config::preset(preset)
+        .unwrap()
+        .with_overrides(sets)
+        .unwrap();
+    run(&cfg, &mut NoObserver).unwrap().1
+}
+
+fn assert_thesis_steady(r: &samara::sim::RunResult) {
+    assert_eq!(
+        r.summary.outcome,
+        Outcome::Autorotating,
+        "{:?}",
+        r.summary.reason
+    );
+    assert_eq!(r.summary.regime, Some(Regime::Steady));
+    let s = r.summary.steady.unwrap();
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    assert!(rel(s.w_d, 2.7926) < 5e-3, "w_d {}", s.w_d);
+    assert!(rel(s.omega, 3.5405) < 5e-3, "omega {}", s.omega);
+    assert!(rel(s.lambda, 2.539) < 5e-3, "lambda {}", s.lambda);
+    assert!((s.beta_deg - 17.02).abs() < 0.1, "beta {}", s.beta_deg);
+    assert!((s.theta_deg - -17.13).abs() < 0.1, "theta {}", s.theta_deg);
+}
+
+#[test]
+fn thesis_case_autorotates_at_the_reference_steady_state() {
+    let r = flight("thesis", &[]);
+    assert_thesis_steady(&r);
+    assert!(r.summary.revolutions > 25.0);
+    assert_eq!(r.summary.t_final, 60.0);
+}
+
+#[test]
+fn the_same_steady_state_from_a_faster_start() {
+    assert_thesis_steady(&flight("thesis", &["initial.omega0=3"]));
+}
+
+#[test]
+fn all_integrators_agree_on_the_steady_state() {
+    for m in ["rk4", "dp5", "adaptive"] {
+        assert_thesis_steady(&flight("thesis", &[&format!("integrator.method={m}")]));
+    }
+}
+
+#[test]
+fn a_weak_start_tumbles() {
+    let r = flight("thesis", &["initial.omega0=0.3"]);
+    assert_eq!(r.summary.outcome, Outcome::NotAutorotating);
+    assert!(r.summary.reason.as_deref().unwrap().starts_with("tumbling"));
+    assert!(
+        r.summary.steady.is_none(),
+        "no steady values for a tumbling seed"
+    );
+}
+
+#[test]
+fn thesis_geometry_does_not_autorotate_and_stops_early() {
+    let r = flight("thesis-geometry", &[]);
+    assert_eq!(r.summary.outcome, Outcome::NotAutorotating);
+    let reason = r.summary.reason.clone().unwrap();
+    assert!(reason.contains("tumbling"), "{reason}");
+    assert!(r.summary.early_stop.is_some());
+    assert!(r.summary.t_final < 40.0, "stopped at {}", r.summary.t_final);
+    // Without the early stop it runs to the end and is judged the same way.
+    let r = flight("thesis-geometry", &["analysis.stop_when_tumbling=false"]);
+    assert_eq!(r.summary.outcome, Outcome::NotAutorotating);
+    assert_eq!(r.summary.t_final, 60.0);
+}
+
+#[test]
+fn absurd_step_diverges_without_writing_nan() {
+    let cfg = Config::default()
+        .with_overrides(&["integrator.dt=2"])
+        .unwrap();
+    let mut keep = Collect::default();
+    let (_, r) = run(&cfg, &mut keep).unwrap();
+    assert_eq!(r.summary.outcome, Outcome::Diverged);
+    assert!(r.summary.reason.unwrap().contains("non-finite"));
+    for f in &keep.0 {
+        let s = f.state;
+        assert!(s
+            .x_lab
+            .iter()
+            .chain(s.u_lab.iter())
+            .chain(s.omega_body.iter())
+            .all(|v| v.is_finite()));
+        assert!(f.w_d.is_finite() && f.beta.is_finite() && f.theta.is_finite());
+    }
+}
+
+#[test]
+fn early_stop_once_steady() {
+    let r = flight(
+        "thesis",
+        &["analysis.stop_when_steady=true", "integrator.t_end=200"],
+    );
+    assert_eq!(r.summary.regime, Some(Regime::Steady));
+    assert!(r.summary.t_final < 200.0);
+    assert_thesis_steady(&r);
+}
+
+#[test]
+fn flight_quantities_at_the_start() {
+    // Flat, upper surface up, spinning about the up vertical: θ = 0, β = 0, Ω = Ω_0.
+    let cfg = Config::default()
+        .with_overrides(&["integrator.t_end=0.5"])
+        .unwrap();
+    let mut keep = Collect::default();
+    run(&cfg, &mut keep).unwrap();
+    let f0 = keep.0[0];
+    assert_eq!(f0.t, 0.0);
+    assert!(f0.beta.abs() < 1e-15 && f0.theta.abs() < 1e-15);
+    assert!((f0.omega - 1.0).abs() < 1e-15);
+    assert!(
+        f0.lambda.is_none(),
+        "λ is undefined before the seed descends"
+    );
+    assert!(f0.cf.is_none());
+    // ψ increases with Ω > 0.
+    let last = keep.0.last().unwrap();
+    assert!(last.psi > f0.psi);
+}
