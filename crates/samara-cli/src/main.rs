@@ -5,6 +5,7 @@
 mod inertia;
 mod progress;
 mod run;
+mod sweep;
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -22,7 +23,11 @@ struct Cli {
 enum Command {
     /// Simulate the descent of a seed (default: the thesis case) and write an output folder.
     Run(run::RunArgs),
-    /// Mass properties: masses, CG, inertia tensor, principal axes.
+    /// Sweep any numeric configuration keys over a grid, in parallel and resumable.
+    Sweep(sweep::SweepArgs),
+    /// Run a built-in study: timestep, strips, rod-position, rod-mass, fixed-cg, gamma.
+    Study(sweep::StudyArgs),
+    /// Mass properties, CG, inertia tensor, principal axes.
     Inertia {
         #[command(flatten)]
         case: CaseArgs,
@@ -62,6 +67,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run::run(&args),
+        Command::Sweep(args) => sweep::sweep(&args),
+        Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),
         Command::Config { case } => case
             .resolve()

@@ -1,8 +1,10 @@
 //! Progress on stderr: shown only on a terminal, only without `--quiet`,
 //! and only once the work has taken about a second (short runs stay silent).
+//! Safe to update from several threads.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// A progress bar that appears after a delay.
@@ -10,7 +12,7 @@ pub struct Progress {
     bar: ProgressBar,
     start: Instant,
     enabled: bool,
-    shown: bool,
+    shown: AtomicBool,
 }
 
 impl Progress {
@@ -24,16 +26,19 @@ impl Progress {
             bar,
             start: Instant::now(),
             enabled: !quiet && std::io::stderr().is_terminal(),
-            shown: false,
+            shown: AtomicBool::new(false),
         }
     }
 
-    /// Sets the position.
-    pub fn set(&mut self, pos: u64) {
-        if self.enabled && !self.shown && self.start.elapsed() > Duration::from_secs(1) {
+    /// Sets the position (and the length, which a resumed sweep may change).
+    pub fn set(&self, pos: u64, len: u64) {
+        if self.enabled
+            && self.start.elapsed() > Duration::from_secs(1)
+            && !self.shown.swap(true, Ordering::Relaxed)
+        {
             self.bar.set_draw_target(ProgressDrawTarget::stderr());
-            self.shown = true;
         }
+        self.bar.set_length(len);
         self.bar.set_position(pos);
     }
 

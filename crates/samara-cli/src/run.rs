@@ -38,7 +38,8 @@ impl Observer for WithProgress<'_> {
         self.writer.sample(f);
     }
     fn progress(&mut self, t: f64, t_end: f64) {
-        self.bar.set((1000.0 * (t / t_end).clamp(0.0, 1.0)) as u64);
+        self.bar
+            .set((1000.0 * (t / t_end).clamp(0.0, 1.0)) as u64, 1000);
     }
 }
 

@@ -57,6 +57,36 @@ fn bench(c: &mut Criterion) {
         b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
     });
     group.finish();
+
+    // A whole parallel study: 41 rod masses on the exact-inertia seed.
+    let mut group = c.benchmark_group("study");
+    group.sample_size(10);
+    let base = samara::config::resolve_with(
+        Some("thesis-geometry"),
+        &samara::studies::Study::RodMass.defaults(),
+        None,
+        &[],
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join("samara-bench-rod-mass");
+    group.bench_function("rod_mass_41_points", |b| {
+        b.iter(|| {
+            let opts = samara::study::SweepOptions {
+                jobs: None,
+                fresh: true,
+            };
+            samara::studies::run(
+                samara::studies::Study::RodMass,
+                &base,
+                &dir,
+                &opts,
+                "bench",
+                &|_, _| {},
+            )
+            .unwrap()
+        })
+    });
+    group.finish();
 }
 
 criterion_group!(benches, bench);

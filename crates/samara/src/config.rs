@@ -598,30 +598,7 @@ impl Config {
     /// key. A relative `aero.table` path is made relative to the file's
     /// directory.
     pub fn from_file(path: &Path, preset: Option<&str>) -> Result<Config> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Error::Config(format!(
-                "{}: cannot read the configuration file: {e}",
-                path.display()
-            ))
-        })?;
-        let in_file = |e: Error| Error::Config(format!("{}: {e}", path.display()));
-        let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-            Error::Config(format!(
-                "{}: not valid TOML: {}",
-                path.display(),
-                e.message().trim()
-            ))
-        })?;
-        if let Some(p) = preset {
-            table.insert("preset".into(), toml::Value::String(p.to_string()));
-        }
-        let mut cfg = Config::from_table(&table, None).map_err(in_file)?;
-        if let (Some(table), Some(dir)) = (&cfg.aero.table, path.parent()) {
-            if table.is_relative() {
-                cfg.aero.table = Some(dir.join(table));
-            }
-        }
-        Ok(cfg)
+        resolve_with(preset, &[], Some(path), &[])
     }
 
     /// Applies `key.path=value` overrides (the CLI's `--set`). The value is
@@ -787,9 +764,55 @@ fn describe_de_error(path: &str, msg: &str) -> String {
 /// `--set` overrides, in that order. A `--preset` flag wins over the file's
 /// `preset` key.
 pub fn resolve(preset: Option<&str>, file: Option<&Path>, sets: &[String]) -> Result<Config> {
+    resolve_with(preset, &[], file, sets)
+}
+
+/// [`resolve`] with `defaults` (`key.path=value`) laid over the preset
+/// before the file and the overrides, so that both can still change them
+/// (how a study sets its own defaults).
+pub fn resolve_with(
+    preset: Option<&str>,
+    defaults: &[String],
+    file: Option<&Path>,
+    sets: &[String],
+) -> Result<Config> {
     let base = match file {
-        Some(path) => Config::from_file(path, preset)?,
-        None => Config::preset(preset.unwrap_or("thesis"))?,
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                Error::Config(format!(
+                    "{}: cannot read the configuration file: {e}",
+                    path.display()
+                ))
+            })?;
+            let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+                Error::Config(format!(
+                    "{}: not valid TOML: {}",
+                    path.display(),
+                    e.message().trim()
+                ))
+            })?;
+            if let Some(p) = preset {
+                table.insert("preset".into(), toml::Value::String(p.to_string()));
+            }
+            let name = match table.get("preset") {
+                Some(toml::Value::String(s)) => s.clone(),
+                _ => "thesis".to_string(),
+            };
+            let in_file = |e: Error| Error::Config(format!("{}: {e}", path.display()));
+            let mut merged = Config::preset(&name)
+                .map_err(in_file)?
+                .with_overrides(defaults)?
+                .to_table();
+            merge_tables(&mut merged, &table);
+            let mut cfg = Config::from_table(&merged, Some(&name)).map_err(in_file)?;
+            if let (Some(t), Some(dir)) = (&cfg.aero.table, path.parent()) {
+                if t.is_relative() && table.get("aero").and_then(|a| a.get("table")).is_some() {
+                    cfg.aero.table = Some(dir.join(t));
+                }
+            }
+            cfg
+        }
+        None => Config::preset(preset.unwrap_or("thesis"))?.with_overrides(defaults)?,
     };
     base.with_overrides(sets)
 }

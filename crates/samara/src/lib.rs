@@ -29,6 +29,8 @@ pub mod output;
 pub mod polar;
 pub mod seed;
 pub mod sim;
+pub mod studies;
+pub mod study;
 pub mod thesis;
 
 pub use config::Config;

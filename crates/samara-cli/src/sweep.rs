@@ -1,0 +1,180 @@
+//! `samara sweep` and `samara study`.
+
+use crate::progress::Progress;
+use crate::CaseArgs;
+use samara::studies::{self, Study};
+use samara::study::{Axis, Simulate, Sweep, SweepOptions, SweepOutcome};
+use std::path::{Path, PathBuf};
+
+/// Options shared by sweeps and studies.
+#[derive(clap::Args, Clone)]
+pub struct SweepRunArgs {
+    /// Output folder (default: out/sweep-<keys> or out/study-<name>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Ignore results already in the folder and start over.
+    #[arg(long)]
+    pub fresh: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Options of `samara sweep`.
+#[derive(clap::Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// A grid axis: COUNT equally spaced values from START to STOP (repeat for a full grid).
+    #[arg(long = "grid", value_name = "KEY=START:STOP:COUNT")]
+    pub grids: Vec<String>,
+    /// A list axis: the given values (numbers or words).
+    #[arg(long = "list", value_name = "KEY=V1,V2,...")]
+    pub lists: Vec<String>,
+    #[command(flatten)]
+    pub run: SweepRunArgs,
+}
+
+/// Options of `samara study`.
+#[derive(clap::Args)]
+pub struct StudyArgs {
+    /// timestep, strips, rod-position, rod-mass, fixed-cg or gamma.
+    pub name: String,
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub run: SweepRunArgs,
+}
+
+fn command_line() -> String {
+    std::env::args().collect::<Vec<_>>().join(" ")
+}
+
+fn bar(quiet: bool) -> Progress {
+    Progress::new(
+        1,
+        "{pos}/{len} points [{bar:30}] {per_sec}, {eta} left",
+        quiet,
+    )
+}
+
+fn options(r: &SweepRunArgs) -> anyhow::Result<SweepOptions> {
+    if r.jobs == Some(0) {
+        return Err(samara::Error::Request("--jobs 0: need at least one thread".into()).into());
+    }
+    Ok(SweepOptions {
+        jobs: r.jobs,
+        fresh: r.fresh,
+    })
+}
+
+fn report_outcome(o: &SweepOutcome) {
+    let n = o.table.rows.len();
+    let rate = if o.wall_s > 0.0 {
+        o.computed as f64 / o.wall_s
+    } else {
+        0.0
+    };
+    println!(
+        "wrote {} ({n} points; computed {} now in {:.2} s, {:.0} points/s)",
+        o.dir.join("results.csv").display(),
+        o.computed,
+        o.wall_s,
+        rate
+    );
+}
+
+/// Runs `samara sweep`.
+pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
+    let defaults = ["analysis.stop_when_steady=true".to_string()];
+    let base = samara::config::resolve_with(
+        args.case.preset.as_deref(),
+        &defaults,
+        args.case.config.as_deref(),
+        &args.case.sets,
+    )?;
+    let mut axes = Vec::new();
+    for g in &args.grids {
+        axes.push(Axis::grid(g)?);
+    }
+    for l in &args.lists {
+        axes.push(Axis::list(l)?);
+    }
+    if axes.is_empty() {
+        return Err(samara::Error::Request(
+            "samara sweep needs at least one --grid or --list".into(),
+        )
+        .into());
+    }
+    let name = axes
+        .iter()
+        .map(|a| a.key.rsplit('.').next().unwrap_or(&a.key).to_string())
+        .collect::<Vec<_>>()
+        .join("-");
+    let dir = args
+        .run
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("sweep-{name}")));
+    let sweep = Sweep {
+        name,
+        base,
+        axes,
+        command: command_line(),
+    };
+    let p = bar(args.run.quiet);
+    let o = sweep.run(&Simulate, &dir, &options(&args.run)?, &|d, n| {
+        p.set(d as u64, n as u64)
+    })?;
+    p.finish();
+    let key = &sweep.axes[0].key;
+    if sweep.axes.len() == 1 {
+        print!("{}", studies::summarize_1d(&o.table, key, key));
+    } else {
+        print!("{}", samara::studies::summarize_counts(&o.table));
+    }
+    report_outcome(&o);
+    Ok(())
+}
+
+/// Runs `samara study NAME`.
+pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
+    let study = Study::from_name(&args.name)?;
+    let preset = args.case.preset.as_deref().or(args
+        .case
+        .config
+        .is_none()
+        .then(|| study.default_preset()));
+    let base = samara::config::resolve_with(
+        preset,
+        &study.defaults(),
+        args.case.config.as_deref(),
+        &args.case.sets,
+    )?;
+    let dir = args.run.out.clone().unwrap_or_else(|| {
+        Path::new("out").join(format!("study-{}-{}", study.name(), base.case_name()))
+    });
+    let p = bar(args.run.quiet);
+    let report = studies::run(
+        study,
+        &base,
+        &dir,
+        &options(&args.run)?,
+        &command_line(),
+        &|d, n| p.set(d as u64, n as u64),
+    )?;
+    p.finish();
+    println!(
+        "samara study {} (base preset {})",
+        study.name(),
+        base.preset
+    );
+    print!("{}", report.text);
+    for o in &report.sweeps {
+        report_outcome(o);
+    }
+    Ok(())
+}
