@@ -27,6 +27,11 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Run a built-in study: timestep, strips, rod-position, rod-mass, fixed-cg, gamma.
     Study(sweep::StudyArgs),
+    /// Draw the figures and report.html of an existing run or sweep folder.
+    Plot {
+        /// The folder (written by samara run, sweep or study).
+        dir: std::path::PathBuf,
+    },
     /// Mass properties, CG, inertia tensor, principal axes.
     Inertia {
         #[command(flatten)]
@@ -70,6 +75,7 @@ fn main() -> ExitCode {
         Command::Sweep(args) => sweep::sweep(&args),
         Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),
+        Command::Plot { dir } => plot(&dir),
         Command::Config { case } => case
             .resolve()
             .map(|c| print!("{}", c.to_toml_string()))
@@ -82,6 +88,34 @@ fn main() -> ExitCode {
             ExitCode::from(exit_code(&e))
         }
     }
+}
+
+fn plot(dir: &std::path::Path) -> anyhow::Result<()> {
+    let mut dirs = vec![dir.to_path_buf()];
+    // A study with several sweeps (fixed-cg) keeps one per subfolder.
+    if !dir.join("summary.json").exists() && !dir.join("sweep.json").exists() {
+        if let Ok(rd) = std::fs::read_dir(dir) {
+            let mut subs: Vec<_> = rd
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.join("sweep.json").exists() || p.join("summary.json").exists())
+                .collect();
+            subs.sort();
+            if !subs.is_empty() {
+                dirs = subs;
+            }
+        }
+    }
+    for d in dirs {
+        let (figs, html) = samara::report::plot_and_report(&d)?;
+        println!(
+            "{}: {} figures, {}",
+            d.display(),
+            figs.len(),
+            html.display()
+        );
+    }
+    Ok(())
 }
 
 /// 2 for the user's input, 1 for everything else.

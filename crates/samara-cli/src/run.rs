@@ -68,11 +68,24 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let result = sim::simulate(&seed, &cfg, &mut obs)?;
     obs.bar.finish();
     let report = writer.finish(&cfg, &seed, &result)?;
+    let figures = if cfg.output.plots {
+        Some(samara::report::plot_and_report(&dir)?)
+    } else {
+        None
+    };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         print!("{}", table(&report));
-        println!("output: {}", dir.display());
+        match &figures {
+            Some((figs, html)) => println!(
+                "output: {} ({} figures, {})",
+                dir.display(),
+                figs.len(),
+                html.display()
+            ),
+            None => println!("output: {}", dir.display()),
+        }
     }
     if report.outcome == Outcome::Diverged {
         eprintln!(

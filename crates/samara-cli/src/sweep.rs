@@ -21,6 +21,9 @@ pub struct SweepRunArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Do not draw figures or report.html.
+    #[arg(long)]
+    pub no_plots: bool,
 }
 
 /// Options of `samara sweep`.
@@ -71,7 +74,7 @@ fn options(r: &SweepRunArgs) -> anyhow::Result<SweepOptions> {
     })
 }
 
-fn report_outcome(o: &SweepOutcome) {
+fn report_outcome(o: &SweepOutcome, plots: bool) -> anyhow::Result<()> {
     let n = o.table.rows.len();
     let rate = if o.wall_s > 0.0 {
         o.computed as f64 / o.wall_s
@@ -85,6 +88,16 @@ fn report_outcome(o: &SweepOutcome) {
         o.wall_s,
         rate
     );
+    if plots {
+        let (figs, html) = samara::report::plot_and_report(&o.dir)?;
+        println!(
+            "figures: {} in {} ({})",
+            figs.len(),
+            o.dir.display(),
+            html.display()
+        );
+    }
+    Ok(())
 }
 
 /// Runs `samara sweep`.
@@ -136,7 +149,7 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
     } else {
         print!("{}", samara::studies::summarize_counts(&o.table));
     }
-    report_outcome(&o);
+    report_outcome(&o, !args.run.no_plots)?;
     Ok(())
 }
 
@@ -174,7 +187,7 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
     );
     print!("{}", report.text);
     for o in &report.sweeps {
-        report_outcome(o);
+        report_outcome(o, !args.run.no_plots)?;
     }
     Ok(())
 }

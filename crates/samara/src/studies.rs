@@ -105,8 +105,31 @@ pub struct StudyReport {
     pub sweeps: Vec<SweepOutcome>,
 }
 
-/// Runs a study on `base` into `dir`.
+/// Runs a study on `base` into `dir` and leaves its summary in
+/// `summary.txt` beside the results.
 pub fn run(
+    study: Study,
+    base: &Config,
+    dir: &Path,
+    opts: &SweepOptions,
+    command: &str,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<StudyReport> {
+    let report = run_inner(study, base, dir, opts, command, progress)?;
+    for o in &report.sweeps {
+        let path = o.dir.join("summary.txt");
+        let text = format!(
+            "samara study {} (base preset {})\n{}",
+            study.name(),
+            base.preset,
+            report.text
+        );
+        std::fs::write(&path, text).map_err(|e| Error::io(&path, e))?;
+    }
+    Ok(report)
+}
+
+fn run_inner(
     study: Study,
     base: &Config,
     dir: &Path,

@@ -1,0 +1,278 @@
+//! `report.html`: one self-contained page per run or sweep folder — the
+//! summary, the comparison with the thesis where it applies, and every
+//! figure inlined as SVG. No network, no scripts, no external fonts.
+
+use crate::error::{Error, Result};
+use crate::plot::FigureInfo;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Escapes text for HTML.
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+const STYLE: &str = "body{font-family:sans-serif;max-width:1150px;margin:2em auto;padding:0 1em;color:#222}\
+h1{font-size:1.5em}h2{font-size:1.2em;margin-top:2em;border-bottom:1px solid #ccc}\
+table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:4px 10px;text-align:right}\
+th{background:#f4f4f4}td:first-child,th:first-child{text-align:left}\
+figure{margin:1.5em 0}figure svg{max-width:100%;height:auto;border:1px solid #eee}\
+figcaption{color:#555;font-size:.9em}pre{background:#f7f7f7;padding:1em;overflow:auto;font-size:.85em}\
+.ok{color:#1a7f37}.bad{color:#b42318}";
+
+fn page(title: &str, body: &str) -> String {
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
+         <title>{}</title><style>{STYLE}</style></head><body>\n{body}\n</body></html>\n",
+        esc(title)
+    )
+}
+
+fn inline_svg(path: &Path) -> Result<String> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    // An XML declaration is not allowed inside HTML.
+    let start = text.find("<svg").unwrap_or(0);
+    Ok(text[start..].to_string())
+}
+
+fn figures_html(dir: &Path, figs: &[FigureInfo]) -> Result<String> {
+    let mut s = String::new();
+    for f in figs {
+        let svg = inline_svg(&dir.join(format!("{}.svg", f.name)))?;
+        let _ = writeln!(
+            s,
+            "<figure id=\"fig-{}\">{svg}<figcaption>{} (<a href=\"{}.png\">PNG</a>, <a href=\"{}.svg\">SVG</a>)</figcaption></figure>",
+            esc(&f.name),
+            esc(&f.caption),
+            esc(&f.name),
+            esc(&f.name)
+        );
+    }
+    Ok(s)
+}
+
+fn num(v: &serde_json::Value) -> String {
+    match v.as_f64() {
+        Some(x) if x.abs() >= 1e4 || (x != 0.0 && x.abs() < 1e-3) => format!("{x:.4e}"),
+        Some(x) => format!("{x:.4}"),
+        None => "–".into(),
+    }
+}
+
+fn write(dir: &Path, html: &str) -> Result<PathBuf> {
+    let path = dir.join("report.html");
+    std::fs::write(&path, html).map_err(|e| Error::io(&path, e))?;
+    Ok(path)
+}
+
+/// Writes `report.html` for a run folder.
+pub fn run_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let sp = dir.join("summary.json");
+    let text = std::fs::read_to_string(&sp).map_err(|e| Error::io(&sp, e))?;
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| Error::Request(format!("{}: {e}", sp.display())))?;
+    let mut b = String::new();
+    let case = v["case"].as_str().unwrap_or("run");
+    let _ = writeln!(b, "<h1>samara run: {}</h1>", esc(case));
+    let outcome = v["outcome"].as_str().unwrap_or("?");
+    let class = if outcome == "autorotating" {
+        "ok"
+    } else {
+        "bad"
+    };
+    let regime = v["regime"]
+        .as_str()
+        .map(|r| format!(" ({r})"))
+        .unwrap_or_default();
+    let _ = writeln!(
+        b,
+        "<p>Preset <b>{}</b>. Outcome: <b class=\"{class}\">{}{}</b>.",
+        esc(v["preset"].as_str().unwrap_or("")),
+        esc(&outcome.replace('_', " ")),
+        esc(&regime)
+    );
+    if let Some(r) = v["reason"].as_str() {
+        let _ = write!(b, " {}.", esc(r));
+    }
+    if let Some(e) = v["early_stop"].as_str() {
+        let _ = write!(b, " Stopped early: {}.", esc(e));
+    }
+    let _ = writeln!(
+        b,
+        " Simulated to t = {} ({} revolutions) with {} in {} s.</p>",
+        num(&v["t_final"]),
+        num(&v["revolutions"]),
+        esc(v["timing"]["method"].as_str().unwrap_or("")),
+        num(&v["timing"]["wall_s"])
+    );
+    let st = &v["steady"];
+    if st.is_object() {
+        let _ = writeln!(
+            b,
+            "<h2>Steady autorotation (average over the last revolution)</h2><table>"
+        );
+        let comps = v["comparisons"].as_array().cloned().unwrap_or_default();
+        let _ = write!(b, "<tr><th>quantity</th><th>samara</th>");
+        for c in &comps {
+            let _ = write!(
+                b,
+                "<th>{}</th><th>difference</th>",
+                esc(c["source"].as_str().unwrap_or(""))
+            );
+        }
+        let _ = writeln!(b, "</tr>");
+        for (k, label) in [
+            ("w_d", "descent speed w_d [sqrt(g c)]"),
+            ("omega", "spin Ω [sqrt(g/c)]"),
+            ("lambda", "tip speed ratio λ"),
+            ("beta_deg", "coning β [deg]"),
+            ("theta_deg", "pitch θ [deg]"),
+            ("r_gyration", "radius of gyration R_g [c]"),
+        ] {
+            let _ = write!(b, "<tr><td>{label}</td><td>{}</td>", num(&st[k]));
+            for c in &comps {
+                let _ = write!(
+                    b,
+                    "<td>{}</td><td>{}</td>",
+                    num(&c[k]["reference"]),
+                    num(&c[k]["difference"])
+                );
+            }
+            let _ = writeln!(b, "</tr>");
+        }
+        let _ = writeln!(b, "</table>");
+        let a = &v["amplitude"];
+        let _ = writeln!(
+            b,
+            "<p>Peak-to-peak over the judged window: w_d {}, Ω {}, β {}°, θ {}°.</p>",
+            num(&a["w_d"]),
+            num(&a["omega"]),
+            num(&a["beta_deg"]),
+            num(&a["theta_deg"])
+        );
+        if let Some(si) = v["si"]["steady"].as_object() {
+            let _ = writeln!(
+                b,
+                "<p>SI: descent {} m/s, spin {} rev/s.</p>",
+                num(&si["w_d_m_s"]),
+                num(&si["omega_rev_s"])
+            );
+        }
+    } else {
+        let _ = writeln!(
+            b,
+            "<p>No steady values: a seed that does not autorotate has no physical steady state in this model \
+             (its descent speed in a span-vertical fall would not be physical).</p>"
+        );
+    }
+    let m = &v["mass"];
+    let _ = writeln!(
+        b,
+        "<h2>Mass properties</h2><table><tr><th>quantity</th><th>value</th></tr>"
+    );
+    for (label, val) in [
+        ("total mass m_s [ρ_s c³]", &m["mass"]["total"]),
+        ("rod mass [ρ_s c³]", &m["mass"]["rod"]),
+        ("CG x_G [c]", &m["cg"][0]),
+        ("CG y_G [c]", &m["cg"][1]),
+        (
+            "I_px (chordwise) [ρ_s c⁵]",
+            &m["inertia"]["principal"]["I_px"],
+        ),
+        ("I_py (spanwise)", &m["inertia"]["principal"]["I_py"]),
+        ("I_pz (normal)", &m["inertia"]["principal"]["I_pz"]),
+        ("γ [deg]", &m["inertia"]["gamma_deg"]),
+    ] {
+        let _ = writeln!(b, "<tr><td>{label}</td><td>{}</td></tr>", num(val));
+    }
+    let _ = writeln!(
+        b,
+        "</table><p>Inertia source: {}.</p>",
+        esc(m["inertia_source"].as_str().unwrap_or(""))
+    );
+    let _ = writeln!(b, "<h2>Figures</h2>");
+    b += &figures_html(dir, figs)?;
+    if let Ok(cfg) = std::fs::read_to_string(dir.join("config.toml")) {
+        let _ = writeln!(
+            b,
+            "<h2>Configuration (config.toml)</h2><pre>{}</pre>",
+            esc(&cfg)
+        );
+    }
+    write(dir, &page(&format!("samara run: {case}"), &b))
+}
+
+/// Writes `report.html` for a sweep folder.
+pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let sj = dir.join("sweep.json");
+    let text = std::fs::read_to_string(&sj).map_err(|e| Error::io(&sj, e))?;
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| Error::Request(format!("{}: {e}", sj.display())))?;
+    let name = v["name"].as_str().unwrap_or("sweep");
+    let mut b = String::new();
+    let _ = writeln!(b, "<h1>samara sweep: {}</h1>", esc(name));
+    let _ = writeln!(
+        b,
+        "<p><code>{}</code></p>",
+        esc(v["command"].as_str().unwrap_or(""))
+    );
+    let _ = writeln!(b, "<table><tr><th>axis</th><th>values</th></tr>");
+    for a in v["axes"].as_array().cloned().unwrap_or_default() {
+        let vals: Vec<String> = a["values"]
+            .as_array()
+            .cloned()
+            .unwrap_or_default()
+            .iter()
+            .map(|x| {
+                x.as_f64()
+                    .map_or_else(|| x.as_str().unwrap_or("").to_string(), |f| format!("{f}"))
+            })
+            .collect();
+        let shown = if vals.len() > 8 {
+            format!(
+                "{} … {} ({} values)",
+                vals[..3].join(", "),
+                vals[vals.len() - 1],
+                vals.len()
+            )
+        } else {
+            vals.join(", ")
+        };
+        let _ = writeln!(
+            b,
+            "<tr><td>{}</td><td>{}</td></tr>",
+            esc(a["key"].as_str().unwrap_or("")),
+            esc(&shown)
+        );
+    }
+    let _ = writeln!(b, "</table>");
+    if let Ok(summary) = std::fs::read_to_string(dir.join("summary.txt")) {
+        let _ = writeln!(b, "<h2>Summary</h2><pre>{}</pre>", esc(&summary));
+    }
+    let _ = writeln!(
+        b,
+        "<p>Results: <a href=\"results.csv\">results.csv</a> ({} points), record: <a href=\"sweep.json\">sweep.json</a>.</p>",
+        v["points"].as_u64().unwrap_or(0)
+    );
+    let _ = writeln!(b, "<h2>Figures</h2>");
+    b += &figures_html(dir, figs)?;
+    if let Some(cfg) = v["base_config"].as_str() {
+        let _ = writeln!(b, "<h2>Base configuration</h2><pre>{}</pre>", esc(cfg));
+    }
+    write(dir, &page(&format!("samara sweep: {name}"), &b))
+}
+
+/// Draws the figures of a run or sweep folder and writes its report.
+pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
+    let figs = crate::plot::plot_dir(dir)?;
+    let path = if dir.join("summary.json").exists() {
+        run_report(dir, &figs)?
+    } else {
+        sweep_report(dir, &figs)?
+    };
+    Ok((figs, path))
+}

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Regenerates the README's figures from the tool itself.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+cargo run --release -q -- run --quiet --out out/readme-run >/dev/null
+cargo run --release -q -- study rod-position --quiet --fresh --out out/readme-rod-position >/dev/null
+cp out/readme-run/trajectory.png docs/img/trajectory.png
+cp out/readme-run/velocities.png docs/img/velocities.png
+cp out/readme-rod-position/contour-w_d.png docs/img/rod-position-w_d.png
+cp out/readme-rod-position/contour-gamma_deg.png docs/img/rod-position-gamma.png
+echo "docs/img updated"
