@@ -8,4 +8,6 @@ cp out/readme-run/trajectory.png docs/img/trajectory.png
 cp out/readme-run/velocities.png docs/img/velocities.png
 cp out/readme-rod-position/contour-w_d.png docs/img/rod-position-w_d.png
 cp out/readme-rod-position/contour-gamma_deg.png docs/img/rod-position-gamma.png
+cargo run --release -q -- continue --homotopy thesis-inertia --out out/readme-homotopy >/dev/null
+cp out/readme-homotopy/branch.png docs/img/homotopy-branch.png
 echo "docs/img updated"

@@ -5,6 +5,7 @@
 mod inertia;
 mod progress;
 mod run;
+mod steady;
 mod sweep;
 
 use clap::{Args, Parser, Subcommand};
@@ -27,6 +28,10 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Run a built-in study: timestep, strips, rod-position, rod-mass, fixed-cg, gamma.
     Study(sweep::StudyArgs),
+    /// Solve the steady autorotation directly and report its stability eigenvalues.
+    Steady(steady::SteadyArgs),
+    /// Follow the steady autorotation along a parameter, with fold and Hopf detection.
+    Continue(steady::ContinueArgs),
     /// Draw the figures and report.html of an existing run or sweep folder.
     Plot {
         /// The folder (written by samara run, sweep or study).
@@ -73,6 +78,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => run::run(&args),
         Command::Sweep(args) => sweep::sweep(&args),
+        Command::Steady(args) => steady::steady(&args),
+        Command::Continue(args) => steady::continue_(&args),
         Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),
         Command::Plot { dir } => plot(&dir),

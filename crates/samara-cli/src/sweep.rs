@@ -24,6 +24,10 @@ pub struct SweepRunArgs {
     /// Do not draw figures or report.html.
     #[arg(long)]
     pub no_plots: bool,
+    /// Also solve every point's steady autorotation directly and report its
+    /// stability (columns eq_*).
+    #[arg(long)]
+    pub steady: bool,
 }
 
 /// Options of `samara sweep`.
@@ -127,11 +131,10 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         .map(|a| a.key.rsplit('.').next().unwrap_or(&a.key).to_string())
         .collect::<Vec<_>>()
         .join("-");
-    let dir = args
-        .run
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("sweep-{name}")));
+    let dir = args.run.out.clone().unwrap_or_else(|| {
+        let suffix = if args.run.steady { "-steady" } else { "" };
+        PathBuf::from("out").join(format!("sweep-{name}{suffix}"))
+    });
     let sweep = Sweep {
         name,
         base,
@@ -139,7 +142,10 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         command: command_line(),
     };
     let p = bar(args.run.quiet);
-    let o = sweep.run(&Simulate, &dir, &options(&args.run)?, &|d, n| {
+    let sim = Simulate {
+        steady: args.run.steady,
+    };
+    let o = sweep.run(&sim, &dir, &options(&args.run)?, &|d, n| {
         p.set(d as u64, n as u64)
     })?;
     p.finish();
@@ -168,14 +174,22 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
         &args.case.sets,
     )?;
     let dir = args.run.out.clone().unwrap_or_else(|| {
-        Path::new("out").join(format!("study-{}-{}", study.name(), base.case_name()))
+        let suffix = if args.run.steady { "-steady" } else { "" };
+        Path::new("out").join(format!(
+            "study-{}-{}{suffix}",
+            study.name(),
+            base.case_name()
+        ))
     });
     let p = bar(args.run.quiet);
-    let report = studies::run(
+    let report = studies::run_with(
         study,
         &base,
         &dir,
         &options(&args.run)?,
+        Simulate {
+            steady: args.run.steady,
+        },
         &command_line(),
         &|d, n| p.set(d as u64, n as u64),
     )?;

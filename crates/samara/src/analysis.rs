@@ -504,7 +504,28 @@ impl<'a> Analyzer<'a> {
             }
             _ => (f64::INFINITY, f64::INFINITY),
         };
-        let regime = if dw < cfg.steady_tol && dom < cfg.steady_tol {
+        // Relative peak-to-peak over the last revolution.
+        let (aw, aom) = match last {
+            Some(a) => {
+                let p2p = |k: usize| {
+                    let first = at(buf, a, k);
+                    let (lo, hi) = (a.0 + 1..buf.len())
+                        .map(|i| buf[i][k])
+                        .fold((first, first), |(l, h), v| (l.min(v), h.max(v)));
+                    hi - lo
+                };
+                (
+                    p2p(WD) / mean.w_d.abs().max(1e-12),
+                    p2p(OM) / mean.omega.abs().max(1e-12),
+                )
+            }
+            None => (f64::INFINITY, f64::INFINITY),
+        };
+        let regime = if dw < cfg.steady_tol
+            && dom < cfg.steady_tol
+            && aw < cfg.amplitude_tol
+            && aom < cfg.amplitude_tol
+        {
             Regime::Steady
         } else {
             Regime::Oscillating

@@ -449,6 +449,11 @@ pub struct AnalysisConfig {
     /// Relative difference of the last two revolution averages of `w_d` and
     /// `Ω` below which autorotation counts as steady. Default 1e-3.
     pub steady_tol: f64,
+    /// Largest relative peak-to-peak variation of `w_d` and `Ω` over the
+    /// last revolution for "steady"; a larger one is a wobble ("oscillating")
+    /// even when revolution averages agree (a limit cycle whose period is
+    /// close to the spin period averages out per revolution). Default 1e-2.
+    pub amplitude_tol: f64,
     /// Stop early once the run is classified steady. Default false.
     pub stop_when_steady: bool,
     /// Stop early once the seed has been tumbling (or without spin) for
@@ -467,6 +472,7 @@ impl Default for AnalysisConfig {
             lambda_min: 0.5,
             beta_max_deg: 75.0,
             steady_tol: 1e-3,
+            amplitude_tol: 1e-2,
             stop_when_steady: false,
             stop_when_tumbling: true,
             tumble_time: 5.0,

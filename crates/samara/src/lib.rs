@@ -20,6 +20,7 @@
 pub mod aero;
 pub mod analysis;
 pub mod config;
+pub mod continuation;
 pub mod dynamics;
 pub mod error;
 pub mod geometry;
@@ -31,6 +32,7 @@ pub mod polar;
 pub mod report;
 pub mod seed;
 pub mod sim;
+pub mod steady;
 pub mod studies;
 pub mod study;
 pub mod thesis;

@@ -266,13 +266,57 @@ pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     write(dir, &page(&format!("samara sweep: {name}"), &b))
 }
 
-/// Draws the figures of a run or sweep folder and writes its report.
+/// Writes `report.html` for a continuation folder.
+pub fn branch_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let cj = dir.join("continuation.json");
+    let text = std::fs::read_to_string(&cj).map_err(|e| Error::io(&cj, e))?;
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| Error::Request(format!("{}: {e}", cj.display())))?;
+    let name = v["parameter"].as_str().unwrap_or("p");
+    let mut b = String::new();
+    let _ = writeln!(b, "<h1>samara continue: {}</h1>", esc(name));
+    let _ = writeln!(
+        b,
+        "<p><code>{}</code></p>",
+        esc(v["command"].as_str().unwrap_or(""))
+    );
+    let _ = writeln!(
+        b,
+        "<p>{} points; {}.</p><h2>Bifurcations</h2><table><tr><th>type</th><th>{}</th><th>w_d</th><th>Ω</th><th>β [deg]</th><th>θ [deg]</th><th>least-damped eigenvalue</th></tr>",
+        v["points"].as_u64().unwrap_or(0),
+        esc(v["end"].as_str().unwrap_or("")),
+        esc(name)
+    );
+    for s in v["bifurcations"].as_array().cloned().unwrap_or_default() {
+        let st = &s["steady"];
+        let _ = writeln!(
+            b,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{} + {}i</td></tr>",
+            esc(s["type"].as_str().unwrap_or("")),
+            num(&s["p"]),
+            num(&st["w_d"]),
+            num(&st["omega"]),
+            num(&st["beta_deg"]),
+            num(&st["theta_deg"]),
+            num(&s["lead_eigenvalue"][0]),
+            num(&s["lead_eigenvalue"][1])
+        );
+    }
+    let _ = writeln!(b, "</table><h2>Figures</h2>");
+    b += &figures_html(dir, figs)?;
+    write(dir, &page(&format!("samara continue: {name}"), &b))
+}
+
+/// Draws the figures of a run, sweep or continuation folder and writes its
+/// report.
 pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
     let figs = crate::plot::plot_dir(dir)?;
     let path = if dir.join("summary.json").exists() {
         run_report(dir, &figs)?
-    } else {
+    } else if dir.join("sweep.json").exists() {
         sweep_report(dir, &figs)?
+    } else {
+        branch_report(dir, &figs)?
     };
     Ok((figs, path))
 }

@@ -100,6 +100,7 @@ pub fn simulate(seed: &Seed, cfg: &Config, obs: &mut dyn Observer) -> Result<Run
         ("analysis.lambda_min", a.lambda_min),
         ("analysis.beta_max_deg", a.beta_max_deg),
         ("analysis.steady_tol", a.steady_tol),
+        ("analysis.amplitude_tol", a.amplitude_tol),
         ("analysis.tumble_time", a.tumble_time),
     ] {
         if !v.is_finite() || v < 0.0 {

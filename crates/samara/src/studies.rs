@@ -115,7 +115,28 @@ pub fn run(
     command: &str,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<StudyReport> {
-    let report = run_inner(study, base, dir, opts, command, progress)?;
+    run_with(
+        study,
+        base,
+        dir,
+        opts,
+        Simulate::default(),
+        command,
+        progress,
+    )
+}
+
+/// [`run`] with the evaluator's options (`--steady`).
+pub fn run_with(
+    study: Study,
+    base: &Config,
+    dir: &Path,
+    opts: &SweepOptions,
+    sim: Simulate,
+    command: &str,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<StudyReport> {
+    let report = run_inner(study, base, dir, opts, sim, command, progress)?;
     for o in &report.sweeps {
         let path = o.dir.join("summary.txt");
         let text = format!(
@@ -134,6 +155,7 @@ fn run_inner(
     base: &Config,
     dir: &Path,
     opts: &SweepOptions,
+    sim: Simulate,
     command: &str,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<StudyReport> {
@@ -146,7 +168,7 @@ fn run_inner(
     match study {
         Study::RodPosition => {
             let s = sweep("rod-position", base.clone(), rod_position_axes());
-            let o = s.run(&Simulate, dir, opts, progress)?;
+            let o = s.run(&sim, dir, opts, progress)?;
             let text = summarize_2d(&s, &o.table);
             Ok(StudyReport {
                 text,
@@ -155,7 +177,7 @@ fn run_inner(
         }
         Study::RodMass => {
             let s = sweep("rod-mass", base.clone(), vec![rod_mass_axis()]);
-            let o = s.run(&Simulate, dir, opts, progress)?;
+            let o = s.run(&sim, dir, opts, progress)?;
             let text = summarize_1d(
                 &o.table,
                 "geometry.rod.mass_fraction",
@@ -169,9 +191,9 @@ fn run_inner(
         Study::FixedCg => {
             let fixed = with_fixed_cg(base)?;
             let s1 = sweep("fixed-cg/rod-position", fixed.clone(), rod_position_axes());
-            let o1 = s1.run(&Simulate, &dir.join("rod-position"), opts, progress)?;
+            let o1 = s1.run(&sim, &dir.join("rod-position"), opts, progress)?;
             let s2 = sweep("fixed-cg/rod-mass", fixed.clone(), vec![rod_mass_axis()]);
-            let o2 = s2.run(&Simulate, &dir.join("rod-mass"), opts, progress)?;
+            let o2 = s2.run(&sim, &dir.join("rod-mass"), opts, progress)?;
             let mut text = format!(
                 "CG fixed at (x_G, y_G) = ({:.6}, {:.6}) for every point; only the inertia follows the rod.\n\n",
                 fixed.mass.cg_x, fixed.mass.cg_y
@@ -203,7 +225,7 @@ fn run_inner(
                 (0..=25).map(|k| -5.0 + k as f64),
             );
             let s = sweep("gamma", held, vec![axis]);
-            let o = s.run(&Simulate, dir, opts, progress)?;
+            let o = s.run(&sim, dir, opts, progress)?;
             let mut text = format!(
                 "principal moments held at I_px = {:.7}, I_py = {:.7}, I_pz = {:.7}, CG at ({:.6}, {:.6}); base gamma = {:.3} deg\n",
                 p.i_px, p.i_py, p.i_pz, seed.mass.cg_c.x, seed.mass.cg_c.y, p.gamma_deg
@@ -222,7 +244,7 @@ fn run_inner(
                 ],
             );
             let s = sweep("strips", base.clone(), vec![axis]);
-            let o = s.run(&Simulate, dir, opts, progress)?;
+            let o = s.run(&sim, dir, opts, progress)?;
             let text = summarize_strips(&o.table);
             Ok(StudyReport {
                 text,
@@ -317,6 +339,42 @@ fn optima(t: &Table, at: &dyn Fn(usize) -> String) -> String {
     s
 }
 
+/// With `--steady`: how many autorotating points have a stable equilibrium,
+/// and which do not.
+fn summarize_stability(t: &Table, at: &dyn Fn(usize) -> String) -> String {
+    if t.col("eq_stable").is_none() {
+        return String::new();
+    }
+    let auto: Vec<usize> = (0..t.rows.len()).filter(|&r| is_auto(t, r)).collect();
+    let stable = auto
+        .iter()
+        .filter(|&&r| t.text(r, "eq_stable") == Some("true"))
+        .count();
+    let unstable: Vec<String> = auto
+        .iter()
+        .filter(|&&r| t.text(r, "eq_stable") == Some("false"))
+        .map(|&r| at(r))
+        .collect();
+    let missing = auto
+        .iter()
+        .filter(|&&r| t.text(r, "eq_status").is_some_and(|s| s != "converged"))
+        .count();
+    let mut s = format!(
+        "  steady solver: of {} autorotating points, {stable} have a stable equilibrium, {} an unstable one, {missing} none found\n",
+        auto.len(),
+        unstable.len()
+    );
+    if !unstable.is_empty() {
+        let shown: Vec<String> = unstable.iter().take(12).cloned().collect();
+        s += &format!(
+            "    unstable equilibrium although the simulation autorotates (a wobble or a slow divergence): {}{}\n",
+            shown.join("; "),
+            if unstable.len() > 12 { " …" } else { "" }
+        );
+    }
+    s
+}
+
 /// Summary of a 1-D sweep: counts, the autorotating intervals, the optima.
 pub fn summarize_1d(t: &Table, key: &str, label: &str) -> String {
     let mut s = counts(t) + "\n";
@@ -340,6 +398,7 @@ pub fn summarize_1d(t: &Table, key: &str, label: &str) -> String {
         let _ = writeln!(s, "  autorotating for {label} in {}", list.join(" ∪ "));
     }
     s + &optima(t, &|r| format!("{label} = {}", x(r)))
+        + &summarize_stability(t, &|r| format!("{}", x(r)))
 }
 
 /// Summary of the rod-position grid: counts, the rearmost autorotating rod

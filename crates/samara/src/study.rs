@@ -541,9 +541,67 @@ fn csv_line(row: &[String]) -> String {
 }
 
 /// The standard evaluator: simulate the point and report the flight, the
-/// mass properties and the outcome.
-#[derive(Debug, Clone, Default)]
-pub struct Simulate;
+/// mass properties and the outcome; with `steady`, also the equilibrium
+/// found from the point's end state and its stability.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Simulate {
+    /// Add the steady-solver columns ([`STEADY_COLUMNS`]).
+    pub steady: bool,
+}
+
+/// Columns added by `--steady`.
+pub const STEADY_COLUMNS: &[&str] = &[
+    "eq_status",
+    "eq_w_d",
+    "eq_omega",
+    "eq_lambda",
+    "eq_beta_deg",
+    "eq_theta_deg",
+    "eq_residual",
+    "eq_stable",
+    "eq_lead_re",
+    "eq_lead_im",
+];
+
+/// The steady-solver cells of a point: Newton from the end state of its
+/// simulation, then from the default guess.
+pub fn steady_cells(seed: &Seed, end: Option<&crate::dynamics::State>) -> Vec<String> {
+    use crate::steady;
+    let opts = steady::Newton::default();
+    let first = end.map(|s| steady::solve(seed, &steady::x_of_state(s), &opts));
+    let eq = match first {
+        Some(Ok(eq)) => Ok(eq),
+        _ => steady::solve(seed, &steady::default_guess(), &opts),
+    };
+    match eq {
+        Ok(eq) => {
+            let q = eq.quantities(seed);
+            let st = steady::stability(seed, &eq);
+            let lead = st
+                .eigenvalues
+                .first()
+                .copied()
+                .unwrap_or([f64::NAN, f64::NAN]);
+            vec![
+                "converged".into(),
+                fmt_f64(q.w_d),
+                fmt_f64(q.omega),
+                fmt_f64(q.lambda),
+                fmt_f64(q.beta_deg),
+                fmt_f64(q.theta_deg),
+                fmt_f64(eq.residual),
+                st.stable.to_string(),
+                fmt_f64(lead[0]),
+                fmt_f64(lead[1]),
+            ]
+        }
+        Err(e) => {
+            let mut v = vec![format!("not found: {e}")];
+            v.extend((1..STEADY_COLUMNS.len()).map(|_| String::new()));
+            v
+        }
+    }
+}
 
 /// Columns of [`Simulate`].
 pub const SIM_COLUMNS: &[&str] = &[
@@ -589,8 +647,9 @@ pub const SIM_COLUMNS: &[&str] = &[
 
 impl Simulate {
     /// The cells of one point, given its seed and configuration.
-    pub fn row(cfg: &Config, seed: &Seed) -> Vec<String> {
-        let mut out = Vec::with_capacity(SIM_COLUMNS.len());
+    pub fn row(&self, cfg: &Config, seed: &Seed) -> Vec<String> {
+        let mut out = Vec::with_capacity(SIM_COLUMNS.len() + STEADY_COLUMNS.len());
+        let mut end_state = None;
         match simulate(seed, cfg, &mut NoObserver) {
             Err(e) => {
                 out.push("invalid".into());
@@ -599,6 +658,7 @@ impl Simulate {
                 out.extend((0..14).map(|_| String::new()));
             }
             Ok(r) => {
+                end_state = Some(r.final_state);
                 let s = &r.summary;
                 out.push(s.outcome.as_str().into());
                 out.push(s.regime.map_or("", |g| g.as_str()).into());
@@ -638,28 +698,41 @@ impl Simulate {
         out.push(fmt_f64(m.cg_c.x + seed.geometry.r_n));
         out.push(fmt_f64(m.m_total));
         out.push(fmt_f64(m.m_rod));
+        if self.steady {
+            out.extend(steady_cells(seed, end_state.as_ref()));
+        }
         out
     }
 
     /// The cells of a point that has no valid configuration or seed.
-    pub fn invalid(e: &Error) -> Vec<String> {
+    pub fn invalid(&self, e: &Error) -> Vec<String> {
         let mut out = vec!["invalid".to_string(), String::new(), e.to_string()];
-        out.extend((3..SIM_COLUMNS.len()).map(|_| String::new()));
+        let n = SIM_COLUMNS.len() + if self.steady { STEADY_COLUMNS.len() } else { 0 };
+        out.extend((3..n).map(|_| String::new()));
         out
     }
 }
 
 impl Evaluator for Simulate {
     fn name(&self) -> String {
-        "simulate".into()
+        if self.steady {
+            "simulate+steady"
+        } else {
+            "simulate"
+        }
+        .into()
     }
     fn columns(&self) -> Vec<String> {
-        SIM_COLUMNS.iter().map(|s| s.to_string()).collect()
+        let mut c: Vec<String> = SIM_COLUMNS.iter().map(|s| s.to_string()).collect();
+        if self.steady {
+            c.extend(STEADY_COLUMNS.iter().map(|s| s.to_string()));
+        }
+        c
     }
     fn evaluate(&self, cfg: Result<Config>) -> Vec<String> {
         match cfg.and_then(|c| Seed::from_config(&c).map(|s| (c, s))) {
-            Ok((c, s)) => Simulate::row(&c, &s),
-            Err(e) => Simulate::invalid(&e),
+            Ok((c, s)) => self.row(&c, &s),
+            Err(e) => self.invalid(&e),
         }
     }
 }

@@ -186,7 +186,12 @@ fn contour_masks_match_the_rows_that_do_not_autorotate() {
     };
     let dir = tempfile::tempdir().unwrap();
     let o = sweep
-        .run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap();
     let figs = figures(dir.path());
     let t = &o.table;
@@ -242,7 +247,12 @@ fn one_dimensional_and_study_figures() {
     };
     let dir = tempfile::tempdir().unwrap();
     let o = sweep
-        .run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap();
     let figs = figures(dir.path());
     let f = figs.iter().find(|f| f.name == "line-w_d").unwrap();

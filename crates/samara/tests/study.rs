@@ -47,7 +47,7 @@ fn results_do_not_depend_on_the_number_of_threads() {
     let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
     let one = s
         .run(
-            &Simulate,
+            &Simulate::default(),
             a.path(),
             &SweepOptions {
                 jobs: Some(1),
@@ -58,7 +58,7 @@ fn results_do_not_depend_on_the_number_of_threads() {
         .unwrap();
     let two = s
         .run(
-            &Simulate,
+            &Simulate::default(),
             b.path(),
             &SweepOptions {
                 jobs: Some(2),
@@ -90,15 +90,25 @@ fn an_interrupted_sweep_resumes_only_the_missing_points() {
     let s = small_sweep();
     let full = tempfile::tempdir().unwrap();
     let reference = s
-        .run(&Simulate, full.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            full.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap();
     assert_eq!(reference.computed, 12);
 
     // Simulate a kill: keep the header and five finished rows, in completion
     // order (not sorted), and a last line cut in the middle.
     let dir = tempfile::tempdir().unwrap();
-    s.run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
-        .unwrap();
+    s.run(
+        &Simulate::default(),
+        dir.path(),
+        &SweepOptions::default(),
+        &|_, _| {},
+    )
+    .unwrap();
     let path = dir.path().join("results.csv");
     let text = std::fs::read_to_string(&path).unwrap();
     let lines: Vec<&str> = text.lines().collect();
@@ -112,7 +122,12 @@ fn an_interrupted_sweep_resumes_only_the_missing_points() {
     std::fs::write(&path, cut).unwrap();
 
     let resumed = s
-        .run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap();
     assert_eq!(
         resumed.computed,
@@ -123,12 +138,17 @@ fn an_interrupted_sweep_resumes_only_the_missing_points() {
 
     // Running it again computes nothing; --fresh computes everything.
     let again = s
-        .run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap();
     assert_eq!(again.computed, 0);
     let fresh = s
         .run(
-            &Simulate,
+            &Simulate::default(),
             dir.path(),
             &SweepOptions {
                 jobs: None,
@@ -143,7 +163,12 @@ fn an_interrupted_sweep_resumes_only_the_missing_points() {
     let mut other = small_sweep();
     other.axes[1] = Axis::numbers("geometry.rod.dy", [0.0, 0.2]);
     let e = other
-        .run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap_err();
     assert!(e.to_string().contains("--fresh"), "{e}");
 }
@@ -154,7 +179,12 @@ fn an_all_invalid_sweep_is_a_table_of_reasons() {
     s.axes = vec![Axis::numbers("geometry.rod.dx", [-0.1, 0.8, 1.0])];
     let dir = tempfile::tempdir().unwrap();
     let o = s
-        .run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap();
     assert!((0..3).all(|r| o.table.text(r, "outcome") == Some("invalid")));
     let text = studies::summarize_1d(&o.table, "geometry.rod.dx", "dx");
@@ -170,7 +200,12 @@ fn unknown_keys_are_refused_before_any_point_runs() {
     s.axes = vec![Axis::numbers("geometry.rod.length", [1.0])];
     let dir = tempfile::tempdir().unwrap();
     let e = s
-        .run(&Simulate, dir.path(), &SweepOptions::default(), &|_, _| {})
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
         .unwrap_err();
     assert!(
         e.is_input() && e.to_string().contains("geometry.rod.length"),

@@ -1,0 +1,260 @@
+//! `samara steady` and `samara continue`.
+
+use crate::CaseArgs;
+use samara::continuation::{self, Options, Param, SeedProblem};
+use samara::steady::{self, SteadyReport};
+use samara::{Error, Seed};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Options of `samara steady`.
+#[derive(clap::Args)]
+pub struct SteadyArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Length of the simulation that provides the initial guess [sqrt(c/g)].
+    #[arg(long, value_name = "T", default_value_t = 30.0)]
+    pub guess_time: f64,
+}
+
+/// Options of `samara continue`.
+#[derive(clap::Args)]
+pub struct ContinueArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// The parameter and its range, e.g. geometry.rod.mass_fraction=0:0.5.
+    #[arg(long, value_name = "KEY=START:STOP", conflicts_with = "homotopy")]
+    pub param: Option<String>,
+    /// A built-in homotopy: thesis-inertia (published → exact inertia).
+    #[arg(long, value_name = "NAME")]
+    pub homotopy: Option<String>,
+    /// Output folder (default: out/continue-<parameter>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print continuation.json to stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Most branch points.
+    #[arg(long, value_name = "N", default_value_t = 2000)]
+    pub max_points: usize,
+    /// Largest step along the branch (the parameter range counts 1).
+    #[arg(long, value_name = "H", default_value_t = 0.05)]
+    pub max_step: f64,
+    /// Do not draw the branch figure or report.html.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// Runs `samara steady`.
+pub fn steady(args: &SteadyArgs) -> anyhow::Result<()> {
+    let cfg = args.case.resolve()?;
+    let seed = Seed::from_config(&cfg)?;
+    if !(args.guess_time.is_finite() && args.guess_time > 0.0) {
+        return Err(
+            Error::Request(format!("--guess-time {}: must be > 0", args.guess_time)).into(),
+        );
+    }
+    let clock = std::time::Instant::now();
+    match steady::solve_case(&seed, &cfg, args.guess_time) {
+        Ok(eq) => {
+            let r = SteadyReport::new(&seed, &eq);
+            if args.json {
+                let mut v = serde_json::to_value(&r)?;
+                v["found"] = serde_json::json!(true);
+                println!("{}", serde_json::to_string_pretty(&v)?);
+            } else {
+                print!(
+                    "{}",
+                    table(cfg.case_name(), &r, clock.elapsed().as_secs_f64())
+                );
+            }
+        }
+        Err(e) => {
+            if args.json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(
+                        &serde_json::json!({"found": false, "reason": e.to_string()})
+                    )?
+                );
+            } else {
+                println!(
+                    "samara steady: `{}`\nno steady autorotation found: {e}",
+                    cfg.case_name()
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn table(case: &str, r: &SteadyReport, wall: f64) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "samara steady: `{case}`");
+    let _ = writeln!(
+        s,
+        "equilibrium: |residual| = {:.2e} after {} Newton iterations ({:.1} ms with the guess simulation)",
+        r.residual,
+        r.iterations,
+        wall * 1e3
+    );
+    let _ = writeln!(
+        s,
+        "  w_d = {:.5}   Omega = {:.5}   lambda = {:.4}   beta = {:.3} deg   theta = {:.3} deg   R_g = {:.4}",
+        r.w_d, r.omega, r.lambda, r.beta_deg, r.theta_deg, r.r_gyration
+    );
+    let _ = writeln!(
+        s,
+        "  u_B = ({:.5}, {:.5}, {:.5})",
+        r.u_body[0], r.u_body[1], r.u_body[2]
+    );
+    let _ = writeln!(
+        s,
+        "stability: {} ({} eigenvalue(s) with positive real part; trivial |g| mode removed, check {:.1e})",
+        if r.stable { "stable" } else { "UNSTABLE" },
+        r.eigenvalues.iter().filter(|e| e[0] > 0.0).count(),
+        r.trivial_mode_check
+    );
+    let _ = writeln!(
+        s,
+        "  {:>12} {:>12} {:>10} {:>10}",
+        "growth", "frequency", "damping", "period"
+    );
+    for m in &r.modes {
+        let _ = writeln!(
+            s,
+            "  {:>12.5} {:>12.5} {:>10.4} {:>10}",
+            m.re,
+            m.im,
+            m.damping_ratio,
+            m.period.map_or("-".into(), |p| format!("{p:.3}"))
+        );
+    }
+    let _ = write!(s, "  least-damped mode shape:");
+    for c in &r.least_damped_shape {
+        let _ = write!(s, " {} {:.2}∠{:.0}°", c.name, c.magnitude, c.phase_deg);
+    }
+    let _ = writeln!(s);
+    s
+}
+
+/// Runs `samara continue`.
+pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
+    let cfg = args.case.resolve()?;
+    let (param, start, stop, start_cfg) = match (&args.param, &args.homotopy) {
+        (Some(spec), None) => {
+            let bad = |why: &str| {
+                Error::Request(format!("--param {spec}: {why} (expected KEY=START:STOP)"))
+            };
+            let (key, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
+            let (a, b) = range.split_once(':').ok_or_else(|| bad("no `:`"))?;
+            let start: f64 = a.trim().parse().map_err(|_| bad("START is not a number"))?;
+            let stop: f64 = b.trim().parse().map_err(|_| bad("STOP is not a number"))?;
+            if !start.is_finite() || !stop.is_finite() || start == stop {
+                return Err(bad("START and STOP must be finite and different").into());
+            }
+            let key = key.trim().to_string();
+            let start_cfg = cfg.with_number(&key, start).map_err(|e| match e {
+                Error::Config(m) => Error::Request(format!("--param {spec}: {m}")),
+                other => other,
+            })?;
+            (
+                Param::Key {
+                    base: Box::new(cfg.clone()),
+                    key,
+                },
+                start,
+                stop,
+                start_cfg,
+            )
+        }
+        (None, Some(h)) if h == "thesis-inertia" => {
+            (continuation::inertia_homotopy(&cfg)?, 0.0, 1.0, cfg.clone())
+        }
+        (None, Some(h)) => {
+            return Err(Error::Request(format!(
+                "--homotopy {h}: unknown homotopy (known: thesis-inertia)"
+            ))
+            .into())
+        }
+        _ => {
+            return Err(Error::Request(
+                "samara continue needs --param KEY=START:STOP or --homotopy thesis-inertia".into(),
+            )
+            .into())
+        }
+    };
+    let clock = std::time::Instant::now();
+    let prob = SeedProblem::new(param);
+    let mut opts = Options::new(start, stop);
+    opts.max_points = args.max_points.max(2);
+    opts.h_max = args.max_step.clamp(1e-6, 1.0);
+    let branch = continuation::continue_range(&prob, &start_cfg, start, stop, &opts)?;
+    let wall = clock.elapsed().as_secs_f64();
+    let name = prob.param.name();
+    let dir = args.out.clone().unwrap_or_else(|| {
+        let short = if args.homotopy.is_some() {
+            "thesis-inertia".to_string()
+        } else {
+            name.replace('.', "-")
+        };
+        PathBuf::from("out").join(format!("continue-{short}"))
+    });
+    let cmd = std::env::args().collect::<Vec<_>>().join(" ");
+    let v = continuation::write_outputs(&dir, &prob, &branch, (start, stop), wall, &cmd)?;
+    let figures = if args.no_plots {
+        None
+    } else {
+        Some(samara::report::plot_and_report(&dir)?)
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!(
+        "samara continue: {name} from {start} to {stop} ({} points in {:.0} ms)",
+        branch.points.len(),
+        wall * 1e3
+    );
+    println!("  end: {}", branch.end_reason);
+    let specials = v["bifurcations"].as_array().cloned().unwrap_or_default();
+    if specials.is_empty() {
+        println!("  no bifurcation on the branch");
+    }
+    for s in specials {
+        let st = &s["steady"];
+        println!(
+            "  {:<12} {name} = {:.6}: w_d = {:.4}, Omega = {:.4}, beta = {:.2} deg, theta = {:.2} deg",
+            s["type"].as_str().unwrap_or(""),
+            s["p"].as_f64().unwrap_or(f64::NAN),
+            st["w_d"].as_f64().unwrap_or(f64::NAN),
+            st["omega"].as_f64().unwrap_or(f64::NAN),
+            st["beta_deg"].as_f64().unwrap_or(f64::NAN),
+            st["theta_deg"].as_f64().unwrap_or(f64::NAN)
+        );
+    }
+    for seg in v["stability_segments"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default()
+    {
+        println!(
+            "  {} from {name} = {:.6} to {:.6}",
+            if seg["stable"].as_bool() == Some(true) {
+                "stable  "
+            } else {
+                "unstable"
+            },
+            seg["from"].as_f64().unwrap_or(f64::NAN),
+            seg["to"].as_f64().unwrap_or(f64::NAN)
+        );
+    }
+    match figures {
+        Some((_, html)) => println!("output: {} ({})", dir.display(), html.display()),
+        None => println!("output: {}", dir.display()),
+    }
+    Ok(())
+}
