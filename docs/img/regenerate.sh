@@ -10,4 +10,7 @@ cp out/readme-rod-position/contour-w_d.png docs/img/rod-position-w_d.png
 cp out/readme-rod-position/contour-gamma_deg.png docs/img/rod-position-gamma.png
 cargo run --release -q -- continue --homotopy thesis-inertia --out out/readme-homotopy >/dev/null
 cp out/readme-homotopy/branch.png docs/img/homotopy-branch.png
+cargo run --release -q -- frontier --quiet --sweep out/readme-rod-position --out out/readme-frontier >/dev/null
+cargo run --release -q -- regime out/readme-rod-position --quiet >/dev/null
+cp out/readme-rod-position/regime.png docs/img/rod-position-regime.png
 echo "docs/img updated"

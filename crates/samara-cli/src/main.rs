@@ -3,6 +3,7 @@
 //! names the key or flag), 1 on other failures.
 
 mod inertia;
+mod orbit;
 mod progress;
 mod run;
 mod steady;
@@ -32,6 +33,12 @@ enum Command {
     Steady(steady::SteadyArgs),
     /// Follow the steady autorotation along a parameter, with fold and Hopf detection.
     Continue(steady::ContinueArgs),
+    /// Find the periodic (wobbling) autorotation the simulated flight settles on, with its Floquet multipliers.
+    Orbit(orbit::OrbitArgs),
+    /// Trace the two-parameter frontier where steady autorotation stops being stable.
+    Frontier(orbit::FrontierArgs),
+    /// Classify every point of a 2-D sweep as steady, oscillating or none.
+    Regime(orbit::RegimeArgs),
     /// Draw the figures and report.html of an existing run or sweep folder.
     Plot {
         /// The folder (written by samara run, sweep or study).
@@ -79,6 +86,9 @@ fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Sweep(args) => sweep::sweep(&args),
         Command::Steady(args) => steady::steady(&args),
+        Command::Orbit(args) => orbit::orbit(&args),
+        Command::Frontier(args) => orbit::frontier(&args),
+        Command::Regime(args) => orbit::regime(&args),
         Command::Continue(args) => steady::continue_(&args),
         Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),

@@ -46,6 +46,9 @@ pub struct ContinueArgs {
     /// Do not draw the branch figure or report.html.
     #[arg(long)]
     pub no_plots: bool,
+    /// Also continue the periodic orbits born at every Hopf point (orbits.csv).
+    #[arg(long)]
+    pub orbits: bool,
 }
 
 /// Runs `samara steady`.
@@ -188,6 +191,7 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
         }
     };
     let clock = std::time::Instant::now();
+    let orbit_param = param.clone();
     let prob = SeedProblem::new(param);
     let mut opts = Options::new(start, stop);
     opts.max_points = args.max_points.max(2);
@@ -204,7 +208,23 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
         PathBuf::from("out").join(format!("continue-{short}"))
     });
     let cmd = std::env::args().collect::<Vec<_>>().join(" ");
-    let v = continuation::write_outputs(&dir, &prob, &branch, (start, stop), wall, &cmd)?;
+    let mut v = continuation::write_outputs(&dir, &prob, &branch, (start, stop), wall, &cmd)?;
+    if args.orbits {
+        let (rows, summary) = crate::orbit::orbits_of_branch(orbit_param, &branch, (start, stop))?;
+        samara::study::Table {
+            header: samara::orbit::ORBIT_COLUMNS
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+            rows,
+        }
+        .write(&dir.join("orbits.csv"))?;
+        v["orbits"] = serde_json::json!(summary);
+        std::fs::write(
+            dir.join("continuation.json"),
+            serde_json::to_string_pretty(&v)? + "\n",
+        )?;
+    }
     let figures = if args.no_plots {
         None
     } else {
@@ -251,6 +271,26 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
             seg["from"].as_f64().unwrap_or(f64::NAN),
             seg["to"].as_f64().unwrap_or(f64::NAN)
         );
+    }
+    for o in v["orbits"].as_array().cloned().unwrap_or_default() {
+        match o["error"].as_str() {
+            Some(e) => println!(
+                "  orbits from the Hopf point at {name} = {:.6}: {e}",
+                o["hopf"].as_f64().unwrap_or(f64::NAN)
+            ),
+            None => println!(
+                "  orbits from the Hopf point at {name} = {:.6}: {}, {} orbits ({} stable{}); {}",
+                o["hopf"].as_f64().unwrap_or(f64::NAN),
+                o["criticality"].as_str().unwrap_or(""),
+                o["points"],
+                o["stable_orbits"],
+                match (o["stable_from"].as_f64(), o["stable_to"].as_f64()) {
+                    (Some(a), Some(b)) => format!(", {name} {a:.5}..{b:.5}"),
+                    _ => String::new(),
+                },
+                o["end"].as_str().unwrap_or("")
+            ),
+        }
     }
     match figures {
         Some((_, html)) => println!("output: {} ({})", dir.display(), html.display()),

@@ -180,12 +180,26 @@ impl<P: Problem> Engine<'_, P> {
     fn jac(&self, y: &Y) -> Result<DMatrix<f64>> {
         let n = self.n();
         let mut j = DMatrix::zeros(n, n + 1);
+        let mut f0: Option<DVector<f64>> = None;
         for k in 0..=n {
             let h = 1e-6 * y[k].abs().max(1.0);
             let (mut a, mut b) = (y.clone(), y.clone());
             a[k] += h;
             b[k] -= h;
-            let col = (self.f(&a)? - self.f(&b)?) / (2.0 * h);
+            // At the edge of the valid parameter range (a rod on the leading
+            // edge, say) one side may not exist: use the other.
+            let col = match (self.f(&a), self.f(&b)) {
+                (Ok(fa), Ok(fb)) => (fa - fb) / (2.0 * h),
+                (Ok(fa), Err(_)) => {
+                    let c = f0.get_or_insert(self.f(y)?).clone();
+                    (fa - c) / h
+                }
+                (Err(_), Ok(fb)) => {
+                    let c = f0.get_or_insert(self.f(y)?).clone();
+                    (c - fb) / h
+                }
+                (Err(e), Err(_)) => return Err(e),
+            };
             j.set_column(k, &col);
         }
         Ok(j)
@@ -638,9 +652,11 @@ impl Problem for SeedProblem {
     }
 }
 
-/// The first parameter value, scanning from `start` towards `stop` in
-/// `tries` steps, where a steady autorotation is found (a simulation of the
-/// case provides the guess), and the equilibrium there.
+/// Where to start a branch in `[start, stop]`: `start` itself when it has
+/// a stable steady autorotation, else the first of `tries` evenly spaced
+/// values that has a stable one, else the first that has any (a
+/// simulation of the case provides each guess). Several branches can
+/// coexist; the stable one is the one that matters for autorotation.
 pub fn find_start(
     prob: &SeedProblem,
     cfg: &Config,
@@ -649,6 +665,7 @@ pub fn find_start(
     tries: usize,
 ) -> Result<(f64, Equilibrium)> {
     let mut last = None;
+    let mut first_any: Option<(f64, Equilibrium)> = None;
     for k in 0..=tries.max(1) {
         let p = start + (stop - start) * k as f64 / tries.max(1) as f64;
         let seed = match prob.seed(p) {
@@ -659,16 +676,23 @@ pub fn find_start(
             }
         };
         match steady::solve_case(&seed, cfg, 30.0) {
-            Ok(eq) => return Ok((p, eq)),
+            Ok(eq) => {
+                if steady::stability(&seed, &eq).stable {
+                    return Ok((p, eq));
+                }
+                first_any.get_or_insert((p, eq));
+            }
             Err(e) => last = Some(e),
         }
     }
-    Err(Error::Numerical(format!(
-        "no steady autorotation anywhere in {} = {start}..{stop} ({} tries); the last attempt: {}",
-        prob.param.name(),
-        tries + 1,
-        last.map_or_else(|| "no attempt".to_string(), |e| e.to_string())
-    )))
+    first_any.ok_or_else(|| {
+        Error::Numerical(format!(
+            "no steady autorotation anywhere in {} = {start}..{stop} ({} tries); the last attempt: {}",
+            prob.param.name(),
+            tries + 1,
+            last.map_or_else(|| "no attempt".to_string(), |e| e.to_string())
+        ))
+    })
 }
 
 /// Continues over `[start, stop]`: from `start` if it has a steady

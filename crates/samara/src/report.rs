@@ -307,6 +307,28 @@ pub fn branch_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     write(dir, &page(&format!("samara continue: {name}"), &b))
 }
 
+/// Writes `report.html` for a frontier folder.
+pub fn frontier_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let text = std::fs::read_to_string(dir.join("frontier.json"))
+        .map_err(|e| Error::io(dir.join("frontier.json"), e))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| Error::Request(format!("frontier.json: {e}")))?;
+    let mut b = String::new();
+    let _ = writeln!(
+        b,
+        "<h1>samara frontier: {} × {}</h1><p><code>{}</code></p><p>{} located points on {} lines per direction, tolerance {} / {} along the lines; <a href=\"frontier.csv\">frontier.csv</a>.</p>",
+        esc(v["key1"].as_str().unwrap_or("")),
+        esc(v["key2"].as_str().unwrap_or("")),
+        esc(v["command"].as_str().unwrap_or("")),
+        v["points"].as_u64().unwrap_or(0),
+        v["lines"].as_u64().unwrap_or(0),
+        num(&v["tolerance"][0]),
+        num(&v["tolerance"][1])
+    );
+    b += &figures_html(dir, figs)?;
+    write(dir, &page("samara frontier", &b))
+}
+
 /// Draws the figures of a run, sweep or continuation folder and writes its
 /// report.
 pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
@@ -315,8 +337,10 @@ pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
         run_report(dir, &figs)?
     } else if dir.join("sweep.json").exists() {
         sweep_report(dir, &figs)?
-    } else {
+    } else if dir.join("branch.csv").exists() {
         branch_report(dir, &figs)?
+    } else {
+        frontier_report(dir, &figs)?
     };
     Ok((figs, path))
 }

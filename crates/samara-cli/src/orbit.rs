@@ -1,0 +1,369 @@
+//! `samara orbit`, `samara frontier`, `samara regime`, and the orbit part
+//! of `samara continue --orbits`.
+
+use crate::progress::Progress;
+use crate::CaseArgs;
+use samara::continuation::{Branch, PointKind};
+use samara::orbit::{self, OrbitOptions, SeedOrbit};
+use samara::{Error, Seed};
+use std::path::{Path, PathBuf};
+
+/// Options of `samara orbit`.
+#[derive(clap::Args)]
+pub struct OrbitArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `samara orbit`: the periodic orbit the simulated flight settles on.
+pub fn orbit(args: &OrbitArgs) -> anyhow::Result<()> {
+    let cfg = args.case.resolve()?;
+    let seed = Seed::from_config(&cfg)?;
+    let sim = samara::sim::simulate(&seed, &cfg, &mut samara::sim::NoObserver)?;
+    let sys = SeedOrbit::single(&seed);
+    let clock = std::time::Instant::now();
+    let found = if sim.summary.outcome == samara::analysis::Outcome::Autorotating {
+        orbit::seed_orbit_from_simulation(&sys, 0.0, &sim.final_state)
+    } else {
+        Err(Error::Numerical(format!(
+            "the simulated flight does not autorotate ({})",
+            sim.summary.reason.clone().unwrap_or_default()
+        )))
+    };
+    match found {
+        Ok(o) => {
+            let st = orbit::seed_orbit_stats(&sys, &o)?;
+            let v = serde_json::json!({
+                "found": true,
+                "period": o.period,
+                "residual": o.residual,
+                "iterations": o.iterations,
+                "stable": o.stable(),
+                "verdict": o.verdict(),
+                "multiplier_accuracy": o.multiplier_tol,
+                "max_multiplier": o.max_multiplier(),
+                "trivial_multiplier": o.trivial.re,
+                "multipliers": o.multipliers.iter().map(|m| [m.re, m.im]).collect::<Vec<_>>(),
+                "stats": st,
+            });
+            if args.json {
+                println!("{}", serde_json::to_string_pretty(&v)?);
+            } else {
+                println!("samara orbit: `{}`", cfg.case_name());
+                println!(
+                    "periodic orbit: period {:.5}, shooting residual {:.1e} after {} iterations ({:.0} ms)",
+                    o.period,
+                    o.residual,
+                    o.iterations,
+                    clock.elapsed().as_secs_f64() * 1e3
+                );
+                println!(
+                    "  {}: largest non-trivial Floquet multiplier {:.4} (trivial {:.4}; multipliers good to about {:.0e})",
+                    o.verdict(),
+                    o.max_multiplier(),
+                    o.trivial.re,
+                    o.multiplier_tol
+                );
+                println!(
+                    "  mean / peak-to-peak: w_d {:.4} / {:.4}, Omega {:.4} / {:.4}, beta {:.2} / {:.2} deg, theta {:.2} / {:.2} deg",
+                    st.w_d_mean,
+                    st.w_d_amplitude,
+                    st.omega_mean,
+                    st.omega_amplitude,
+                    st.beta_mean_deg,
+                    st.beta_amplitude_deg,
+                    st.theta_mean_deg,
+                    st.theta_amplitude_deg
+                );
+            }
+        }
+        Err(e) => {
+            if args.json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(
+                        &serde_json::json!({"found": false, "reason": e.to_string()})
+                    )?
+                );
+            } else {
+                println!(
+                    "samara orbit: `{}`\nno periodic orbit found: {e}",
+                    cfg.case_name()
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The orbit branches born at the Hopf points of `branch`; rows for
+/// `orbits.csv` and a JSON summary.
+pub fn orbits_of_branch(
+    param: samara::continuation::Param,
+    branch: &Branch,
+    range: (f64, f64),
+) -> anyhow::Result<(Vec<Vec<String>>, Vec<serde_json::Value>)> {
+    let sys = SeedOrbit::new(samara::continuation::SeedProblem::new(param));
+    let mut rows = Vec::new();
+    let mut summary = Vec::new();
+    let pts = &branch.points;
+    for (i, pt) in pts.iter().enumerate() {
+        if pt.kind != PointKind::Hopf {
+            continue;
+        }
+        // The side where the equilibrium is unstable: along the branch, the
+        // side with more unstable eigenvalues.
+        let before = pts[..i].iter().rev().find(|q| q.kind == PointKind::Regular);
+        let after = pts[i + 1..].iter().find(|q| q.kind == PointKind::Regular);
+        let side = match (before, after) {
+            (Some(b), Some(a)) if a.unstable > b.unstable => (a.p - pt.p).signum(),
+            (Some(b), Some(_)) => (b.p - pt.p).signum(),
+            _ => 1.0,
+        };
+        let opts = OrbitOptions {
+            h0: 0.01,
+            h_max: 0.05,
+            h_min: 1e-5,
+            max_points: 30,
+            p_range: (range.0.min(range.1), range.0.max(range.1)),
+            p_scale: (range.1 - range.0).abs(),
+        };
+        match orbit::seed_orbits_from_hopf(&sys, pt, side, &opts) {
+            Ok(ob) => {
+                let stable: Vec<f64> = ob
+                    .points
+                    .iter()
+                    .filter(|p| p.orbit.verdict() == "stable")
+                    .map(|p| p.orbit.p)
+                    .collect();
+                summary.push(serde_json::json!({
+                    "hopf": pt.p,
+                    "criticality": ob.criticality,
+                    "points": ob.points.len(),
+                    "stable_orbits": stable.len(),
+                    "stable_from": stable.iter().copied().reduce(f64::min),
+                    "stable_to": stable.iter().copied().reduce(f64::max),
+                    "special": ob.points.iter().filter(|p| p.kind != "regular").map(|p| serde_json::json!({"type": p.kind, "p": p.orbit.p})).collect::<Vec<_>>(),
+                    "end": ob.end_reason,
+                }));
+                rows.extend(orbit::orbit_rows(&sys, summary.len() - 1, &ob));
+            }
+            Err(e) => summary.push(serde_json::json!({"hopf": pt.p, "error": e.to_string()})),
+        }
+    }
+    Ok((rows, summary))
+}
+
+/// Options of `samara frontier`.
+#[derive(clap::Args)]
+pub struct FrontierArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// The plane: twice KEY=START:STOP (default: the rod-position plane
+    /// geometry.rod.dx=0:0.3, geometry.rod.dy=0:0.425).
+    #[arg(long = "param", value_name = "KEY=START:STOP")]
+    pub params: Vec<String>,
+    /// Lines per direction.
+    #[arg(long, default_value_t = 18)]
+    pub lines: usize,
+    /// Output folder (default: out/frontier-<keys>-<case>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// A sweep folder over the same plane whose maps should show the
+    /// frontier (default: out/study-rod-position-<case> when it exists).
+    #[arg(long, value_name = "DIR")]
+    pub sweep: Option<PathBuf>,
+    /// Print frontier.json.
+    #[arg(long)]
+    pub json: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn range_arg(spec: &str) -> anyhow::Result<(String, f64, f64)> {
+    let bad =
+        |why: &str| Error::Request(format!("--param {spec}: {why} (expected KEY=START:STOP)"));
+    let (k, r) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
+    let (a, b) = r.split_once(':').ok_or_else(|| bad("no `:`"))?;
+    let a: f64 = a.trim().parse().map_err(|_| bad("START is not a number"))?;
+    let b: f64 = b.trim().parse().map_err(|_| bad("STOP is not a number"))?;
+    if k.trim().is_empty() {
+        return Err(bad("empty key").into());
+    }
+    Ok((k.trim().to_string(), a, b))
+}
+
+/// Runs `samara frontier`.
+pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
+    let preset = args.case.preset.as_deref().or(args
+        .case
+        .config
+        .is_none()
+        .then_some("thesis-geometry"));
+    let cfg = samara::config::resolve(preset, args.case.config.as_deref(), &args.case.sets)?;
+    let (k1, a, b, k2, c, d) = match args.params.len() {
+        0 => (
+            "geometry.rod.dx".to_string(),
+            0.0,
+            0.3,
+            "geometry.rod.dy".to_string(),
+            0.0,
+            0.425,
+        ),
+        2 => {
+            let (k1, a, b) = range_arg(&args.params[0])?;
+            let (k2, c, d) = range_arg(&args.params[1])?;
+            (k1, a, b, k2, c, d)
+        }
+        n => {
+            return Err(Error::Request(format!(
+                "samara frontier takes two --param flags (or none), not {n}"
+            ))
+            .into())
+        }
+    };
+    let short = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
+    let dir = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from("out").join(format!(
+            "frontier-{}-{}-{}",
+            short(&k1),
+            short(&k2),
+            cfg.case_name()
+        ))
+    });
+    let bar = Progress::new(1, "{pos}/{len} lines [{bar:30}] {eta} left", args.quiet);
+    let clock = std::time::Instant::now();
+    let f = samara::frontier::trace(&cfg, &k1, (a, b), &k2, (c, d), args.lines, &|n, t| {
+        bar.set(n as u64, t as u64)
+    })?;
+    bar.finish();
+    let wall = clock.elapsed().as_secs_f64();
+    let cmd = std::env::args().collect::<Vec<_>>().join(" ");
+    samara::frontier::write(&dir, &f, &cmd, wall)?;
+    let (_, html) = samara::report::plot_and_report(&dir)?;
+    // Draw it over the matching sweep's maps.
+    let sweep = args.sweep.clone().or_else(|| {
+        let p = PathBuf::from("out").join(format!("study-rod-position-{}", cfg.case_name()));
+        (args.params.is_empty() && p.join("sweep.json").exists()).then_some(p)
+    });
+    let mut overlaid = None;
+    if let Some(s) = sweep {
+        if sweep_matches(&s, &k1, &k2) {
+            for file in ["frontier.json", "frontier.csv"] {
+                std::fs::copy(dir.join(file), s.join(file))
+                    .map_err(|e| Error::io(s.join(file), e))?;
+            }
+            samara::report::plot_and_report(&s)?;
+            overlaid = Some(s);
+        } else {
+            eprintln!(
+                "note: {} is not a sweep over {k1} × {k2}; frontier not drawn on it",
+                s.display()
+            );
+        }
+    }
+    if args.json {
+        let text = std::fs::read_to_string(dir.join("frontier.json"))?;
+        print!("{text}");
+        return Ok(());
+    }
+    println!(
+        "samara frontier: {k1} × {k2} on `{}` ({} lines per direction, {:.1} s)",
+        cfg.case_name(),
+        f.lines,
+        wall
+    );
+    let stable = f.points.iter().filter(|p| p.bounds_stable).count();
+    println!("  {} bifurcation points located ({stable} bound stable autorotation), tolerance {:.1e} / {:.1e}", f.points.len(), f.tolerance[0], f.tolerance[1]);
+    for c in &f.curves {
+        let (p0, p1) = (c.points[0], c.points[c.points.len() - 1]);
+        println!(
+            "  {:<5} curve, {} points, from ({:.4}, {:.4}) to ({:.4}, {:.4})",
+            c.kind.as_str(),
+            c.points.len(),
+            p0.0,
+            p0.1,
+            p1.0,
+            p1.1
+        );
+    }
+    if f.curves.is_empty() {
+        println!("  no frontier of stable autorotation in this plane");
+    }
+    println!("output: {} ({})", dir.display(), html.display());
+    if let Some(s) = overlaid {
+        println!("drawn over the maps of {}", s.display());
+    }
+    Ok(())
+}
+
+fn sweep_matches(dir: &Path, k1: &str, k2: &str) -> bool {
+    std::fs::read_to_string(dir.join("sweep.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .is_some_and(|v| v["axes"][0]["key"] == k1 && v["axes"][1]["key"] == k2)
+}
+
+/// Options of `samara regime`.
+#[derive(clap::Args)]
+pub struct RegimeArgs {
+    /// A 2-D sweep folder (samara sweep or samara study rod-position).
+    pub dir: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Runs `samara regime`.
+pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
+    let bar = Progress::new(1, "{pos}/{len} points [{bar:30}] {eta} left", args.quiet);
+    let clock = std::time::Instant::now();
+    let pts = samara::frontier::regime_map(&args.dir, &|n, t| bar.set(n as u64, t as u64))?;
+    bar.finish();
+    samara::frontier::write_regime(&args.dir, &pts)?;
+    let (_, html) = samara::report::plot_and_report(&args.dir)?;
+    let count = |r: &str| pts.iter().filter(|p| p.regime == r).count();
+    println!(
+        "samara regime: {} points in {:.1} s: {} steady, {} oscillating, {} unresolved, {} none, {} invalid",
+        pts.len(),
+        clock.elapsed().as_secs_f64(),
+        count("steady"),
+        count("oscillating"),
+        count("unresolved"),
+        count("none"),
+        count("invalid")
+    );
+    let outside: Vec<&samara::frontier::RegimePoint> =
+        pts.iter().filter(|p| p.outside_basin).collect();
+    if !outside.is_empty() {
+        println!(
+            "  {} points have a stable state that the drop from rest did not reach (outside its basin of attraction)",
+            outside.len()
+        );
+    }
+    let unexplained: Vec<String> = pts
+        .iter()
+        .filter(|p| p.simulation == "autorotating" && p.regime == "unresolved")
+        .map(|p| format!("({}, {})", p.x, p.y))
+        .collect();
+    if unexplained.is_empty() {
+        println!(
+            "  every point where the simulation autorotates has a stable equilibrium or orbit"
+        );
+    } else {
+        println!(
+            "  autorotating in simulation without a stable equilibrium or periodic orbit (quasi-periodic wobble or slow transient, usually next to a frontier): {}",
+            unexplained.join(" ")
+        );
+    }
+    println!(
+        "output: {}/regime.csv ({})",
+        args.dir.display(),
+        html.display()
+    );
+    Ok(())
+}

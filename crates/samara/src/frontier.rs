@@ -1,0 +1,551 @@
+//! Two-parameter stability frontiers and regime maps.
+//!
+//! The frontier is traced by following boundaries with refinement: along
+//! many lines of the plane (each key fixed in turn at evenly spaced values)
+//! the equilibrium branch is continued in the other key, and every fold and
+//! Hopf point where the steady autorotation gains or loses stability is
+//! located by bisection along the branch to the continuation's tolerance
+//! (1e-7 of the range). The points of each kind are then joined into
+//! curves; their accuracy is the location tolerance along the line, their
+//! resolution the line spacing.
+//!
+//! The regime map classifies each point of a 2-D sweep as steady (a stable
+//! equilibrium), oscillating (a stable periodic orbit) or none, with the
+//! equilibrium and orbit solvers, and flags seeds whose drop from rest
+//! tumbled although a stable state exists (outside its basin).
+
+use crate::config::Config;
+use crate::continuation::{self, Options, Param, PointKind, SeedProblem};
+use crate::error::{Error, Result};
+use crate::orbit::{self, SeedOrbit};
+use crate::seed::Seed;
+use crate::steady;
+use crate::study::{fmt_f64, point_config, Axis, Table};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::Path;
+
+/// One located frontier point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FrontierPoint {
+    /// `fold`, `hopf` or `branch_point`.
+    pub kind: PointKind,
+    /// First key's value.
+    pub p1: f64,
+    /// Second key's value.
+    pub p2: f64,
+    /// Which key was continued (1 or 2); the other was fixed.
+    pub along: u8,
+    /// Whether the point bounds a stable part of its branch (a frontier of
+    /// stable autorotation) rather than a bifurcation among unstable states.
+    pub bounds_stable: bool,
+    /// Steady quantities there.
+    pub w_d: f64,
+    /// Spin there.
+    pub omega: f64,
+    /// Coning there [deg].
+    pub beta_deg: f64,
+}
+
+/// A frontier curve.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    /// Kind of its points.
+    pub kind: PointKind,
+    /// Points in order.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A traced frontier.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Frontier {
+    /// First key.
+    pub key1: String,
+    /// Second key.
+    pub key2: String,
+    /// Range of the first key.
+    pub range1: (f64, f64),
+    /// Range of the second key.
+    pub range2: (f64, f64),
+    /// Every located point.
+    pub points: Vec<FrontierPoint>,
+    /// The stability frontier as curves (points that bound stable branches).
+    pub curves: Vec<Curve>,
+    /// Location tolerance along each line, in that line's key.
+    pub tolerance: [f64; 2],
+    /// Lines per direction.
+    pub lines: usize,
+}
+
+/// The bifurcations of one line: `fixed` is the other key's value.
+fn line_points(
+    base: &Config,
+    key: &str,
+    range: (f64, f64),
+    other: &str,
+    fixed: f64,
+    along: u8,
+) -> Vec<FrontierPoint> {
+    let Ok(cfg) = base.with_number(other, fixed) else {
+        return Vec::new();
+    };
+    let prob = SeedProblem::new(Param::Key {
+        base: Box::new(cfg.clone()),
+        key: key.to_string(),
+    });
+    let mut opts = Options::new(range.0, range.1);
+    opts.max_points = 600;
+    let Ok(branch) = continuation::continue_range(&prob, &cfg, range.0, range.1, &opts) else {
+        return Vec::new();
+    };
+    let pts = &branch.points;
+    let mut out = Vec::new();
+    for (i, pt) in pts.iter().enumerate() {
+        if !matches!(
+            pt.kind,
+            PointKind::Fold | PointKind::Hopf | PointKind::BranchPoint
+        ) {
+            continue;
+        }
+        // Stable on either side along the branch?
+        let before = pts[..i]
+            .iter()
+            .rev()
+            .find(|q| q.kind == PointKind::Regular || q.kind == PointKind::Start);
+        let after = pts[i + 1..]
+            .iter()
+            .find(|q| q.kind == PointKind::Regular || q.kind == PointKind::End);
+        let bounds_stable =
+            before.is_some_and(|q| q.unstable == 0) || after.is_some_and(|q| q.unstable == 0);
+        let q = prob.seed(pt.p).ok().map(|s| {
+            steady::Equilibrium {
+                x: steady::X::from_column_slice(pt.x.as_slice()),
+                residual: 0.0,
+                iterations: 0,
+            }
+            .quantities(&s)
+        });
+        let (p1, p2) = if along == 1 {
+            (pt.p, fixed)
+        } else {
+            (fixed, pt.p)
+        };
+        out.push(FrontierPoint {
+            kind: pt.kind,
+            p1,
+            p2,
+            along,
+            bounds_stable,
+            w_d: q.map_or(f64::NAN, |q| q.w_d),
+            omega: q.map_or(f64::NAN, |q| q.omega),
+            beta_deg: q.map_or(f64::NAN, |q| q.beta_deg),
+        });
+    }
+    out
+}
+
+/// Traces the stability frontier in the plane of `key1 ∈ range1` and
+/// `key2 ∈ range2`, with `lines` lines in each direction, in parallel.
+pub fn trace(
+    base: &Config,
+    key1: &str,
+    range1: (f64, f64),
+    key2: &str,
+    range2: (f64, f64),
+    lines: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Frontier> {
+    for (k, r) in [(key1, range1), (key2, range2)] {
+        base.with_number(k, r.0).map_err(|e| match e {
+            Error::Config(m) => Error::Request(format!("--param {k}: {m}")),
+            other => other,
+        })?;
+        if !(r.0.is_finite() && r.1.is_finite() && r.0 != r.1) {
+            return Err(Error::Request(format!(
+                "--param {k}={}:{}: the range must be finite and not empty",
+                r.0, r.1
+            )));
+        }
+    }
+    let lines = lines.max(2);
+    let jobs: Vec<(u8, f64)> = (0..lines)
+        .map(|j| {
+            (
+                1u8,
+                range2.0 + (range2.1 - range2.0) * j as f64 / (lines - 1) as f64,
+            )
+        })
+        .chain((0..lines).map(|j| {
+            (
+                2u8,
+                range1.0 + (range1.1 - range1.0) * j as f64 / (lines - 1) as f64,
+            )
+        }))
+        .collect();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let total = jobs.len();
+    progress(0, total);
+    let mut points: Vec<FrontierPoint> = jobs
+        .par_iter()
+        .flat_map_iter(|&(along, fixed)| {
+            let pts = if along == 1 {
+                line_points(base, key1, range1, key2, fixed, 1)
+            } else {
+                line_points(base, key2, range2, key1, fixed, 2)
+            };
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(n, total);
+            pts
+        })
+        .collect();
+    points.sort_by(|a, b| {
+        (a.along, a.p2, a.p1)
+            .partial_cmp(&(b.along, b.p2, b.p1))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let curves = join_curves(&points, range1, range2, lines);
+    Ok(Frontier {
+        key1: key1.into(),
+        key2: key2.into(),
+        range1,
+        range2,
+        points,
+        curves,
+        tolerance: [
+            1e-7 * (range1.1 - range1.0).abs(),
+            1e-7 * (range2.1 - range2.0).abs(),
+        ],
+        lines,
+    })
+}
+
+/// Joins frontier points of the same kind into curves by nearest-neighbour
+/// chaining in coordinates scaled by the ranges (a gap of more than three
+/// line spacings starts a new curve).
+fn join_curves(
+    points: &[FrontierPoint],
+    r1: (f64, f64),
+    r2: (f64, f64),
+    lines: usize,
+) -> Vec<Curve> {
+    let (s1, s2) = ((r1.1 - r1.0).abs(), (r2.1 - r2.0).abs());
+    let gap = 3.0 / (lines.max(2) - 1) as f64;
+    let mut curves = Vec::new();
+    for kind in [PointKind::Fold, PointKind::Hopf] {
+        let mut left: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p.kind == kind && p.bounds_stable)
+            .map(|p| (p.p1, p.p2))
+            .collect();
+        // Drop near-duplicates found along both directions.
+        left.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+        left.dedup_by(|a, b| ((a.0 - b.0) / s1).hypot((a.1 - b.1) / s2) < 1e-4);
+        let dist = |a: (f64, f64), b: (f64, f64)| ((a.0 - b.0) / s1).hypot((a.1 - b.1) / s2);
+        while !left.is_empty() {
+            // Start at an end: the point farthest from the centroid.
+            let (cx, cy) = left
+                .iter()
+                .fold((0.0, 0.0), |acc, p| (acc.0 + p.0, acc.1 + p.1));
+            let c = (cx / left.len() as f64, cy / left.len() as f64);
+            let k0 = (0..left.len())
+                .max_by(|&a, &b| dist(left[a], c).total_cmp(&dist(left[b], c)))
+                .unwrap_or(0);
+            let mut curve = vec![left.remove(k0)];
+            loop {
+                let last = *curve.last().expect("non-empty");
+                let Some(k) = (0..left.len())
+                    .min_by(|&a, &b| dist(left[a], last).total_cmp(&dist(left[b], last)))
+                else {
+                    break;
+                };
+                if dist(left[k], last) > gap {
+                    break;
+                }
+                curve.push(left.remove(k));
+            }
+            curves.push(Curve {
+                kind,
+                points: curve,
+            });
+        }
+    }
+    curves
+}
+
+/// Columns of `frontier.csv`.
+pub const FRONTIER_COLUMNS: &[&str] = &[
+    "kind",
+    "p1",
+    "p2",
+    "along",
+    "bounds_stable",
+    "w_d",
+    "omega",
+    "beta_deg",
+];
+
+/// Writes `frontier.csv` and `frontier.json`.
+pub fn write(dir: &Path, f: &Frontier, command: &str, wall_s: f64) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let table = Table {
+        header: FRONTIER_COLUMNS.iter().map(|s| s.to_string()).collect(),
+        rows: f
+            .points
+            .iter()
+            .map(|p| {
+                vec![
+                    p.kind.as_str().to_string(),
+                    fmt_f64(p.p1),
+                    fmt_f64(p.p2),
+                    p.along.to_string(),
+                    p.bounds_stable.to_string(),
+                    fmt_f64(p.w_d),
+                    fmt_f64(p.omega),
+                    fmt_f64(p.beta_deg),
+                ]
+            })
+            .collect(),
+    };
+    table.write(&dir.join("frontier.csv"))?;
+    let v = serde_json::json!({
+        "command": command,
+        "key1": f.key1, "key2": f.key2,
+        "range1": [f.range1.0, f.range1.1], "range2": [f.range2.0, f.range2.1],
+        "lines": f.lines,
+        "tolerance": f.tolerance,
+        "points": f.points.len(),
+        "curves": f.curves,
+        "wall_s": wall_s,
+    });
+    let path = dir.join("frontier.json");
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&v).expect("json") + "\n",
+    )
+    .map_err(|e| Error::io(&path, e))
+}
+
+/// Distance (in range-scaled coordinates) from `(p1, p2)` to the nearest
+/// frontier curve of `kind`.
+pub fn distance_to_curves(f: &Frontier, kind: PointKind, p1: f64, p2: f64) -> f64 {
+    let (s1, s2) = (
+        (f.range1.1 - f.range1.0).abs(),
+        (f.range2.1 - f.range2.0).abs(),
+    );
+    let q = (p1 / s1, p2 / s2);
+    let mut best = f64::INFINITY;
+    for c in f.curves.iter().filter(|c| c.kind == kind) {
+        let pts: Vec<(f64, f64)> = c.points.iter().map(|p| (p.0 / s1, p.1 / s2)).collect();
+        if pts.len() == 1 {
+            best = best.min((pts[0].0 - q.0).hypot(pts[0].1 - q.1));
+        }
+        for w in pts.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            let l2 = dx * dx + dy * dy;
+            let t = if l2 > 0.0 {
+                (((q.0 - a.0) * dx + (q.1 - a.1) * dy) / l2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            best = best.min((a.0 + t * dx - q.0).hypot(a.1 + t * dy - q.1));
+        }
+    }
+    best
+}
+
+/// The regime of one point of a 2-D sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RegimePoint {
+    /// Row index in `results.csv`.
+    pub index: usize,
+    /// First axis value.
+    pub x: f64,
+    /// Second axis value.
+    pub y: f64,
+    /// Outcome of the drop from rest (the sweep's simulation).
+    pub simulation: String,
+    /// `steady`, `oscillating`, `unresolved` (autorotating in simulation but
+    /// no stable equilibrium or periodic orbit found), `none` or `invalid`.
+    pub regime: String,
+    /// Whether the equilibrium found is stable (none when none was found).
+    pub eq_stable: Option<bool>,
+    /// Period of the stable orbit, when oscillating.
+    pub orbit_period: Option<f64>,
+    /// Largest non-trivial Floquet multiplier, when an orbit was found.
+    pub orbit_max_multiplier: Option<f64>,
+    /// A stable state exists but the drop from rest did not reach it.
+    pub outside_basin: bool,
+}
+
+/// Classifies every point of the 2-D sweep in `dir` (re-simulating each
+/// point for its end state), in parallel.
+pub fn regime_map(
+    dir: &Path,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Vec<RegimePoint>> {
+    let rec: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("sweep.json"))
+            .map_err(|e| Error::io(dir.join("sweep.json"), e))?,
+    )
+    .map_err(|e| Error::Request(format!("{}: {e}", dir.join("sweep.json").display())))?;
+    let base = Config::from_toml_str(rec["base_config"].as_str().unwrap_or(""), None)?;
+    let axes: Vec<Axis> = rec["axes"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default()
+        .iter()
+        .map(|a| {
+            Axis::numbers(
+                a["key"].as_str().unwrap_or(""),
+                a["values"]
+                    .as_array()
+                    .cloned()
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|v| v.as_f64().unwrap_or(f64::NAN)),
+            )
+        })
+        .collect();
+    if axes.len() != 2
+        || axes.iter().any(|a| {
+            a.values
+                .iter()
+                .any(|v| v.as_float().is_none_or(|f| !f.is_finite()))
+        })
+    {
+        return Err(Error::Request(format!(
+            "{}: a regime map needs a sweep over two numeric keys",
+            dir.display()
+        )));
+    }
+    let sweep = crate::study::Sweep {
+        name: String::new(),
+        base: base.clone(),
+        axes: axes.clone(),
+        command: String::new(),
+    };
+    let n = sweep.len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let out: Vec<RegimePoint> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let values = sweep.point(i);
+            let (x, y) = (
+                values[0].as_float().unwrap_or(f64::NAN),
+                values[1].as_float().unwrap_or(f64::NAN),
+            );
+            let r = classify(&base, &axes, &values, i, x, y);
+            progress(
+                done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1,
+                n,
+            );
+            r
+        })
+        .collect();
+    Ok(out)
+}
+
+fn classify(
+    base: &Config,
+    axes: &[Axis],
+    values: &[&toml::Value],
+    index: usize,
+    x: f64,
+    y: f64,
+) -> RegimePoint {
+    let mut rp = RegimePoint {
+        index,
+        x,
+        y,
+        simulation: "invalid".into(),
+        regime: "invalid".into(),
+        eq_stable: None,
+        orbit_period: None,
+        orbit_max_multiplier: None,
+        outside_basin: false,
+    };
+    let Ok(cfg) = point_config(base, axes, values) else {
+        return rp;
+    };
+    let Ok(seed) = Seed::from_config(&cfg) else {
+        return rp;
+    };
+    let Ok(sim) = crate::sim::simulate(&seed, &cfg, &mut crate::sim::NoObserver) else {
+        return rp;
+    };
+    rp.simulation = sim.summary.outcome.as_str().into();
+    let autorotating = sim.summary.outcome == crate::analysis::Outcome::Autorotating;
+    let opts = steady::Newton::default();
+    let eq = steady::solve(&seed, &steady::x_of_state(&sim.final_state), &opts)
+        .or_else(|_| steady::solve(&seed, &steady::default_guess(), &opts));
+    if let Ok(eq) = &eq {
+        let stable = steady::stability(&seed, eq).stable;
+        rp.eq_stable = Some(stable);
+        if stable {
+            rp.regime = "steady".into();
+            rp.outside_basin = !autorotating;
+            return rp;
+        }
+    }
+    if autorotating {
+        // The parameter of the orbit system is irrelevant here: one seed.
+        let prob = SeedProblem::new(Param::Homotopy {
+            seed: Box::new(seed.clone()),
+            i0: seed.mass.inertia_b,
+            i1: seed.mass.inertia_b,
+        });
+        let sys = SeedOrbit::new(prob);
+        if let Ok(o) = orbit::seed_orbit_from_simulation(&sys, 0.0, &sim.final_state) {
+            rp.orbit_period = Some(o.period);
+            rp.orbit_max_multiplier = Some(o.max_multiplier());
+            if o.stable() {
+                rp.regime = "oscillating".into();
+                return rp;
+            }
+        }
+    }
+    // Autorotating in simulation but neither a stable equilibrium nor a
+    // periodic orbit: a quasi-periodic wobble or a slow transient, typically
+    // next to a frontier. Said so rather than called "none".
+    rp.regime = if autorotating { "unresolved" } else { "none" }.into();
+    rp
+}
+
+/// Columns of `regime.csv`.
+pub const REGIME_COLUMNS: &[&str] = &[
+    "index",
+    "x",
+    "y",
+    "simulation",
+    "regime",
+    "eq_stable",
+    "orbit_period",
+    "orbit_max_multiplier",
+    "outside_basin",
+];
+
+/// Writes `regime.csv` into the sweep folder.
+pub fn write_regime(dir: &Path, pts: &[RegimePoint]) -> Result<()> {
+    let opt = |v: Option<f64>| v.map_or_else(String::new, fmt_f64);
+    let table = Table {
+        header: REGIME_COLUMNS.iter().map(|s| s.to_string()).collect(),
+        rows: pts
+            .iter()
+            .map(|p| {
+                vec![
+                    p.index.to_string(),
+                    fmt_f64(p.x),
+                    fmt_f64(p.y),
+                    p.simulation.clone(),
+                    p.regime.clone(),
+                    p.eq_stable.map_or_else(String::new, |b| b.to_string()),
+                    opt(p.orbit_period),
+                    opt(p.orbit_max_multiplier),
+                    p.outside_basin.to_string(),
+                ]
+            })
+            .collect(),
+    };
+    table.write(&dir.join("regime.csv"))
+}
