@@ -476,16 +476,22 @@ fn classify(
     };
     rp.simulation = sim.summary.outcome.as_str().into();
     let autorotating = sim.summary.outcome == crate::analysis::Outcome::Autorotating;
+    // Several equilibria can coexist: a stable one from any of the guesses
+    // (the flight's end state, the default near the thesis autorotation)
+    // makes the point steady.
     let opts = steady::Newton::default();
-    let eq = steady::solve(&seed, &steady::x_of_state(&sim.final_state), &opts)
-        .or_else(|_| steady::solve(&seed, &steady::default_guess(), &opts));
-    if let Ok(eq) = &eq {
-        let stable = steady::stability(&seed, eq).stable;
-        rp.eq_stable = Some(stable);
-        if stable {
-            rp.regime = "steady".into();
-            rp.outside_basin = !autorotating;
-            return rp;
+    for guess in [
+        steady::x_of_state(&sim.final_state),
+        steady::default_guess(),
+    ] {
+        if let Ok(eq) = steady::solve(&seed, &guess, &opts) {
+            let stable = steady::stability(&seed, &eq).stable;
+            rp.eq_stable = Some(rp.eq_stable.unwrap_or(false) || stable);
+            if stable {
+                rp.regime = "steady".into();
+                rp.outside_basin = !autorotating;
+                return rp;
+            }
         }
     }
     if autorotating {

@@ -293,3 +293,79 @@ fn regime_map_explains_every_autorotating_point() {
     let (figs, _) = samara::report::plot_and_report(dir.path()).unwrap();
     assert!(figs.iter().any(|f| f.name == "regime"));
 }
+
+#[test]
+fn a_weak_start_is_outside_the_basin_of_a_stable_state() {
+    // MODEL §6.1: the thesis seed released with Ω₀ = 0.3 tumbles, although
+    // its steady autorotation is stable.
+    let sweep = Sweep {
+        name: "basin".into(),
+        base: Config::default(),
+        axes: vec![
+            Axis::numbers("initial.omega0", [0.3, 1.0]),
+            Axis::numbers("fluid.density_ratio", [290.0, 300.0]),
+        ],
+        command: "test".into(),
+    };
+    let dir = tempfile::tempdir().unwrap();
+    sweep
+        .run(
+            &Simulate::default(),
+            dir.path(),
+            &SweepOptions::default(),
+            &|_, _| {},
+        )
+        .unwrap();
+    let pts = samara::frontier::regime_map(dir.path(), &|_, _| {}).unwrap();
+    for p in &pts {
+        assert_eq!(p.regime, "steady", "{p:?}");
+        assert_eq!(p.outside_basin, p.x == 0.3, "{p:?}");
+    }
+}
+
+#[test]
+fn rod_position_autorotation_is_explained_by_the_solvers() {
+    let base = samara::config::resolve_with(
+        Some("thesis-geometry"),
+        &samara::studies::Study::RodPosition.defaults(),
+        None,
+        &[],
+    )
+    .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    samara::studies::run(
+        samara::studies::Study::RodPosition,
+        &base,
+        dir.path(),
+        &SweepOptions::default(),
+        "test",
+        &|_, _| {},
+    )
+    .unwrap();
+    let pts = samara::frontier::regime_map(dir.path(), &|_, _| {}).unwrap();
+    let f = samara::frontier::trace(
+        &base,
+        "geometry.rod.dx",
+        (0.0, 0.3),
+        "geometry.rod.dy",
+        (0.0, 0.425),
+        18,
+        &|_, _| {},
+    )
+    .unwrap();
+    let mut autorotating = 0;
+    for p in &pts {
+        if p.simulation == "autorotating" {
+            autorotating += 1;
+            if p.regime != "steady" && p.regime != "oscillating" {
+                // One grid step is 0.015 in dx, 0.025 in dy: 0.05 and 0.06 of the plane.
+                let d = [PointKind::Fold, PointKind::Hopf]
+                    .iter()
+                    .map(|&k| samara::frontier::distance_to_curves(&f, k, p.x, p.y))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(d <= 0.06, "{p:?} is {d} from the frontier");
+            }
+        }
+    }
+    assert!(autorotating > 10);
+}
