@@ -81,6 +81,14 @@ impl CaseArgs {
 }
 
 fn main() -> ExitCode {
+    // Exit quietly when the reader of our output goes away (`samara … | head`),
+    // as command-line tools do, instead of failing on the broken pipe.
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of SIGPIPE before any
+    // thread is started has no other effect.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run(args) => run::run(&args),

@@ -308,3 +308,38 @@ proptest! {
         prop_assert!(!err.contains("panicked"), "{a} {b}: {err}");
     }
 }
+
+#[test]
+fn a_closed_pipe_does_not_make_samara_panic() {
+    use std::io::Read;
+    use std::process::Stdio;
+    let dir = tempfile::tempdir().unwrap();
+    // `samara study` prints its summary, then draws figures for a while,
+    // then prints again: that second write meets the closed pipe.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_samara"))
+        .args([
+            "study",
+            "rod-mass",
+            "--quiet",
+            "--out",
+            dir.path().to_str().unwrap(),
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Read one byte, then hang up, as `samara … | head -c 1` does.
+    let mut out = child.stdout.take().unwrap();
+    let mut byte = [0u8; 1];
+    let _ = out.read(&mut byte);
+    drop(out);
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    let _ = child.wait();
+    assert!(!err.contains("panicked"), "{err}");
+}
