@@ -107,12 +107,12 @@ fn table(case: &str, r: &SteadyReport, wall: f64) -> String {
     let _ = writeln!(
         s,
         "  w_d = {:.5}   Omega = {:.5}   lambda = {:.4}   beta = {:.3} deg   theta = {:.3} deg   R_g = {:.4}",
-        r.w_d, r.omega, r.lambda, r.beta_deg, r.theta_deg, r.r_gyration
+        r.steady.w_d, r.steady.omega, r.steady.lambda, r.steady.beta_deg, r.steady.theta_deg, r.steady.r_gyration
     );
     let _ = writeln!(
         s,
         "  u_B = ({:.5}, {:.5}, {:.5})",
-        r.u_body[0], r.u_body[1], r.u_body[2]
+        r.steady.u_body[0], r.steady.u_body[1], r.steady.u_body[2]
     );
     let _ = writeln!(
         s,

@@ -1,19 +1,8 @@
 //! `samara inertia` end to end: the JSON contract (MODEL §4.1–4.3 values)
 //! and every validation rule reported with exit status 2 and the field name.
 
-use std::process::Command;
-
-fn samara(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_samara"))
-        .args(args)
-        .output()
-        .expect("run samara");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::samara;
 
 #[test]
 fn json_reproduces_model_4() {

@@ -1,21 +1,12 @@
 //! `samara run` end to end: the output folder contract, outcomes, and bad
 //! input (exit status 2 naming the key, never a panic).
 
+mod common;
+use common::samara;
+
 use proptest::prelude::*;
 use std::path::Path;
 use std::process::Command;
-
-fn samara(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_samara"))
-        .args(args)
-        .output()
-        .expect("run samara");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn json(path: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()

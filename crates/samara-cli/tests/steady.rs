@@ -1,18 +1,7 @@
 //! `samara steady` and `samara continue` end to end.
 
-use std::process::Command;
-
-fn samara(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_samara"))
-        .args(args)
-        .output()
-        .expect("run samara");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::samara;
 
 #[test]
 fn steady_json_contract() {

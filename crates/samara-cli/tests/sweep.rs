@@ -1,20 +1,11 @@
 //! `samara sweep` and `samara study` end to end: flags, exit codes, and a
 //! real kill-and-resume.
 
+mod common;
+use common::samara;
+
 use std::path::Path;
 use std::process::{Command, Stdio};
-
-fn samara(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_samara"))
-        .args(args)
-        .output()
-        .expect("run samara");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 /// `results.csv` without its last column (`wall_s`, a measurement).
 fn results(dir: &Path) -> Vec<String> {

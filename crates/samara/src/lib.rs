@@ -9,13 +9,19 @@
 //! The physics stages run in a fixed order:
 //! [`geometry`] → [`mass`] → [`aero`] (together the immutable [`Seed`]) →
 //! [`dynamics`] → [`integrate`] → [`analysis`], driven by [`sim::simulate`].
-//! On top sit [`study`] (sweeps), [`steady`] (equilibria and continuation),
-//! [`plot`] and [`report`].
+//! On top sit [`study`] and [`studies`] (sweeps), [`steady`] and
+//! [`continuation`] (equilibria, their stability and bifurcations),
+//! [`orbit`] and [`frontier`] (wobbling autorotation, stability frontiers,
+//! regime maps), and [`output`], [`plot`] and [`report`] (files, figures,
+//! pages).
 //!
 //! Everything is non-dimensional (MODEL §1): lengths in the maximum chord
 //! `c`, velocities in `sqrt(g c)`, times in `sqrt(c/g)`.
 
 #![warn(missing_docs)]
+// Units are written in brackets, `[c]`, `[deg]`, as in the specification;
+// rustdoc would read them as links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod aero;
 pub mod analysis;

@@ -236,17 +236,7 @@ impl OrbitSystem for SeedOrbit {
         let z = z_of_chart(c.as_slice());
         let (dz, _) = sys.eval(0.0, &z);
         // d(β, θ)/dt from dg/dt by the chain rule on the chart.
-        let (b, th) = (c[6], c[7]);
-        let h = 1e-7;
-        let gb = (steady::gravity(b + h, th) - steady::gravity(b - h, th)) / (2.0 * h);
-        let gt = (steady::gravity(b, th + h) - steady::gravity(b, th - h)) / (2.0 * h);
-        let dg = Vector3::new(dz[6], dz[7], dz[8]);
-        let a = nalgebra::Matrix3x2::from_columns(&[gb, gt]);
-        let ata = a.transpose() * a;
-        let sol = ata
-            .try_inverse()
-            .map(|inv| inv * (a.transpose() * dg))
-            .unwrap_or_else(nalgebra::Vector2::zeros);
+        let sol = steady::gravity_chart_map(c[6], c[7]) * Vector3::new(dz[6], dz[7], dz[8]);
         Ok(DVector::from_column_slice(&[
             dz[0], dz[1], dz[2], dz[3], dz[4], dz[5], sol[0], sol[1],
         ]))
@@ -643,20 +633,8 @@ pub fn chart_eigenvector(
     lambda: Complex<f64>,
 ) -> Vec<Complex<f64>> {
     let v = steady::eigenvector(seed, eq, lambda);
-    let (b, th) = (eq.x[4], eq.x[5]);
-    let h = 1e-7;
-    let gb = (steady::gravity(b + h, th) - steady::gravity(b - h, th)) / (2.0 * h);
-    let gt = (steady::gravity(b, th + h) - steady::gravity(b, th - h)) / (2.0 * h);
-    let a = nalgebra::Matrix3x2::from_columns(&[gb, gt]);
-    let pinv = (a.transpose() * a)
-        .try_inverse()
-        .unwrap_or_else(nalgebra::Matrix2::zeros)
-        * a.transpose();
-    let re = pinv * Vector3::new(v[6].re, v[7].re, v[8].re);
-    let im = pinv * Vector3::new(v[6].im, v[7].im, v[8].im);
     let mut out: Vec<Complex<f64>> = v[..6].to_vec();
-    out.push(Complex::new(re[0], im[0]));
-    out.push(Complex::new(re[1], im[1]));
+    out.extend(steady::gravity_to_chart(eq.x[4], eq.x[5], &v[6..9]));
     out
 }
 

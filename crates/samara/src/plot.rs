@@ -164,6 +164,21 @@ fn thin(p: &[(f64, f64)], n: usize) -> Vec<(f64, f64)> {
     out
 }
 
+/// Draws the series legend of a chart in the common style.
+fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    pos: SeriesLabelPosition,
+) -> Draw<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .label_font(("sans-serif", 12))
+        .position(pos)
+        .draw()
+        .map_err(de)
+}
+
 /// A line of a 2-D panel.
 struct Line<'a> {
     label: &'a str,
@@ -250,14 +265,7 @@ fn line_panel<DB: DrawingBackend>(
             .legend(|(x, y)| Cross::new((x + 9, y), 5, GREY_.stroke_width(2)));
     }
     if lines.len() > 1 || !marks.is_empty() || !markers.is_empty() {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .label_font(("sans-serif", 13))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(de)?;
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     }
     let (xr, yr) = chart.plotting_area().get_pixel_range();
     Ok(Panel {
@@ -707,13 +715,7 @@ fn trajectory_3d<DB: DrawingBackend>(
         .map_err(de)?
         .label("CG")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE_.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .label_font(("sans-serif", 13))
-        .draw()
-        .map_err(de)?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     let (xr, yr) = area.get_pixel_range();
     Ok(Panel {
         title: "trajectory".into(),
@@ -779,13 +781,7 @@ fn top_view<DB: DrawingBackend>(
             .label("release")
             .legend(|(x, y)| Circle::new((x + 9, y), 4, BLACK.filled()));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .label_font(("sans-serif", 13))
-        .draw()
-        .map_err(de)?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     let (xr, yr) = chart.plotting_area().get_pixel_range();
     Ok(Panel {
         title: "top view".into(),
@@ -1241,14 +1237,7 @@ fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>> {
                         .label("base case")
                         .legend(|(x, y)| Circle::new((x + 7, y), 5, BLACK.stroke_width(2)));
                 }
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.9))
-                    .border_style(BLACK.mix(0.4))
-                    .label_font(("sans-serif", 12))
-                    .position(SeriesLabelPosition::UpperRight)
-                    .draw()
-                    .map_err(de)?;
+                legend(&mut chart, SeriesLabelPosition::UpperRight)?;
                 let (pxr, pyr) = chart.plotting_area().get_pixel_range();
                 // Colour bar.
                 let mut cb = ChartBuilder::on(&bar)
@@ -1469,14 +1458,7 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
                     .legend(|(x, y)| Cross::new((x + 7, y), 5, BLACK.stroke_width(2)));
             }
             draw_frontier(&mut chart, &frontier)?;
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.9))
-                .border_style(BLACK.mix(0.4))
-                .label_font(("sans-serif", 12))
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()
-                .map_err(de)?;
+            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
             let (pxr, pyr) = chart.plotting_area().get_pixel_range();
             Ok(FigureInfo {
             name: name.into(),
@@ -1563,13 +1545,7 @@ pub fn frontier_figure(dir: &Path) -> Result<FigureInfo> {
                 .map_err(de)?
                 .label("bifurcation among unstable states")
                 .legend(|(x, y)| Cross::new((x + 7, y), 4, GREY_.stroke_width(1)));
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.9))
-                .border_style(BLACK.mix(0.4))
-                .label_font(("sans-serif", 12))
-                .draw()
-                .map_err(de)?;
+            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
             let (pxr, pyr) = chart.plotting_area().get_pixel_range();
             Ok(FigureInfo {
             name: name.into(),
@@ -1741,14 +1717,7 @@ fn timestep_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
                         .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
                         .map_err(de)?;
                 }
-                chart
-                    .configure_series_labels()
-                    .position(SeriesLabelPosition::LowerRight)
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK.mix(0.4))
-                    .label_font(("sans-serif", 13))
-                    .draw()
-                    .map_err(de)?;
+                legend(&mut chart, SeriesLabelPosition::LowerRight)?;
                 let (xr, yr) = chart.plotting_area().get_pixel_range();
                 panels.push(Panel {
                     title: title.to_string(),
@@ -1847,13 +1816,7 @@ fn strips_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
                     .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
                     .map_err(de)?;
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.4))
-                .label_font(("sans-serif", 13))
-                .draw()
-                .map_err(de)?;
+            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
             let (xr, yr) = chart.plotting_area().get_pixel_range();
             Ok(FigureInfo {
             name: name.into(),
@@ -1987,14 +1950,7 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                         .label(label)
                         .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, color.filled()));
                 }
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK.mix(0.4))
-                    .label_font(("sans-serif", 12))
-                    .position(SeriesLabelPosition::UpperLeft)
-                    .draw()
-                    .map_err(de)?;
+                legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
                 let (xr, yr) = chart.plotting_area().get_pixel_range();
                 panels.push(Panel {
                     title: ylabel.to_string(),

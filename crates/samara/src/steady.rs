@@ -72,6 +72,28 @@ pub fn gravity(beta: f64, theta: f64) -> Vector3<f64> {
     Vector3::new(cb * st, -sb, -cb * ct)
 }
 
+/// The least-squares map from a gravity perturbation `δg` to the chart
+/// perturbation `(δβ, δθ)` at `(beta, theta)` (the pseudo-inverse of
+/// `∂g/∂(β, θ)`).
+pub fn gravity_chart_map(beta: f64, theta: f64) -> nalgebra::Matrix2x3<f64> {
+    let h = 1e-7;
+    let gb = (gravity(beta + h, theta) - gravity(beta - h, theta)) / (2.0 * h);
+    let gt = (gravity(beta, theta + h) - gravity(beta, theta - h)) / (2.0 * h);
+    let a = nalgebra::Matrix3x2::from_columns(&[gb, gt]);
+    (a.transpose() * a)
+        .try_inverse()
+        .unwrap_or_else(nalgebra::Matrix2::zeros)
+        * a.transpose()
+}
+
+/// A complex gravity perturbation mapped to `(δβ, δθ)`.
+pub fn gravity_to_chart(beta: f64, theta: f64, dg: &[Complex<f64>]) -> [Complex<f64>; 2] {
+    let pinv = gravity_chart_map(beta, theta);
+    let re = pinv * Vector3::new(dg[0].re, dg[1].re, dg[2].re);
+    let im = pinv * Vector3::new(dg[0].im, dg[1].im, dg[2].im);
+    [Complex::new(re[0], im[0]), Complex::new(re[1], im[1])]
+}
+
 /// The reduced state at the unknowns `x`.
 pub fn z_of(x: &X) -> Z {
     let g = gravity(x[4], x[5]);
@@ -464,22 +486,11 @@ fn mode_shape(
 ) -> Vec<Component> {
     // δg → (δβ, δθ) by least squares.
     let full = full_eigenvector(jt, p, lambda);
-    let (b, t) = (eq.x[4], eq.x[5]);
-    let h = 1e-7;
-    let gb = (gravity(b + h, t) - gravity(b - h, t)) / (2.0 * h);
-    let gt = (gravity(b, t + h) - gravity(b, t - h)) / (2.0 * h);
-    let a = nalgebra::Matrix3x2::from_columns(&[gb, gt]);
-    let pinv = (a.transpose() * a)
-        .try_inverse()
-        .unwrap_or_else(nalgebra::Matrix2::zeros)
-        * a.transpose();
-    let dg_re = Vector3::new(full[6].re, full[7].re, full[8].re);
-    let dg_im = Vector3::new(full[6].im, full[7].im, full[8].im);
-    let (ab_re, ab_im) = (pinv * dg_re, pinv * dg_im);
+    let [db, dt] = gravity_to_chart(eq.x[4], eq.x[5], &full[6..9]);
     let names = ["u_x", "u_y", "u_z", "p", "q", "r", "beta", "theta"];
     let mut comps: Vec<Complex<f64>> = full[..6].to_vec();
-    comps.push(Complex::new(ab_re[0], ab_im[0]));
-    comps.push(Complex::new(ab_re[1], ab_im[1]));
+    comps.push(db);
+    comps.push(dt);
     let (imax, _) = comps
         .iter()
         .enumerate()
@@ -525,20 +536,10 @@ pub fn solve_case(seed: &Seed, cfg: &crate::config::Config, t_guess: f64) -> Res
 /// Everything `samara steady` reports.
 #[derive(Debug, Clone, Serialize)]
 pub struct SteadyReport {
-    /// Descent speed.
-    pub w_d: f64,
-    /// Spin.
-    pub omega: f64,
-    /// Tip speed ratio.
-    pub lambda: f64,
-    /// Coning [deg].
-    pub beta_deg: f64,
-    /// Pitch [deg].
-    pub theta_deg: f64,
-    /// Radius of gyration [c].
-    pub r_gyration: f64,
-    /// CG velocity in B.
-    pub u_body: [f64; 3],
+    /// The steady flight quantities (`w_d`, `omega`, `lambda`, `beta_deg`,
+    /// `theta_deg`, `r_gyration`, `u_body` at the top level of the JSON).
+    #[serde(flatten)]
+    pub steady: Quantities,
     /// `|residual|`.
     pub residual: f64,
     /// Newton iterations.
@@ -558,16 +559,9 @@ pub struct SteadyReport {
 impl SteadyReport {
     /// Assembles the report of an equilibrium.
     pub fn new(seed: &Seed, eq: &Equilibrium) -> SteadyReport {
-        let q = eq.quantities(seed);
         let st = stability(seed, eq);
         SteadyReport {
-            w_d: q.w_d,
-            omega: q.omega,
-            lambda: q.lambda,
-            beta_deg: q.beta_deg,
-            theta_deg: q.theta_deg,
-            r_gyration: q.r_gyration,
-            u_body: q.u_body,
+            steady: eq.quantities(seed),
             residual: eq.residual,
             iterations: eq.iterations,
             stable: st.stable,
