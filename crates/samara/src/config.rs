@@ -662,7 +662,7 @@ impl Config {
 }
 
 /// Keys whose values are integers in the schema.
-fn is_integer_key(key: &str) -> bool {
+pub fn is_integer_key(key: &str) -> bool {
     matches!(
         key,
         "aero.strips"

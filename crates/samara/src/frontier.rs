@@ -495,13 +495,7 @@ fn classify(
         }
     }
     if autorotating {
-        // The parameter of the orbit system is irrelevant here: one seed.
-        let prob = SeedProblem::new(Param::Homotopy {
-            seed: Box::new(seed.clone()),
-            i0: seed.mass.inertia_b,
-            i1: seed.mass.inertia_b,
-        });
-        let sys = SeedOrbit::new(prob);
+        let sys = SeedOrbit::single(&seed);
         if let Ok(o) = orbit::seed_orbit_from_simulation(&sys, 0.0, &sim.final_state) {
             rp.orbit_period = Some(o.period);
             rp.orbit_max_multiplier = Some(o.max_multiplier());

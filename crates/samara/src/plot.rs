@@ -1614,6 +1614,44 @@ fn iso_segment(tri: &[(f64, f64, f64); 3], level: f64) -> Option<[(f64, f64); 2]
     (pts.len() == 2).then(|| [pts[0], pts[1]])
 }
 
+type LogChart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<
+        plotters::coord::combinators::LogCoord<f64>,
+        plotters::coord::combinators::LogCoord<f64>,
+    >,
+>;
+
+/// A log-log chart of relative errors over the data range `(x0, x1, y0,
+/// y1)`, padded by a factor on each side.
+fn log_error_chart<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    x_desc: &str,
+    (x0, x1, y0, y1): (f64, f64, f64, f64),
+) -> Draw<LogChart<'a, DB>> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 17))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(
+            (x0 * 0.8..x1 * 1.25).log_scale(),
+            (y0 * 0.3..y1 * 3.0).log_scale(),
+        )
+        .map_err(de)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc("relative error")
+        .label_style(("sans-serif", 12))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(de)?;
+    Ok(chart)
+}
+
 /// Log-log error against time step, per method, with the fitted slopes.
 fn timestep_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
     let t = &d.table;
@@ -1674,24 +1712,8 @@ fn timestep_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
                 if !x0.is_finite() {
                     continue;
                 }
-                let mut chart = ChartBuilder::on(&parts[k])
-                    .caption(*title, ("sans-serif", 17))
-                    .margin(10)
-                    .x_label_area_size(40)
-                    .y_label_area_size(70)
-                    .build_cartesian_2d(
-                        (x0 * 0.8..x1 * 1.25).log_scale(),
-                        (y0 * 0.3..y1 * 3.0).log_scale(),
-                    )
-                    .map_err(de)?;
-                chart
-                    .configure_mesh()
-                    .x_desc("dt [sqrt(c/g)]")
-                    .y_desc("relative error")
-                    .label_style(("sans-serif", 12))
-                    .y_label_formatter(&|v| format!("{v:.0e}"))
-                    .draw()
-                    .map_err(de)?;
+                let mut chart =
+                    log_error_chart(&parts[k], title, "dt [sqrt(c/g)]", (x0, x1, y0, y1))?;
                 for (n, (m, a, b)) in series.iter().enumerate() {
                     let pts = if *which == 1 { a } else { b };
                     let color = [BLUE_, ORANGE_, GREEN_, PURPLE_][n % 4];
@@ -1782,27 +1804,12 @@ fn strips_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
             } else {
                 (1.0, 10.0, 1e-6, 1.0)
             };
-            let mut chart = ChartBuilder::on(root)
-                .caption(
-                    "strip count: relative error against the largest N",
-                    ("sans-serif", 17),
-                )
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(
-                    (x0 * 0.8..x1 * 1.25).log_scale(),
-                    (y0 * 0.3..y1 * 3.0).log_scale(),
-                )
-                .map_err(de)?;
-            chart
-                .configure_mesh()
-                .x_desc("strips N")
-                .y_desc("relative error")
-                .label_style(("sans-serif", 12))
-                .y_label_formatter(&|v| format!("{v:.0e}"))
-                .draw()
-                .map_err(de)?;
+            let mut chart = log_error_chart(
+                root,
+                "strip count: relative error against the largest N",
+                "strips N",
+                (x0, x1, y0, y1),
+            )?;
             for (n, (k, pts)) in series.iter().enumerate() {
                 let color = [BLUE_, ORANGE_, GREEN_][n % 3];
                 chart

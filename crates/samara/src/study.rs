@@ -186,7 +186,9 @@ pub fn point_config(base: &Config, axes: &[Axis], values: &[&toml::Value]) -> Re
         .zip(values)
         .map(|(a, v)| {
             let text = match v {
-                toml::Value::Float(f) if f.fract() == 0.0 && integer_key(&a.key) => {
+                toml::Value::Float(f)
+                    if f.fract() == 0.0 && crate::config::is_integer_key(&a.key) =>
+                {
                     format!("{}", *f as i64)
                 }
                 toml::Value::String(s) => format!("\"{s}\""),
@@ -196,16 +198,6 @@ pub fn point_config(base: &Config, axes: &[Axis], values: &[&toml::Value]) -> Re
         })
         .collect();
     base.with_overrides(&sets)
-}
-
-fn integer_key(key: &str) -> bool {
-    matches!(
-        key,
-        "aero.strips"
-            | "integrator.output_every"
-            | "analysis.average_revolutions"
-            | "analysis.judge_revolutions"
-    )
 }
 
 /// What is computed at every point.
