@@ -282,21 +282,53 @@ const VALUES: &[&str] = &[
     "9999999999999999999",
 ];
 
+/// Output budget of one fuzz case [bytes].
+const CASE_BYTES: u64 = 5_000_000;
+/// Step budget of one fuzz case.
+const CASE_STEPS: u64 = 1_000_000;
+
+fn dir_bytes(dir: &Path) -> u64 {
+    std::fs::read_dir(dir)
+        .map(|it| {
+            it.flatten()
+                .map(|e| {
+                    let m = e.metadata().unwrap();
+                    if m.is_dir() {
+                        dir_bytes(&e.path())
+                    } else {
+                        m.len()
+                    }
+                })
+                .sum()
+        })
+        .unwrap_or(0)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 64,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5a3a4a),
+        .. ProptestConfig::default()
+    })]
 
     /// Random overrides never make samara panic: it runs (0) or refuses (2).
+    /// Whatever is drawn, a case may write at most `CASE_BYTES` (its output
+    /// budget, which no drawn key can raise) and run for `CASE_STEPS` steps.
     #[test]
     fn random_overrides_never_panic(k in 0..KEYS.len(), v in 0..VALUES.len(), k2 in 0..KEYS.len(), v2 in 0..VALUES.len()) {
         let dir = tempfile::tempdir().unwrap();
         let a = format!("{}={}", KEYS[k], VALUES[v]);
         let b = format!("{}={}", KEYS[k2], VALUES[v2]);
+        let budget = format!("output.max_bytes={CASE_BYTES}");
+        let steps = format!("integrator.max_steps={CASE_STEPS}");
         let (code, _, err) = samara(&[
             "run", "--quiet", "--no-plots", "--out", dir.path().to_str().unwrap(),
             "--set", "integrator.t_end=0.3", "--set", &a, "--set", &b,
+            "--set", &budget, "--set", &steps,
         ]);
         prop_assert!(code == 0 || code == 2, "{a} {b}: exit {code}: {err}");
         prop_assert!(!err.contains("panicked"), "{a} {b}: {err}");
+        prop_assert!(dir_bytes(dir.path()) <= CASE_BYTES + 1_000_000, "{a} {b}: wrote too much");
     }
 }
 

@@ -415,6 +415,10 @@ pub struct IntegratorConfig {
     pub atol: f64,
     /// Write every n-th analysis sample to `timeseries.csv`. Default 1.
     pub output_every: usize,
+    /// Most steps of the time grid (`t_end / dt`) a run may take; a larger
+    /// grid is refused before anything runs (it is almost always a `dt`
+    /// typo). Default 100 000 000 (about two minutes of work).
+    pub max_steps: u64,
 }
 
 impl Default for IntegratorConfig {
@@ -426,6 +430,7 @@ impl Default for IntegratorConfig {
             rtol: 1e-8,
             atol: 1e-10,
             output_every: 1,
+            max_steps: 100_000_000,
         }
     }
 }
@@ -488,6 +493,11 @@ pub struct OutputConfig {
     pub timeseries: bool,
     /// Draw figures and `report.html`. Default true.
     pub plots: bool,
+    /// Largest estimated size of `timeseries.csv` a run may write [bytes];
+    /// a larger estimate is refused before anything is written. Raise it,
+    /// or write fewer samples with `integrator.output_every`. Default
+    /// 1 000 000 000 (1 GB).
+    pub max_bytes: u64,
 }
 
 impl Default for OutputConfig {
@@ -495,6 +505,7 @@ impl Default for OutputConfig {
         OutputConfig {
             timeseries: true,
             plots: true,
+            max_bytes: 1_000_000_000,
         }
     }
 }
@@ -667,6 +678,8 @@ pub fn is_integer_key(key: &str) -> bool {
         key,
         "aero.strips"
             | "integrator.output_every"
+            | "integrator.max_steps"
+            | "output.max_bytes"
             | "analysis.average_revolutions"
             | "analysis.judge_revolutions"
     )

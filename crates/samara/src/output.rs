@@ -130,10 +130,67 @@ pub struct RunWriter {
     line: String,
 }
 
+/// Bytes per cell assumed when estimating the size of `timeseries.csv`:
+/// shortest round-trip decimals average about 18 characters with the comma
+/// (732 bytes per 40-column row on the default run).
+pub const BYTES_PER_CELL: f64 = 20.0;
+
+/// The estimated size of the `timeseries.csv` a run writes [bytes] (0 when
+/// the series is off).
+pub fn estimated_timeseries_bytes(cfg: &Config) -> f64 {
+    if !cfg.output.timeseries {
+        return 0.0;
+    }
+    let cols = COLUMNS.len()
+        + if cfg.units.is_some() {
+            SI_COLUMNS.len()
+        } else {
+            0
+        };
+    crate::sim::output_samples(&cfg.integrator) * cols as f64 * BYTES_PER_CELL
+}
+
+/// Refuses a run whose time series would exceed `output.max_bytes`, before
+/// anything is written.
+pub fn check_output_budget(cfg: &Config) -> Result<()> {
+    crate::sim::validate(&cfg.integrator)?;
+    let bytes = estimated_timeseries_bytes(cfg);
+    if bytes > cfg.output.max_bytes as f64 {
+        let samples = crate::sim::output_samples(&cfg.integrator);
+        return Err(Error::invalid(
+            "integrator.output_every",
+            cfg.integrator.output_every,
+            format!(
+                "timeseries.csv would be about {} ({samples:.3e} samples with integrator.dt = {}, \
+                 t_end = {}), more than output.max_bytes = {}; write fewer samples with a larger \
+                 integrator.output_every, set output.timeseries = false, or raise output.max_bytes",
+                human_bytes(bytes),
+                cfg.integrator.dt,
+                cfg.integrator.t_end,
+                cfg.output.max_bytes
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// `1.2 GB`, `35 MB`, `800 B`.
+pub fn human_bytes(b: f64) -> String {
+    const UNITS: [(&str, f64); 4] = [("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)];
+    for (u, s) in UNITS {
+        if b >= s {
+            return format!("{:.1} {u}", b / s);
+        }
+    }
+    format!("{b:.0} B")
+}
+
 impl RunWriter {
     /// Creates `dir` (and parents), writes `config.toml` and opens
-    /// `timeseries.csv` when the configuration asks for it.
+    /// `timeseries.csv` when the configuration asks for it. A run whose
+    /// output would exceed its budget is refused first.
     pub fn create(dir: &Path, cfg: &Config) -> Result<RunWriter> {
+        check_output_budget(cfg)?;
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         let path = dir.join("config.toml");
         std::fs::write(&path, cfg.to_toml_string()).map_err(|e| Error::io(&path, e))?;

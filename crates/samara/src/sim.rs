@@ -10,9 +10,6 @@ use crate::integrate::{self, Control, End, Failure, StepStats, Tolerances};
 use crate::seed::Seed;
 use std::time::Instant;
 
-/// Most grid steps a run may take (guards against `dt` typos).
-pub const MAX_STEPS: f64 = 1e9;
-
 /// Receives the samples of a run as they are produced.
 pub trait Observer {
     /// Called for every output sample (every `output_every`-th analysis
@@ -67,20 +64,37 @@ pub fn validate(cfg: &IntegratorConfig) -> Result<()> {
     pos("integrator.t_end", cfg.t_end)?;
     pos("integrator.rtol", cfg.rtol)?;
     pos("integrator.atol", cfg.atol)?;
-    if cfg.t_end / cfg.dt > MAX_STEPS {
+    let steps = grid_steps(cfg);
+    if steps > cfg.max_steps as f64 {
         return Err(Error::invalid(
             "integrator.dt",
             cfg.dt,
             format!(
-                "gives more than {MAX_STEPS:e} steps to t_end = {}",
-                cfg.t_end
+                "gives about {steps:.3e} steps to t_end = {}, more than integrator.max_steps = {} \
+                 (raise integrator.max_steps if you mean it)",
+                cfg.t_end, cfg.max_steps
             ),
         ));
     }
     if cfg.output_every == 0 {
         return Err(Error::invalid("integrator.output_every", 0, "must be >= 1"));
     }
+    if cfg.max_steps == 0 {
+        return Err(Error::invalid("integrator.max_steps", 0, "must be >= 1"));
+    }
     Ok(())
+}
+
+/// Steps of the time grid `t_end / dt` (for the adaptive method, the
+/// analysis samples; its own steps adapt).
+pub fn grid_steps(cfg: &IntegratorConfig) -> f64 {
+    (cfg.t_end / cfg.dt).ceil()
+}
+
+/// Samples a run streams to its observer: every `output_every`-th grid
+/// point, plus the first and the last.
+pub fn output_samples(cfg: &IntegratorConfig) -> f64 {
+    (grid_steps(cfg) / cfg.output_every.max(1) as f64).floor() + 2.0
 }
 
 /// Simulates a seed from the configured initial state, streaming output

@@ -192,7 +192,11 @@ fn reference_loads(a: &Aero, u: &Vector3<f64>, w: &Vector3<f64>) -> Loads {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 200, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 200,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5a3a4a),
+        .. ProptestConfig::default()
+    })]
 
     /// For random states the loads equal the MODEL's strip sum computed
     /// independently, and the moment equals Σ r_j × f_j + m_j of the

@@ -100,7 +100,11 @@ fn exercise(cfg: &Config) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 500, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 500,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5a3a4a),
+        .. ProptestConfig::default()
+    })]
 
     #[test]
     fn random_documents_never_panic(doc in document()) {

@@ -320,7 +320,11 @@ fn valid_geometry() -> impl Strategy<Value = GeometryConfig> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 64,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5a3a4a),
+        .. ProptestConfig::default()
+    })]
 
     /// Over random valid geometries and rod placements the production mass
     /// properties agree with the independent quadrature within 1e-3.
