@@ -2,7 +2,7 @@
 
 use crate::CaseArgs;
 use samara::config::GeometryConfig;
-use samara::thesis::{table_2_1, table_2_2};
+use samara::model::thesis::{table_2_1, table_2_2};
 use samara::Seed;
 
 /// Prints the mass properties of the resolved case.
@@ -130,9 +130,9 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
     s
 }
 
-fn source_name(s: samara::mass::Source) -> &'static str {
+fn source_name(s: samara::model::mass::Source) -> &'static str {
     match s {
-        samara::mass::Source::Geometry => "computed from the geometry",
-        samara::mass::Source::Override => "imposed (override)",
+        samara::model::mass::Source::Geometry => "computed from the geometry",
+        samara::model::mass::Source::Override => "imposed (override)",
     }
 }

@@ -132,7 +132,7 @@ fn plot(dir: &std::path::Path) -> anyhow::Result<()> {
         }
     }
     for d in dirs {
-        let (figs, html) = samara::report::plot_and_report(&d)?;
+        let (figs, html) = samara::present::report::plot_and_report(&d)?;
         println!(
             "{}: {} figures, {}",
             d.display(),

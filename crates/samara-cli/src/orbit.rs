@@ -3,8 +3,8 @@
 
 use crate::progress::Progress;
 use crate::CaseArgs;
-use samara::continuation::{Branch, PointKind};
-use samara::orbit::{self, OrbitOptions, SeedOrbit};
+use samara::stability::continuation::{Branch, PointKind};
+use samara::stability::orbit::{self, OrbitOptions, SeedOrbit};
 use samara::{Error, Seed};
 use std::path::{Path, PathBuf};
 
@@ -22,10 +22,10 @@ pub struct OrbitArgs {
 pub fn orbit(args: &OrbitArgs) -> anyhow::Result<()> {
     let cfg = args.case.resolve()?;
     let seed = Seed::from_config(&cfg)?;
-    let sim = samara::sim::simulate(&seed, &cfg, &mut samara::sim::NoObserver)?;
+    let sim = samara::flight::sim::simulate(&seed, &cfg, &mut samara::flight::sim::NoObserver)?;
     let sys = SeedOrbit::single(&seed);
     let clock = std::time::Instant::now();
-    let found = if sim.summary.outcome == samara::analysis::Outcome::Autorotating {
+    let found = if sim.summary.outcome == samara::flight::analysis::Outcome::Autorotating {
         orbit::seed_orbit_from_simulation(&sys, 0.0, &sim.final_state)
     } else {
         Err(Error::Numerical(format!(
@@ -102,11 +102,11 @@ pub fn orbit(args: &OrbitArgs) -> anyhow::Result<()> {
 /// The orbit branches born at the Hopf points of `branch`; rows for
 /// `orbits.csv` and a JSON summary.
 pub fn orbits_of_branch(
-    param: samara::continuation::Param,
+    param: samara::stability::continuation::Param,
     branch: &Branch,
     range: (f64, f64),
 ) -> anyhow::Result<(Vec<Vec<String>>, Vec<serde_json::Value>)> {
-    let sys = SeedOrbit::new(samara::continuation::SeedProblem::new(param));
+    let sys = SeedOrbit::new(samara::stability::continuation::SeedProblem::new(param));
     let mut rows = Vec::new();
     let mut summary = Vec::new();
     let pts = &branch.points;
@@ -237,14 +237,15 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
     });
     let bar = Progress::new(1, "{pos}/{len} lines [{bar:30}] {eta} left", args.quiet);
     let clock = std::time::Instant::now();
-    let f = samara::frontier::trace(&cfg, &k1, (a, b), &k2, (c, d), args.lines, &|n, t| {
-        bar.set(n as u64, t as u64)
-    })?;
+    let f =
+        samara::stability::frontier::trace(&cfg, &k1, (a, b), &k2, (c, d), args.lines, &|n, t| {
+            bar.set(n as u64, t as u64)
+        })?;
     bar.finish();
     let wall = clock.elapsed().as_secs_f64();
     let cmd = std::env::args().collect::<Vec<_>>().join(" ");
-    samara::frontier::write(&dir, &f, &cmd, wall)?;
-    let (_, html) = samara::report::plot_and_report(&dir)?;
+    samara::stability::frontier::write(&dir, &f, &cmd, wall)?;
+    let (_, html) = samara::present::report::plot_and_report(&dir)?;
     // Draw it over the matching sweep's maps.
     let sweep = args.sweep.clone().or_else(|| {
         let p = PathBuf::from("out").join(format!("study-rod-position-{}", cfg.case_name()));
@@ -257,7 +258,7 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
                 std::fs::copy(dir.join(file), s.join(file))
                     .map_err(|e| Error::io(s.join(file), e))?;
             }
-            samara::report::plot_and_report(&s)?;
+            samara::present::report::plot_and_report(&s)?;
             overlaid = Some(s);
         } else {
             eprintln!(
@@ -322,10 +323,10 @@ pub struct RegimeArgs {
 pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
     let bar = Progress::new(1, "{pos}/{len} points [{bar:30}] {eta} left", args.quiet);
     let clock = std::time::Instant::now();
-    let pts = samara::frontier::regime_map(&args.dir, &|n, t| bar.set(n as u64, t as u64))?;
+    let pts = samara::studies::regime::regime_map(&args.dir, &|n, t| bar.set(n as u64, t as u64))?;
     bar.finish();
-    samara::frontier::write_regime(&args.dir, &pts)?;
-    let (_, html) = samara::report::plot_and_report(&args.dir)?;
+    samara::studies::regime::write_regime(&args.dir, &pts)?;
+    let (_, html) = samara::present::report::plot_and_report(&args.dir)?;
     let count = |r: &str| pts.iter().filter(|p| p.regime == r).count();
     println!(
         "samara regime: {} points in {:.1} s: {} steady, {} oscillating, {} unresolved, {} none, {} invalid",
@@ -337,7 +338,7 @@ pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
         count("none"),
         count("invalid")
     );
-    let outside: Vec<&samara::frontier::RegimePoint> =
+    let outside: Vec<&samara::studies::regime::RegimePoint> =
         pts.iter().filter(|p| p.outside_basin).collect();
     if !outside.is_empty() {
         println!(

@@ -2,9 +2,9 @@
 
 use crate::progress::Progress;
 use crate::CaseArgs;
-use samara::analysis::Outcome;
-use samara::output::{RunReport, RunWriter};
-use samara::sim::{self, Observer};
+use samara::flight::analysis::Outcome;
+use samara::flight::output::{RunReport, RunWriter};
+use samara::flight::sim::{self, Observer};
 use samara::Seed;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -34,7 +34,7 @@ struct WithProgress<'a> {
 }
 
 impl Observer for WithProgress<'_> {
-    fn sample(&mut self, f: &samara::analysis::Flight) {
+    fn sample(&mut self, f: &samara::flight::analysis::Flight) {
         self.writer.sample(f);
     }
     fn progress(&mut self, t: f64, t_end: f64) {
@@ -69,7 +69,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     obs.bar.finish();
     let report = writer.finish(&cfg, &seed, &result)?;
     let figures = if cfg.output.plots {
-        Some(samara::report::plot_and_report(&dir)?)
+        Some(samara::present::report::plot_and_report(&dir)?)
     } else {
         None
     };
@@ -97,7 +97,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
 }
 
 /// Picks one row of a comparison.
-type Pick = fn(&samara::output::Comparison) -> Option<&samara::output::Compare>;
+type Pick = fn(&samara::flight::output::Comparison) -> Option<&samara::flight::output::Compare>;
 
 /// The printed summary.
 pub fn table(r: &RunReport) -> String {

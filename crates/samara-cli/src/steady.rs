@@ -1,8 +1,8 @@
 //! `samara steady` and `samara continue`.
 
 use crate::CaseArgs;
-use samara::continuation::{self, Options, Param, SeedProblem};
-use samara::steady::{self, SteadyReport};
+use samara::stability::continuation::{self, Options, Param, SeedProblem};
+use samara::stability::steady::{self, SteadyReport};
 use samara::{Error, Seed};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -211,8 +211,8 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
     let mut v = continuation::write_outputs(&dir, &prob, &branch, (start, stop), wall, &cmd)?;
     if args.orbits {
         let (rows, summary) = crate::orbit::orbits_of_branch(orbit_param, &branch, (start, stop))?;
-        samara::study::Table {
-            header: samara::orbit::ORBIT_COLUMNS
+        samara::table::Table {
+            header: samara::stability::orbit::ORBIT_COLUMNS
                 .iter()
                 .map(|s| s.to_string())
                 .collect(),
@@ -228,7 +228,7 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
     let figures = if args.no_plots {
         None
     } else {
-        Some(samara::report::plot_and_report(&dir)?)
+        Some(samara::present::report::plot_and_report(&dir)?)
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&v)?);

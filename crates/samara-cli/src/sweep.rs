@@ -2,8 +2,9 @@
 
 use crate::progress::Progress;
 use crate::CaseArgs;
-use samara::studies::{self, Study};
-use samara::study::{Axis, Simulate, Sweep, SweepOptions, SweepOutcome};
+use samara::studies::builtin::{self, Study};
+use samara::studies::engine::{Axis, Sweep, SweepOptions, SweepOutcome};
+use samara::studies::evaluate::Simulate;
 use std::path::{Path, PathBuf};
 
 /// Options shared by sweeps and studies.
@@ -93,7 +94,7 @@ fn report_outcome(o: &SweepOutcome, plots: bool) -> anyhow::Result<()> {
         rate
     );
     if plots {
-        let (figs, html) = samara::report::plot_and_report(&o.dir)?;
+        let (figs, html) = samara::present::report::plot_and_report(&o.dir)?;
         println!(
             "figures: {} in {} ({})",
             figs.len(),
@@ -151,9 +152,9 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
     p.finish();
     let key = &sweep.axes[0].key;
     if sweep.axes.len() == 1 {
-        print!("{}", studies::summarize_1d(&o.table, key, key));
+        print!("{}", builtin::summarize_1d(&o.table, key, key));
     } else {
-        print!("{}", samara::studies::summarize_counts(&o.table));
+        print!("{}", samara::studies::builtin::summarize_counts(&o.table));
     }
     report_outcome(&o, !args.run.no_plots)?;
     Ok(())
@@ -182,7 +183,7 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
         ))
     });
     let p = bar(args.run.quiet);
-    let report = studies::run_with(
+    let report = builtin::run_with(
         study,
         &base,
         &dir,

@@ -3,7 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use samara::config::Config;
-use samara::orbit::{self, SeedOrbit, Shooting};
+use samara::stability::orbit::{self, SeedOrbit, Shooting};
 use samara::Seed;
 use std::hint::black_box;
 
@@ -13,7 +13,7 @@ fn bench(c: &mut Criterion) {
         .with_overrides(&["geometry.rod.mass_fraction=0.28", "integrator.t_end=150"])
         .unwrap();
     let seed = Seed::from_config(&cfg).unwrap();
-    let end = samara::sim::simulate(&seed, &cfg, &mut samara::sim::NoObserver)
+    let end = samara::flight::sim::simulate(&seed, &cfg, &mut samara::flight::sim::NoObserver)
         .unwrap()
         .final_state;
     let sys = SeedOrbit::single(&seed);
@@ -37,7 +37,7 @@ fn bench(c: &mut Criterion) {
     group.bench_function("frontier_rod_position_6_lines", |b| {
         let base = Config::preset("thesis-geometry").unwrap();
         b.iter(|| {
-            samara::frontier::trace(
+            samara::stability::frontier::trace(
                 &base,
                 "geometry.rod.dx",
                 (0.0, 0.3),

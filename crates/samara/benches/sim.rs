@@ -3,11 +3,11 @@
 //! (thesis case, 6000 AB4 steps at N = 100, dickinson1999).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use samara::analysis::Analyzer;
 use samara::config::Config;
-use samara::dynamics::{Dynamics, State};
-use samara::integrate::OdeSystem;
-use samara::sim::{simulate, NoObserver};
+use samara::flight::analysis::Analyzer;
+use samara::flight::dynamics::{Dynamics, State};
+use samara::flight::integrate::OdeSystem;
+use samara::flight::sim::{simulate, NoObserver};
 use samara::Seed;
 use std::hint::black_box;
 
@@ -63,7 +63,7 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     let base = samara::config::resolve_with(
         Some("thesis-geometry"),
-        &samara::studies::Study::RodMass.defaults(),
+        &samara::studies::builtin::Study::RodMass.defaults(),
         None,
         &[],
     )
@@ -71,12 +71,12 @@ fn bench(c: &mut Criterion) {
     let dir = std::env::temp_dir().join("samara-bench-rod-mass");
     group.bench_function("rod_mass_41_points", |b| {
         b.iter(|| {
-            let opts = samara::study::SweepOptions {
+            let opts = samara::studies::engine::SweepOptions {
                 jobs: None,
                 fresh: true,
             };
-            samara::studies::run(
-                samara::studies::Study::RodMass,
+            samara::studies::builtin::run(
+                samara::studies::builtin::Study::RodMass,
                 &base,
                 &dir,
                 &opts,

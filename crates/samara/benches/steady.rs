@@ -4,8 +4,8 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use samara::config::Config;
-use samara::continuation::{self, Options, SeedProblem};
-use samara::steady;
+use samara::stability::continuation::{self, Options, SeedProblem};
+use samara::stability::steady;
 use samara::Seed;
 use std::hint::black_box;
 

@@ -6,45 +6,35 @@
 //! high-order integrators, flight analysis, parametric sweeps, steady
 //! autorotation as an equilibrium with its stability, and figures.
 //!
-//! The physics stages run in a fixed order:
-//! [`geometry`] → [`mass`] → [`aero`] (together the immutable [`Seed`]) →
-//! [`dynamics`] → [`integrate`] → [`analysis`], driven by [`sim::simulate`].
-//! On top sit [`study`] and [`studies`] (sweeps), [`steady`] and
-//! [`continuation`] (equilibria, their stability and bifurcations),
-//! [`orbit`] and [`frontier`] (wobbling autorotation, stability frontiers,
-//! regime maps), and [`output`], [`plot`] and [`report`] (files, figures,
-//! pages).
+//! The library is in layers; each uses only the layers below it:
 //!
-//! Everything is non-dimensional (MODEL §1): lengths in the maximum chord
-//! `c`, velocities in `sqrt(g c)`, times in `sqrt(c/g)`.
+//! 5. [`present`]: figures and `report.html`, drawn from result folders.
+//! 4. [`studies`]: sweeps, the built-in studies, regime maps.
+//! 3. [`stability`]: equilibria, continuation, periodic orbits, frontiers.
+//! 2. [`flight`]: dynamics, integrators, analysis, one run and its folder.
+//! 1. [`model`]: the immutable [`Seed`] — geometry, mass, polars, strips.
+//!
+//! Under all of them lies the foundation: [`config`] (the TOML schema,
+//! presets and overrides), [`error`] (typed errors naming the bad input)
+//! and [`table`] (the CSV tables of results).
+//!
+//! Everything is non-dimensional (docs/MODEL.md §1): lengths in the maximum
+//! chord `c`, velocities in `sqrt(g c)`, times in `sqrt(c/g)`.
 
 #![warn(missing_docs)]
 // Units are written in brackets, `[c]`, `[deg]`, as in the specification;
 // rustdoc would read them as links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
-pub mod aero;
-pub mod analysis;
 pub mod config;
-pub mod continuation;
-pub mod dynamics;
 pub mod error;
-pub mod frontier;
-pub mod geometry;
-pub mod integrate;
-pub mod mass;
-pub mod orbit;
-pub mod output;
-pub mod plot;
-pub mod polar;
-pub mod report;
-pub mod seed;
-pub mod sim;
-pub mod steady;
+pub mod flight;
+pub mod model;
+pub mod present;
+pub mod stability;
 pub mod studies;
-pub mod study;
-pub mod thesis;
+pub mod table;
 
 pub use config::Config;
 pub use error::{Error, Result};
-pub use seed::Seed;
+pub use model::seed::Seed;

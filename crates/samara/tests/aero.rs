@@ -8,10 +8,10 @@
 use approx::assert_relative_eq;
 use nalgebra::Vector3;
 use proptest::prelude::*;
-use samara::aero::{Aero, Loads};
 use samara::config::{AeroConfig, Config, GeometryConfig, PolarKind, SinusoidalConfig};
-use samara::geometry::Geometry;
-use samara::polar::Polar;
+use samara::model::aero::{Aero, Loads};
+use samara::model::geometry::Geometry;
+use samara::model::polar::Polar;
 use std::f64::consts::PI;
 
 const CG: [f64; 2] = [-0.018647, 0.191464];

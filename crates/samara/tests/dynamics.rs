@@ -8,8 +8,8 @@
 
 use nalgebra::Vector3;
 use samara::config::{Config, InitialState, MethodKind};
-use samara::dynamics::{Dynamics, State, StateVec};
-use samara::integrate::{run, Control, End, Tolerances};
+use samara::flight::dynamics::{Dynamics, State, StateVec};
+use samara::flight::integrate::{run, Control, End, Tolerances};
 use samara::Seed;
 
 fn vacuum_seed() -> Seed {

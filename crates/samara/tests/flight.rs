@@ -6,11 +6,11 @@
 //! (`Ω_0 = 1` and `3` reach the same state, `0.3` tumbles) and §10.4
 //! (`thesis-geometry` has no steady autorotation).
 
-use samara::analysis::{Outcome, Regime};
 use samara::config::Config;
-use samara::sim::{run, Collect, NoObserver};
+use samara::flight::analysis::{Outcome, Regime};
+use samara::flight::sim::{run, Collect, NoObserver};
 
-fn flight(preset: &str, sets: &[&str]) -> samara::sim::RunResult {
+fn flight(preset: &str, sets: &[&str]) -> samara::flight::sim::RunResult {
     let cfg = Config::preset(preset)
         .unwrap()
         .with_overrides(sets)
@@ -18,7 +18,7 @@ fn flight(preset: &str, sets: &[&str]) -> samara::sim::RunResult {
     run(&cfg, &mut NoObserver).unwrap().1
 }
 
-fn assert_thesis_steady(r: &samara::sim::RunResult) {
+fn assert_thesis_steady(r: &samara::flight::sim::RunResult) {
     assert_eq!(
         r.summary.outcome,
         Outcome::Autorotating,

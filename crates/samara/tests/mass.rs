@@ -10,8 +10,8 @@ use approx::assert_relative_eq;
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
 use samara::config::{Config, GeometryConfig};
-use samara::geometry::Geometry;
-use samara::mass::{parallel_axis, with_rod_mass_fraction, MassProperties};
+use samara::model::geometry::Geometry;
+use samara::model::mass::{parallel_axis, with_rod_mass_fraction, MassProperties};
 
 fn nominal() -> MassProperties {
     MassProperties::exact(&Geometry::new(&GeometryConfig::default()).unwrap())

@@ -7,14 +7,15 @@
 //! lines. (The textbook Hopf amplitude laws are unit tests in `orbit.rs`.)
 
 use samara::config::Config;
-use samara::continuation::{self, Options, Param, PointKind, SeedProblem};
-use samara::orbit::{self, SeedOrbit};
-use samara::sim::{simulate_from, Collect};
-use samara::study::{Axis, Simulate, Sweep, SweepOptions};
+use samara::flight::sim::{simulate_from, Collect};
+use samara::stability::continuation::{self, Options, Param, PointKind, SeedProblem};
+use samara::stability::orbit::{self, SeedOrbit};
+use samara::studies::engine::{Axis, Sweep, SweepOptions};
+use samara::studies::evaluate::Simulate;
 use samara::Seed;
 
 /// Period (mean spacing of maxima) and peak-to-peak of β over `[t0, ∞)`.
-fn beta_stats(samples: &[samara::analysis::Flight], t0: f64) -> (f64, f64) {
+fn beta_stats(samples: &[samara::flight::analysis::Flight], t0: f64) -> (f64, f64) {
     let s: Vec<(f64, f64)> = samples
         .iter()
         .filter(|f| f.t >= t0)
@@ -49,7 +50,8 @@ fn wobbling_case() -> (Config, Seed) {
 #[test]
 fn stable_orbit_agrees_with_a_long_simulation() {
     let (cfg, seed) = wobbling_case();
-    let first = samara::sim::simulate(&seed, &cfg, &mut samara::sim::NoObserver).unwrap();
+    let first =
+        samara::flight::sim::simulate(&seed, &cfg, &mut samara::flight::sim::NoObserver).unwrap();
     let sys = SeedOrbit::single(&seed);
     let o = orbit::seed_orbit_from_simulation(&sys, 0.0, &first.final_state).unwrap();
     let st = orbit::seed_orbit_stats(&sys, &o).unwrap();
@@ -66,7 +68,10 @@ fn stable_orbit_agrees_with_a_long_simulation() {
     long.analysis.stop_when_tumbling = false;
     let mut keep = Collect::default();
     let r = simulate_from(&seed, &long, orbit::state_of_chart(&o.c0), &mut keep);
-    assert_eq!(r.summary.outcome, samara::analysis::Outcome::Autorotating);
+    assert_eq!(
+        r.summary.outcome,
+        samara::flight::analysis::Outcome::Autorotating
+    );
     let (period, p2p) = beta_stats(&keep.0, 150.0);
     assert!(
         (period / o.period - 1.0).abs() < 0.01,
@@ -166,7 +171,7 @@ fn frontier_agrees_with_continuation_on_other_lines() {
     // A Hopf frontier: rod mass against fluid density ratio, on lines that
     // avoid the density ratio 300 where the 1-D check is made.
     let base = Config::preset("thesis-geometry").unwrap();
-    let f = samara::frontier::trace(
+    let f = samara::stability::frontier::trace(
         &base,
         "geometry.rod.mass_fraction",
         (0.15, 0.3),
@@ -188,7 +193,7 @@ fn frontier_agrees_with_continuation_on_other_lines() {
     let b =
         continuation::continue_range(&prob, &base, 0.15, 0.3, &Options::new(0.15, 0.3)).unwrap();
     let hopf = b.points.iter().find(|p| p.kind == PointKind::Hopf).unwrap();
-    let d = samara::frontier::distance_to_curves(&f, PointKind::Hopf, hopf.p, 300.0);
+    let d = samara::stability::frontier::distance_to_curves(&f, PointKind::Hopf, hopf.p, 300.0);
     // Scaled distance: 0.005 of the plane is 7.5e-4 in f.
     assert!(
         d < 5e-3,
@@ -197,7 +202,7 @@ fn frontier_agrees_with_continuation_on_other_lines() {
     );
 
     // The rod-position fold frontier against a continuation along dy at a dx between lines.
-    let f = samara::frontier::trace(
+    let f = samara::stability::frontier::trace(
         &base,
         "geometry.rod.dx",
         (0.0, 0.3),
@@ -221,7 +226,7 @@ fn frontier_agrees_with_continuation_on_other_lines() {
     let b =
         continuation::continue_range(&prob, &cfg, 0.0, 0.425, &Options::new(0.0, 0.425)).unwrap();
     let fold_pt = b.points.iter().find(|p| p.kind == PointKind::Fold).unwrap();
-    let d = samara::frontier::distance_to_curves(&f, PointKind::Fold, 0.01, fold_pt.p);
+    let d = samara::stability::frontier::distance_to_curves(&f, PointKind::Fold, 0.01, fold_pt.p);
     assert!(
         d < 5e-3,
         "fold at dy = {} is {d} (scaled) from the frontier",
@@ -253,11 +258,11 @@ fn regime_map_explains_every_autorotating_point() {
             &|_, _| {},
         )
         .unwrap();
-    let pts = samara::frontier::regime_map(dir.path(), &|_, _| {}).unwrap();
-    samara::frontier::write_regime(dir.path(), &pts).unwrap();
+    let pts = samara::studies::regime::regime_map(dir.path(), &|_, _| {}).unwrap();
+    samara::studies::regime::write_regime(dir.path(), &pts).unwrap();
     // Every autorotating point has a stable equilibrium or orbit, except
     // within one grid step of the stability frontier.
-    let f = samara::frontier::trace(
+    let f = samara::stability::frontier::trace(
         &sweep.base,
         "geometry.rod.mass_fraction",
         (0.05, 0.28),
@@ -290,7 +295,7 @@ fn regime_map_explains_every_autorotating_point() {
     assert_eq!(at(0.28).regime, "oscillating");
     assert_eq!(at(0.15).regime, "steady");
     assert_eq!(at(0.05).regime, "none");
-    let (figs, _) = samara::report::plot_and_report(dir.path()).unwrap();
+    let (figs, _) = samara::present::report::plot_and_report(dir.path()).unwrap();
     assert!(figs.iter().any(|f| f.name == "regime"));
 }
 
@@ -316,7 +321,7 @@ fn a_weak_start_is_outside_the_basin_of_a_stable_state() {
             &|_, _| {},
         )
         .unwrap();
-    let pts = samara::frontier::regime_map(dir.path(), &|_, _| {}).unwrap();
+    let pts = samara::studies::regime::regime_map(dir.path(), &|_, _| {}).unwrap();
     for p in &pts {
         assert_eq!(p.regime, "steady", "{p:?}");
         assert_eq!(p.outside_basin, p.x == 0.3, "{p:?}");
@@ -327,14 +332,14 @@ fn a_weak_start_is_outside_the_basin_of_a_stable_state() {
 fn rod_position_autorotation_is_explained_by_the_solvers() {
     let base = samara::config::resolve_with(
         Some("thesis-geometry"),
-        &samara::studies::Study::RodPosition.defaults(),
+        &samara::studies::builtin::Study::RodPosition.defaults(),
         None,
         &[],
     )
     .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    samara::studies::run(
-        samara::studies::Study::RodPosition,
+    samara::studies::builtin::run(
+        samara::studies::builtin::Study::RodPosition,
         &base,
         dir.path(),
         &SweepOptions::default(),
@@ -342,8 +347,8 @@ fn rod_position_autorotation_is_explained_by_the_solvers() {
         &|_, _| {},
     )
     .unwrap();
-    let pts = samara::frontier::regime_map(dir.path(), &|_, _| {}).unwrap();
-    let f = samara::frontier::trace(
+    let pts = samara::studies::regime::regime_map(dir.path(), &|_, _| {}).unwrap();
+    let f = samara::stability::frontier::trace(
         &base,
         "geometry.rod.dx",
         (0.0, 0.3),
@@ -361,7 +366,7 @@ fn rod_position_autorotation_is_explained_by_the_solvers() {
                 // One grid step is 0.015 in dx, 0.025 in dy: 0.05 and 0.06 of the plane.
                 let d = [PointKind::Fold, PointKind::Hopf]
                     .iter()
-                    .map(|&k| samara::frontier::distance_to_curves(&f, k, p.x, p.y))
+                    .map(|&k| samara::stability::frontier::distance_to_curves(&f, k, p.x, p.y))
                     .fold(f64::INFINITY, f64::min);
                 assert!(d <= 0.06, "{p:?} is {d} from the frontier");
             }

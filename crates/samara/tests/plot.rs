@@ -4,10 +4,12 @@
 //! match the rows that do not autorotate.
 
 use samara::config::Config;
-use samara::output::RunWriter;
-use samara::plot::{FigureInfo, MASK_COLOR};
-use samara::sim::simulate;
-use samara::study::{Axis, Simulate, Sweep, SweepOptions, Table};
+use samara::flight::output::RunWriter;
+use samara::flight::sim::simulate;
+use samara::present::{FigureInfo, MASK_COLOR};
+use samara::studies::engine::{Axis, Sweep, SweepOptions};
+use samara::studies::evaluate::Simulate;
+use samara::table::Table;
 use samara::Seed;
 use std::path::Path;
 
@@ -19,7 +21,7 @@ fn run_into(dir: &Path, cfg: &Config) {
 }
 
 fn figures(dir: &Path) -> Vec<FigureInfo> {
-    let (figs, html) = samara::report::plot_and_report(dir).unwrap();
+    let (figs, html) = samara::present::report::plot_and_report(dir).unwrap();
     assert!(html.exists());
     figs
 }

@@ -10,10 +10,10 @@
 
 use nalgebra::Complex;
 use samara::config::{Config, MethodKind};
-use samara::continuation::{self, Options, Param, PointKind, SeedProblem};
-use samara::integrate::{run, Control, Tolerances};
-use samara::sim::{simulate_from, NoObserver};
-use samara::steady::{self, Reduced, Z};
+use samara::flight::integrate::{run, Control, Tolerances};
+use samara::flight::sim::{simulate_from, NoObserver};
+use samara::stability::continuation::{self, Options, Param, PointKind, SeedProblem};
+use samara::stability::steady::{self, Reduced, Z};
 use samara::Seed;
 
 fn thesis() -> (Config, Seed) {
@@ -34,7 +34,7 @@ fn thesis_equilibrium_matches_model_8_and_the_simulation() {
     assert!((q.beta_deg - 17.023).abs() < 2e-3);
     assert!((q.theta_deg - -17.128).abs() < 2e-3);
     // The time-averaged steady state of a run agrees within 2e-3.
-    let (_, r) = samara::sim::run(&cfg, &mut NoObserver).unwrap();
+    let (_, r) = samara::flight::sim::run(&cfg, &mut NoObserver).unwrap();
     let st = r.summary.steady.unwrap();
     for (a, b) in [
         (q.w_d, st.w_d),
@@ -216,7 +216,7 @@ fn inertia_homotopy_folds_before_the_exact_inertia() {
     let r = simulate_from(&seed_before, &long, eq.to_state(), &mut NoObserver);
     assert_eq!(
         r.summary.outcome,
-        samara::analysis::Outcome::Autorotating,
+        samara::flight::analysis::Outcome::Autorotating,
         "s = {}: {:?}",
         near.p,
         r.summary.reason
@@ -225,7 +225,7 @@ fn inertia_homotopy_folds_before_the_exact_inertia() {
     let r = simulate_from(&seed_after, &long, eq.to_state(), &mut NoObserver);
     assert_eq!(
         r.summary.outcome,
-        samara::analysis::Outcome::NotAutorotating,
+        samara::flight::analysis::Outcome::NotAutorotating,
         "s = {}: still autorotating",
         s_fold + 0.015
     );

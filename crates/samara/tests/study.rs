@@ -2,8 +2,10 @@
 //! studies' claims (fitted integrator order, strip convergence).
 
 use samara::config::Config;
-use samara::studies::{self, Study};
-use samara::study::{Axis, Simulate, Sweep, SweepOptions, Table};
+use samara::studies::builtin::{self, Study};
+use samara::studies::engine::{Axis, Sweep, SweepOptions};
+use samara::studies::evaluate::Simulate;
+use samara::table::Table;
 use std::path::Path;
 
 fn small_sweep() -> Sweep {
@@ -187,7 +189,7 @@ fn an_all_invalid_sweep_is_a_table_of_reasons() {
         )
         .unwrap();
     assert!((0..3).all(|r| o.table.text(r, "outcome") == Some("invalid")));
-    let text = studies::summarize_1d(&o.table, "geometry.rod.dx", "dx");
+    let text = builtin::summarize_1d(&o.table, "geometry.rod.dx", "dx");
     assert!(
         text.contains("3 invalid") && text.contains("no autorotation"),
         "{text}"
@@ -218,7 +220,7 @@ fn timestep_study_shows_fourth_order() {
     let base = samara::config::resolve_with(Some("thesis"), &Study::Timestep.defaults(), None, &[])
         .unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let r = studies::run(
+    let r = builtin::run(
         Study::Timestep,
         &base,
         dir.path(),
@@ -227,7 +229,7 @@ fn timestep_study_shows_fourth_order() {
         &|_, _| {},
     )
     .unwrap();
-    let orders = studies::timestep_orders(&r.sweeps[0].table);
+    let orders = builtin::timestep_orders(&r.sweeps[0].table);
     for (m, state, wd) in orders {
         let (state, wd) = (state.unwrap(), wd.unwrap());
         match m.as_str() {
@@ -247,7 +249,7 @@ fn strip_study_converges() {
     let base =
         samara::config::resolve_with(Some("thesis"), &Study::Strips.defaults(), None, &[]).unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let r = studies::run(
+    let r = builtin::run(
         Study::Strips,
         &base,
         dir.path(),
@@ -281,7 +283,7 @@ fn rod_studies_give_every_point_an_outcome() {
             samara::config::resolve_with(Some("thesis-geometry"), &study.defaults(), None, &[])
                 .unwrap();
         let dir = tempfile::tempdir().unwrap();
-        let r = studies::run(
+        let r = builtin::run(
             study,
             &base,
             dir.path(),

@@ -3,7 +3,7 @@
 //! figure inlined as SVG. No network, no scripts, no external fonts.
 
 use crate::error::{Error, Result};
-use crate::plot::FigureInfo;
+use crate::present::FigureInfo;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -332,7 +332,7 @@ pub fn frontier_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 /// Draws the figures of a run, sweep or continuation folder and writes its
 /// report.
 pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
-    let figs = crate::plot::plot_dir(dir)?;
+    let figs = crate::present::plot_dir(dir)?;
     let path = if dir.join("summary.json").exists() {
         run_report(dir, &figs)?
     } else if dir.join("sweep.json").exists() {

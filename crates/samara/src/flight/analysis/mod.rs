@@ -4,14 +4,18 @@
 //! keeps only what the end-of-run judgement needs: the samples of the last
 //! few revolutions (capped), so memory does not grow with `t_end`.
 
-use crate::aero::Loads;
 use crate::config::AnalysisConfig;
-use crate::dynamics::State;
-use crate::seed::Seed;
+use crate::flight::dynamics::State;
+use crate::model::aero::Loads;
+use crate::model::seed::Seed;
 use nalgebra::Vector3;
-use serde::Serialize;
 use std::collections::VecDeque;
 use std::f64::consts::{PI, TAU};
+
+mod results;
+pub use results::*;
+mod window;
+use window::*;
 
 /// The flight quantities at one sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -123,161 +127,6 @@ impl Flight {
             tip_lab,
         }
     }
-}
-
-/// Outcome of a run (MODEL §7.3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Outcome {
-    /// Spinning with bounded attitude.
-    Autorotating,
-    /// Tumbling, spin lost or too few revolutions.
-    NotAutorotating,
-    /// The state went non-finite.
-    Diverged,
-}
-
-impl Outcome {
-    /// The JSON/CSV spelling.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Outcome::Autorotating => "autorotating",
-            Outcome::NotAutorotating => "not_autorotating",
-            Outcome::Diverged => "diverged",
-        }
-    }
-}
-
-/// Kind of autorotation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Regime {
-    /// The last two revolution averages agree within the tolerance.
-    Steady,
-    /// Bounded but not converged (decaying transient or sustained wobble).
-    Oscillating,
-}
-
-impl Regime {
-    /// The JSON/CSV spelling.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Regime::Steady => "steady",
-            Regime::Oscillating => "oscillating",
-        }
-    }
-}
-
-/// Time averages over a window (trapezoidal).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Means {
-    /// Descent speed.
-    pub w_d: f64,
-    /// Spin rate.
-    pub omega: f64,
-    /// `r_t Ω̄ / w̄_d`.
-    pub lambda: f64,
-    /// Coning [deg].
-    pub beta_deg: f64,
-    /// Pitch [deg].
-    pub theta_deg: f64,
-    /// Radius of gyration [c] (none if undefined somewhere in the window).
-    pub r_gyration: Option<f64>,
-    /// `|ω|`.
-    pub omega_abs: f64,
-    /// Mean force coefficients in B.
-    pub cf: [Option<f64>; 3],
-    /// Mean moment coefficients in B.
-    pub cm: [Option<f64>; 3],
-}
-
-/// Peak-to-peak amplitudes over a window.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Amplitude {
-    /// Descent speed.
-    pub w_d: f64,
-    /// Spin rate.
-    pub omega: f64,
-    /// Coning [deg].
-    pub beta_deg: f64,
-    /// Pitch [deg].
-    pub theta_deg: f64,
-}
-
-/// The judged window at the end of a run.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Window {
-    /// Start time.
-    pub t_start: f64,
-    /// End time.
-    pub t_end: f64,
-    /// Revolutions inside it.
-    pub revolutions: f64,
-    /// Means over it.
-    pub mean: Means,
-    /// Peak-to-peak amplitudes over it.
-    pub amplitude: Amplitude,
-    /// Smallest tip speed ratio (none if undefined somewhere).
-    pub min_lambda: Option<f64>,
-    /// Largest `|β|` [deg].
-    pub max_abs_beta_deg: f64,
-}
-
-/// Steady values: averages over the last `K` revolutions.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Steady {
-    /// Descent speed.
-    pub w_d: f64,
-    /// Spin rate.
-    pub omega: f64,
-    /// Tip speed ratio `r_t Ω̄/w̄_d`.
-    pub lambda: f64,
-    /// Coning [deg].
-    pub beta_deg: f64,
-    /// Pitch [deg].
-    pub theta_deg: f64,
-    /// Radius of gyration [c].
-    pub r_gyration: Option<f64>,
-    /// Total revolutions completed in the run.
-    pub revolutions: f64,
-    /// Revolutions averaged over (`K`).
-    pub averaged_revolutions: usize,
-    /// Start of the averaging window.
-    pub t_start: f64,
-    /// End of the averaging window.
-    pub t_end: f64,
-    /// `|ω|`.
-    pub omega_abs: f64,
-    /// Mean force coefficients in B.
-    pub cf: [Option<f64>; 3],
-    /// Mean moment coefficients in B.
-    pub cm: [Option<f64>; 3],
-    /// Relative change of the last two revolution averages of `w_d`.
-    pub w_d_change: f64,
-    /// Relative change of the last two revolution averages of `Ω`.
-    pub omega_change: f64,
-}
-
-/// The judgement of a run.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Summary {
-    /// Outcome.
-    pub outcome: Outcome,
-    /// Why it is not autorotating or diverged (none when autorotating).
-    pub reason: Option<String>,
-    /// Steady or oscillating, when autorotating.
-    pub regime: Option<Regime>,
-    /// Time the run ended.
-    pub t_final: f64,
-    /// Revolutions completed.
-    pub revolutions: f64,
-    /// Steady values (only when autorotating: a tumbling seed's averages are
-    /// not physical, MODEL §10.8).
-    pub steady: Option<Steady>,
-    /// The judged window (its means are labelled as such, never steady).
-    pub window: Option<Window>,
-    /// Why the run ended before `t_end`, if it did.
-    pub early_stop: Option<String>,
 }
 
 // Layout of a retained sample.
@@ -626,74 +475,6 @@ impl<'a> Analyzer<'a> {
             cm: [opt(avg(CM)), opt(avg(CM + 1)), opt(avg(CM + 2))],
         }
     }
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / a.abs().max(1e-12)
-}
-
-/// A point between retained samples: index `i` and fraction towards `i + 1`.
-type Start = (usize, f64);
-
-fn at(buf: &VecDeque<Kept>, s: Start, k: usize) -> f64 {
-    let (i, f) = s;
-    if f == 0.0 || i + 1 >= buf.len() {
-        buf[i][k]
-    } else {
-        buf[i][k] + f * (buf[i + 1][k] - buf[i][k])
-    }
-}
-
-fn window_has_nan(buf: &VecDeque<Kept>, s: Start, k: usize) -> bool {
-    at(buf, s, k).is_nan() || (s.0 + 1..buf.len()).any(|i| buf[i][k].is_nan())
-}
-
-/// The latest point at which `ψ` was `span` below its final value.
-fn by_psi(buf: &VecDeque<Kept>, span: f64) -> Option<Start> {
-    let n = buf.len();
-    let target = buf[n - 1][PSI] - span;
-    let i = (0..n - 1).rev().find(|&i| buf[i][PSI] <= target)?;
-    let (p0, p1) = (buf[i][PSI], buf[i + 1][PSI]);
-    let f = if p1 > p0 {
-        ((target - p0) / (p1 - p0)).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    Some((i, f))
-}
-
-/// The point at time `t` (clamped to the retained samples).
-fn by_time(buf: &VecDeque<Kept>, t: f64) -> Start {
-    let n = buf.len();
-    if t <= buf[0][T] {
-        return (0, 0.0);
-    }
-    let i = (0..n - 1).rev().find(|&i| buf[i][T] <= t).unwrap_or(0);
-    let (t0, t1) = (buf[i][T], buf[i + 1][T]);
-    (i, ((t - t0) / (t1 - t0)).clamp(0.0, 1.0))
-}
-
-/// Trapezoidal mean of field `k` between the interpolated points `a` < `b`.
-fn trapezoid_mean(buf: &VecDeque<Kept>, a: Start, b: Start, k: usize) -> f64 {
-    let (ta, va) = (at(buf, a, T), at(buf, a, k));
-    let (tb, vb) = (at(buf, b, T), at(buf, b, k));
-    if tb <= ta {
-        return va;
-    }
-    let mut integral = 0.0;
-    let (mut tp, mut vp) = (ta, va);
-    for row in buf.range(a.0 + 1..=b.0) {
-        let (t, v) = (row[T], row[k]);
-        if t > tp {
-            integral += 0.5 * (t - tp) * (v + vp);
-        }
-        tp = t;
-        vp = v;
-    }
-    if tb > tp {
-        integral += 0.5 * (tb - tp) * (vb + vp);
-    }
-    integral / (tb - ta)
 }
 
 #[cfg(test)]

@@ -1,13 +1,13 @@
 //! The driver: `geometry → mass → aero` (the [`Seed`]), then
 //! `dynamics → integrate → analysis`, in that fixed order.
 
-use crate::aero::StripDetail;
-use crate::analysis::{Analyzer, Flight, Outcome, Summary};
 use crate::config::{Config, IntegratorConfig, MethodKind};
-use crate::dynamics::{Dynamics, State};
 use crate::error::{Error, Result};
-use crate::integrate::{self, Control, End, Failure, StepStats, Tolerances};
-use crate::seed::Seed;
+use crate::flight::analysis::{Analyzer, Flight, Outcome, Summary};
+use crate::flight::dynamics::{Dynamics, State};
+use crate::flight::integrate::{self, Control, End, Failure, StepStats, Tolerances};
+use crate::model::aero::StripDetail;
+use crate::model::seed::Seed;
 use std::time::Instant;
 
 /// Receives the samples of a run as they are produced.

@@ -6,14 +6,14 @@
 
 use crate::config::AeroConfig;
 use crate::error::{Error, Result};
-use crate::geometry::Geometry;
-use crate::polar::{Polar, PolarEval};
+use crate::model::geometry::Geometry;
+use crate::model::polar::{Polar, PolarEval};
 use nalgebra::Vector3;
 
 /// Largest strip count accepted.
 pub const MAX_STRIPS: usize = 100_000;
 
-use crate::polar::LANES;
+use crate::model::polar::LANES;
 
 /// The span strips of one seed, stored as parallel arrays.
 #[derive(Debug, Clone, PartialEq)]

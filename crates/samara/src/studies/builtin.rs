@@ -1,14 +1,16 @@
 //! The thesis's validation and parametric studies (MODEL §9), each a thin
 //! definition over the sweep engine, with a text summary.
 
-use crate::analysis::Outcome;
 use crate::config::{Config, MethodKind};
-use crate::dynamics::{Dynamics, State};
 use crate::error::{Error, Result};
-use crate::integrate::{self, Control, End, Tolerances};
-use crate::seed::Seed;
-use crate::sim::{simulate, NoObserver};
-use crate::study::{fmt_f64, Axis, Evaluator, Simulate, Sweep, SweepOptions, SweepOutcome, Table};
+use crate::flight::analysis::Outcome;
+use crate::flight::dynamics::{Dynamics, State};
+use crate::flight::integrate::{self, Control, End, Tolerances};
+use crate::flight::sim::{simulate, NoObserver};
+use crate::model::seed::Seed;
+use crate::studies::engine::{Axis, Evaluator, Sweep, SweepOptions, SweepOutcome};
+use crate::studies::evaluate::Simulate;
+use crate::table::{fmt_f64, Table};
 use std::fmt::Write as _;
 use std::path::Path;
 

@@ -4,11 +4,11 @@
 //! (3), attitude quaternion `q = (w, x, y, z)` mapping body to lab vectors
 //! (4), angular velocity `omega_body` (3). The lab `z` axis points down.
 
-use crate::aero::Loads;
 use crate::config::InitialConfig;
 use crate::error::{Error, Result};
-use crate::integrate::OdeSystem;
-use crate::seed::Seed;
+use crate::flight::integrate::OdeSystem;
+use crate::model::aero::Loads;
+use crate::model::seed::Seed;
 use nalgebra::{Matrix3, SVector, Vector3};
 
 /// Number of state components.

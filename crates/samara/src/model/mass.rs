@@ -7,7 +7,7 @@
 
 use crate::config::{CgSource, InertiaSource, MassConfig};
 use crate::error::{Error, Result};
-use crate::geometry::Geometry;
+use crate::model::geometry::Geometry;
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -566,7 +566,7 @@ pub fn with_rod_mass_fraction(geo: &Geometry, f: f64) -> Result<Geometry> {
     }
     let mut out = geo.clone();
     out.nut_density_ratio = m_nut / geo.volume_nut();
-    out.rod = Some(crate::geometry::Rod {
+    out.rod = Some(crate::model::geometry::Rod {
         density_ratio: m_rod / rod.volume(),
         ..rod
     });

@@ -16,11 +16,11 @@
 //! the `β`, `θ` of MODEL §7.1). Jacobians are central finite differences
 //! (relative accuracy about 1e-9, limited by round-off in the loads).
 
-use crate::aero::Loads;
-use crate::dynamics::State;
 use crate::error::{Error, Result};
-use crate::integrate::OdeSystem;
-use crate::seed::Seed;
+use crate::flight::dynamics::State;
+use crate::flight::integrate::OdeSystem;
+use crate::model::aero::Loads;
+use crate::model::seed::Seed;
 use nalgebra::{Complex, DMatrix, DVector, Matrix3, SMatrix, SVector, Vector3};
 use serde::Serialize;
 
@@ -515,7 +515,7 @@ pub fn guess_from_simulation(seed: &Seed, cfg: &crate::config::Config, t_guess: 
     let mut c = cfg.clone();
     c.integrator.t_end = t_guess.min(cfg.integrator.t_end.max(t_guess));
     c.analysis.stop_when_steady = true;
-    let r = crate::sim::simulate(seed, &c, &mut crate::sim::NoObserver)?;
+    let r = crate::flight::sim::simulate(seed, &c, &mut crate::flight::sim::NoObserver)?;
     Ok(x_of_state(&r.final_state))
 }
 

@@ -2,11 +2,11 @@
 //! polar, and the dynamic constants derived from them. Built once from a
 //! configuration by running the stages `geometry → mass → aero` in order.
 
-use crate::aero::Aero;
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::geometry::Geometry;
-use crate::mass::{with_rod_mass_fraction, MassProperties};
+use crate::model::aero::Aero;
+use crate::model::geometry::Geometry;
+use crate::model::mass::{with_rod_mass_fraction, MassProperties};
 use nalgebra::{Matrix3, Vector3};
 
 /// A seed ready to fly. Nothing in it changes during a simulation.
@@ -102,9 +102,9 @@ impl Seed {
     pub fn with_inertia(&self, inertia_b: Matrix3<f64>) -> Seed {
         let mut mass = self.mass.clone();
         mass.inertia_b = inertia_b;
-        mass.inertia_c = inertia_b + crate::mass::parallel_axis(mass.m_total, &mass.cg_c);
-        mass.principal = crate::mass::Principal::of(&inertia_b);
-        mass.inertia_source = crate::mass::Source::Override;
+        mass.inertia_c = inertia_b + crate::model::mass::parallel_axis(mass.m_total, &mass.cg_c);
+        mass.principal = crate::model::mass::Principal::of(&inertia_b);
+        mass.inertia_source = crate::model::mass::Source::Override;
         Seed::assemble(
             self.geometry.clone(),
             mass,

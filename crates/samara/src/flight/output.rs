@@ -1,13 +1,13 @@
 //! Run folders: `timeseries.csv` (streamed), `span.csv`, `summary.json`,
 //! `config.toml`. Written only when a caller asks for them.
 
-use crate::analysis::{Amplitude, Flight, Outcome, Regime, Steady, Window};
 use crate::config::{Config, GeometryConfig, UnitsConfig};
 use crate::error::{Error, Result};
-use crate::mass::MassReport;
-use crate::seed::Seed;
-use crate::sim::{Observer, RunResult};
-use crate::thesis;
+use crate::flight::analysis::{Amplitude, Flight, Outcome, Regime, Steady, Window};
+use crate::flight::sim::{Observer, RunResult};
+use crate::model::mass::MassReport;
+use crate::model::seed::Seed;
+use crate::model::thesis;
 use serde::Serialize;
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -147,16 +147,16 @@ pub fn estimated_timeseries_bytes(cfg: &Config) -> f64 {
         } else {
             0
         };
-    crate::sim::output_samples(&cfg.integrator) * cols as f64 * BYTES_PER_CELL
+    crate::flight::sim::output_samples(&cfg.integrator) * cols as f64 * BYTES_PER_CELL
 }
 
 /// Refuses a run whose time series would exceed `output.max_bytes`, before
 /// anything is written.
 pub fn check_output_budget(cfg: &Config) -> Result<()> {
-    crate::sim::validate(&cfg.integrator)?;
+    crate::flight::sim::validate(&cfg.integrator)?;
     let bytes = estimated_timeseries_bytes(cfg);
     if bytes > cfg.output.max_bytes as f64 {
-        let samples = crate::sim::output_samples(&cfg.integrator);
+        let samples = crate::flight::sim::output_samples(&cfg.integrator);
         return Err(Error::invalid(
             "integrator.output_every",
             cfg.integrator.output_every,

@@ -1,0 +1,345 @@
+//! Configuration: plain serde structs with defaults, presets, and key-path
+//! overrides.
+//!
+//! A configuration is resolved in three layers: the preset (`thesis` unless the
+//! document or the caller names another), then the TOML document, then the
+//! `key.path=value` overrides, each layer replacing only the keys it names.
+//! Unknown keys and wrong types are errors naming the full key path.
+//!
+//! All lengths are in units of the maximum chord `c`, times in `sqrt(c/g)`,
+//! masses in `rho_s c^3` and inertias in `rho_s c^5` (MODEL §1).
+
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+mod sections;
+pub use sections::*;
+mod keys;
+pub use keys::*;
+
+/// Names of the built-in presets, in the order they are listed to users.
+pub const PRESETS: &[&str] = &["thesis", "thesis-geometry"];
+
+/// The whole configuration of a case.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Config {
+    /// Preset the configuration is built on (`"thesis"` or
+    /// `"thesis-geometry"`). Default `"thesis"`.
+    pub preset: String,
+    /// Case name, used for output folder names (`out/run-<name>`). Default:
+    /// the preset name.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Seed geometry (`[geometry]`, `[geometry.rod]`).
+    pub geometry: GeometryConfig,
+    /// Mass-property overrides (`[mass]`).
+    pub mass: MassConfig,
+    /// The surrounding fluid (`[fluid]`).
+    pub fluid: FluidConfig,
+    /// Blade-element aerodynamics (`[aero]`).
+    pub aero: AeroConfig,
+    /// Initial conditions (`[initial]`).
+    pub initial: InitialConfig,
+    /// Time integration (`[integrator]`).
+    pub integrator: IntegratorConfig,
+    /// Post-processing and outcome classification (`[analysis]`).
+    pub analysis: AnalysisConfig,
+    /// What a run writes (`[output]`).
+    pub output: OutputConfig,
+    /// Optional dimensional scales for SI output (`[units]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub units: Option<UnitsConfig>,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config::preset("thesis").expect("built-in preset")
+    }
+}
+
+impl Config {
+    /// The configuration of a built-in preset.
+    pub fn preset(name: &str) -> Result<Config> {
+        let mut cfg = Config {
+            preset: name.to_string(),
+            name: None,
+            geometry: GeometryConfig::default(),
+            mass: MassConfig::default(),
+            fluid: FluidConfig::default(),
+            aero: AeroConfig::default(),
+            initial: InitialConfig::default(),
+            integrator: IntegratorConfig::default(),
+            analysis: AnalysisConfig::default(),
+            output: OutputConfig::default(),
+            units: None,
+        };
+        match name {
+            "thesis" => cfg.mass.inertia = InertiaSource::Principal,
+            "thesis-geometry" => cfg.mass.inertia = InertiaSource::Geometry,
+            other => {
+                return Err(Error::Config(format!(
+                    "preset = \"{other}\": unknown preset (known: {})",
+                    PRESETS.join(", ")
+                )))
+            }
+        }
+        Ok(cfg)
+    }
+
+    /// Case name: `name` if set, else the preset.
+    pub fn case_name(&self) -> &str {
+        self.name.as_deref().unwrap_or(&self.preset)
+    }
+
+    /// The configuration as a TOML table (for merging and key-path edits).
+    pub fn to_table(&self) -> toml::Table {
+        toml::Table::try_from(self).expect("configuration always serialises")
+    }
+
+    /// The configuration as a TOML document (the `config.toml` of a run).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string_pretty(self).expect("configuration always serialises")
+    }
+
+    /// Builds a configuration from a TOML table that may be partial: the
+    /// preset it names (or `default_preset`) is the base, the table's keys
+    /// replace the base's.
+    pub fn from_table(table: &toml::Table, default_preset: Option<&str>) -> Result<Config> {
+        let preset = match table.get("preset") {
+            Some(toml::Value::String(s)) => s.clone(),
+            Some(other) => {
+                return Err(Error::Config(format!(
+                    "preset = {other}: must be a string naming a preset ({})",
+                    PRESETS.join(", ")
+                )))
+            }
+            None => default_preset.unwrap_or("thesis").to_string(),
+        };
+        let mut merged = Config::preset(&preset)?.to_table();
+        merge_tables(&mut merged, table);
+        merged.insert("preset".into(), toml::Value::String(preset));
+        let value = toml::Value::Table(merged);
+        let cfg: Config = serde_path_to_error::deserialize(value).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            Error::Config(describe_de_error(&path, &inner.to_string()))
+        })?;
+        Ok(cfg)
+    }
+
+    /// Parses a TOML document (see [`Config::from_table`]).
+    pub fn from_toml_str(text: &str, default_preset: Option<&str>) -> Result<Config> {
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            Error::Config(format!("not valid TOML: {}", e.message().trim()))
+        })?;
+        Config::from_table(&table, default_preset)
+    }
+
+    /// Reads a TOML file; `preset`, when given, replaces the file's `preset`
+    /// key. A relative `aero.table` path is made relative to the file's
+    /// directory.
+    pub fn from_file(path: &Path, preset: Option<&str>) -> Result<Config> {
+        resolve_with(preset, &[], Some(path), &[])
+    }
+
+    /// Applies `key.path=value` overrides (the CLI's `--set`). The value is
+    /// read as a TOML value (number, boolean, array, quoted string); anything
+    /// that does not parse as one is taken as a bare string.
+    pub fn with_overrides<S: AsRef<str>>(&self, sets: &[S]) -> Result<Config> {
+        if sets.is_empty() {
+            return Ok(self.clone());
+        }
+        let mut table = self.to_table();
+        for s in sets {
+            let (key, value) = parse_assignment(s.as_ref())?;
+            set_key(&mut table, &key, value)?;
+        }
+        let preset = match table.get("preset") {
+            Some(toml::Value::String(p)) => Some(p.clone()),
+            _ => None,
+        };
+        // A `--set preset=...` changes the base: keep what differs from the
+        // old preset and lay it over the new one.
+        if preset.as_deref() != Some(self.preset.as_str()) {
+            let old_base = Config::preset(&self.preset)?.to_table();
+            let delta = diff_tables(&table, &old_base);
+            return Config::from_table(&delta, None);
+        }
+        Config::from_table(&table, Some(&self.preset))
+    }
+
+    /// Sets one numeric key path, e.g. `geometry.rod.dx`.
+    pub fn with_number(&self, key: &str, value: f64) -> Result<Config> {
+        let mut table = self.to_table();
+        let v = if is_integer_key(key) && value.fract() == 0.0 && value.abs() < 1e15 {
+            toml::Value::Integer(value as i64)
+        } else {
+            toml::Value::Float(value)
+        };
+        set_key(&mut table, key, v)?;
+        Config::from_table(&table, Some(&self.preset))
+    }
+
+    /// Reads a numeric key path (integers as f64). `None` when the key is
+    /// unset or not a number.
+    pub fn get_number(&self, key: &str) -> Option<f64> {
+        let table = self.to_table();
+        let mut cur: &toml::Value = table.get(key.split('.').next()?)?;
+        for part in key.split('.').skip(1) {
+            cur = cur.as_table()?.get(part)?;
+        }
+        match cur {
+            toml::Value::Float(f) => Some(*f),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        }
+    }
+}
+
+/// Resolves the configuration the CLI describes: preset, optional file, then
+/// `--set` overrides, in that order. A `--preset` flag wins over the file's
+/// `preset` key.
+pub fn resolve(preset: Option<&str>, file: Option<&Path>, sets: &[String]) -> Result<Config> {
+    resolve_with(preset, &[], file, sets)
+}
+
+/// [`resolve`] with `defaults` (`key.path=value`) laid over the preset
+/// before the file and the overrides, so that both can still change them
+/// (how a study sets its own defaults).
+pub fn resolve_with(
+    preset: Option<&str>,
+    defaults: &[String],
+    file: Option<&Path>,
+    sets: &[String],
+) -> Result<Config> {
+    let base = match file {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                Error::Config(format!(
+                    "{}: cannot read the configuration file: {e}",
+                    path.display()
+                ))
+            })?;
+            let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+                Error::Config(format!(
+                    "{}: not valid TOML: {}",
+                    path.display(),
+                    e.message().trim()
+                ))
+            })?;
+            if let Some(p) = preset {
+                table.insert("preset".into(), toml::Value::String(p.to_string()));
+            }
+            let name = match table.get("preset") {
+                Some(toml::Value::String(s)) => s.clone(),
+                _ => "thesis".to_string(),
+            };
+            let in_file = |e: Error| Error::Config(format!("{}: {e}", path.display()));
+            let mut merged = Config::preset(&name)
+                .map_err(in_file)?
+                .with_overrides(defaults)?
+                .to_table();
+            merge_tables(&mut merged, &table);
+            let mut cfg = Config::from_table(&merged, Some(&name)).map_err(in_file)?;
+            if let (Some(t), Some(dir)) = (&cfg.aero.table, path.parent()) {
+                if t.is_relative() && table.get("aero").and_then(|a| a.get("table")).is_some() {
+                    cfg.aero.table = Some(dir.join(t));
+                }
+            }
+            cfg
+        }
+        None => Config::preset(preset.unwrap_or("thesis"))?.with_overrides(defaults)?,
+    };
+    base.with_overrides(sets)
+}
+
+/// The keys of `a` whose values differ from those in `b`.
+fn diff_tables(a: &toml::Table, b: &toml::Table) -> toml::Table {
+    let mut out = toml::Table::new();
+    for (k, v) in a {
+        match (v, b.get(k)) {
+            (toml::Value::Table(ta), Some(toml::Value::Table(tb))) => {
+                let d = diff_tables(ta, tb);
+                if !d.is_empty() {
+                    out.insert(k.clone(), toml::Value::Table(d));
+                }
+            }
+            (v, Some(w)) if v == w => {}
+            _ => {
+                out.insert(k.clone(), v.clone());
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_is_thesis_and_round_trips() {
+        let cfg = Config::default();
+        assert_eq!(cfg.preset, "thesis");
+        assert_eq!(cfg.mass.inertia, InertiaSource::Principal);
+        let text = cfg.to_toml_string();
+        let back = Config::from_toml_str(&text, None).unwrap();
+        assert_eq!(cfg, back);
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_path() {
+        let err = Config::from_toml_str("[geometry.rod]\nlength = 3\n", None).unwrap_err();
+        let msg = err.to_string();
+        assert!(msg.starts_with("geometry.rod.length: unknown key"), "{msg}");
+        let err = Config::from_toml_str("colour = 3\n", None).unwrap_err();
+        assert!(err.to_string().starts_with("colour: unknown key"), "{err}");
+    }
+
+    #[test]
+    fn wrong_type_is_named_with_its_path() {
+        let err = Config::default()
+            .with_overrides(&["geometry.rod.dx=abc"])
+            .unwrap_err();
+        assert!(err.to_string().starts_with("geometry.rod.dx:"), "{err}");
+    }
+
+    #[test]
+    fn overrides_and_presets() {
+        let cfg = Config::default()
+            .with_overrides(&[
+                "geometry.rod.dx=0.1",
+                "fluid.density_ratio=250",
+                "aero.polar=sinusoidal",
+            ])
+            .unwrap();
+        assert_eq!(cfg.geometry.rod.dx, 0.1);
+        assert_eq!(cfg.fluid.density_ratio, 250.0);
+        assert_eq!(cfg.aero.polar, PolarKind::Sinusoidal);
+        let g = Config::default()
+            .with_overrides(&["preset=thesis-geometry"])
+            .unwrap();
+        assert_eq!(g.preset, "thesis-geometry");
+        assert_eq!(g.mass.inertia, InertiaSource::Geometry);
+        let err = Config::preset("nope").unwrap_err();
+        assert!(err.to_string().contains("unknown preset"));
+        let f = Config::default()
+            .with_overrides(&["geometry.rod.mass_fraction=0.2"])
+            .unwrap();
+        assert_eq!(f.geometry.rod.mass_fraction, Some(0.2));
+    }
+
+    #[test]
+    fn numbers_by_key_path() {
+        let cfg = Config::default().with_number("aero.strips", 40.0).unwrap();
+        assert_eq!(cfg.aero.strips, 40);
+        assert_eq!(cfg.get_number("aero.strips"), Some(40.0));
+        assert_eq!(cfg.get_number("geometry.rod.dx"), Some(0.0));
+        assert_eq!(cfg.get_number("geometry.rod.mass_fraction"), None);
+        let cfg = cfg.with_number("geometry.rod.mass_fraction", 0.2).unwrap();
+        assert_eq!(cfg.get_number("geometry.rod.mass_fraction"), Some(0.2));
+        assert!(Config::default().with_number("geometry.nope", 1.0).is_err());
+    }
+}

@@ -1,0 +1,403 @@
+//! The figure toolkit every figure uses: the embedded font, colours and
+//! colour maps, panels with axes and units, legends, line panels, iso-bands
+//! of triangles, log-log panels, the SVG+PNG writer (`render!`) and the
+//! `figures.json` record of what was drawn.
+
+use crate::error::{Error, Result};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Serialize;
+use std::path::Path;
+use std::sync::Once;
+
+/// Fill colour of a grid node that does not autorotate in a contour map.
+pub const MASK_COLOR: RGBColor = RGBColor(0xD0, 0xD0, 0xD0);
+
+/// Fill colour of a grid node whose configuration is invalid.
+pub const INVALID_COLOR: RGBColor = RGBColor(0xEA, 0xDF, 0xCB);
+
+/// Colour of the steady-average line in run figures.
+pub const STEADY_COLOR: RGBColor = RGBColor(0xD6, 0x27, 0x28);
+
+pub(crate) const BLUE_: RGBColor = RGBColor(0x1F, 0x77, 0xB4);
+
+pub(crate) const ORANGE_: RGBColor = RGBColor(0xFF, 0x7F, 0x0E);
+
+pub(crate) const GREEN_: RGBColor = RGBColor(0x2C, 0xA0, 0x2C);
+
+pub(crate) const PURPLE_: RGBColor = RGBColor(0x94, 0x67, 0xBD);
+
+pub(crate) const GREY_: RGBColor = RGBColor(0x55, 0x55, 0x55);
+
+pub(crate) static FONTS: Once = Once::new();
+
+/// Registers the embedded font (once per process).
+pub fn init_fonts() {
+    FONTS.call_once(|| {
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Bold, dejavu::sans::bold());
+    });
+}
+
+/// One panel of a figure: where it is drawn and what it shows.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Panel {
+    /// Panel title.
+    pub title: String,
+    /// Pixel range of the plotting area: `[x0, x1, y0, y1]` (y grows down).
+    pub area_px: [i32; 4],
+    /// Data range on the x axis.
+    pub x_range: [f64; 2],
+    /// Data range on the y axis.
+    pub y_range: [f64; 2],
+    /// Whether the axes are logarithmic.
+    pub log: bool,
+    /// Horizontal marked lines: `(label, value)`.
+    pub marks: Vec<(String, f64)>,
+    /// Range of the data drawn (before padding).
+    pub data_range: [f64; 2],
+}
+
+/// One figure and its files.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FigureInfo {
+    /// Base name (`<name>.svg`, `<name>.png`).
+    pub name: String,
+    /// Caption.
+    pub caption: String,
+    /// Panels.
+    pub panels: Vec<Panel>,
+    /// Masked grid nodes (row indices of `results.csv`) for contour maps.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub masked: Vec<usize>,
+    /// Invalid grid nodes for contour maps.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub invalid: Vec<usize>,
+}
+
+pub(crate) type Draw<T> = std::result::Result<T, String>;
+
+pub(crate) fn de<E: std::fmt::Display>(e: E) -> String {
+    e.to_string()
+}
+
+/// Draws a figure into `<dir>/<name>.svg` and `.png`.
+macro_rules! render {
+    ($dir:expr, $name:expr, $size:expr, $draw:expr) => {{
+        init_fonts();
+        let svg = $dir.join(format!("{}.svg", $name));
+        let png = $dir.join(format!("{}.png", $name));
+        let info = {
+            let root = SVGBackend::new(&svg, $size).into_drawing_area();
+            let info = ($draw)(&root).map_err(|msg| Error::Plot {
+                name: $name.to_string(),
+                msg,
+            })?;
+            root.present().map_err(|e| Error::Plot {
+                name: $name.to_string(),
+                msg: e.to_string(),
+            })?;
+            info
+        };
+        {
+            let root = BitMapBackend::new(&png, $size).into_drawing_area();
+            ($draw)(&root).map_err(|msg| Error::Plot {
+                name: $name.to_string(),
+                msg,
+            })?;
+            root.present().map_err(|e| Error::Plot {
+                name: $name.to_string(),
+                msg: e.to_string(),
+            })?;
+        }
+        info
+    }};
+}
+pub(crate) use render;
+
+pub(crate) fn pad(lo: f64, hi: f64) -> (f64, f64) {
+    if !lo.is_finite() || !hi.is_finite() {
+        return (0.0, 1.0);
+    }
+    let span = hi - lo;
+    if span <= 1e-12 * lo.abs().max(hi.abs()).max(1e-300) {
+        let d = if lo == 0.0 { 1.0 } else { 0.05 * lo.abs() };
+        (lo - d, hi + d)
+    } else {
+        (lo - 0.05 * span, hi + 0.05 * span)
+    }
+}
+
+pub(crate) fn range_of<'a>(
+    series: impl IntoIterator<Item = &'a [(f64, f64)]>,
+) -> (f64, f64, f64, f64) {
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for s in series {
+        for &(x, y) in s {
+            if x.is_finite() && y.is_finite() {
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+                y0 = y0.min(y);
+                y1 = y1.max(y);
+            }
+        }
+    }
+    (x0, x1, y0, y1)
+}
+
+/// Keeps at most `n` points (uniform stride, last point kept).
+pub(crate) fn thin(p: &[(f64, f64)], n: usize) -> Vec<(f64, f64)> {
+    if p.len() <= n {
+        return p.to_vec();
+    }
+    let step = p.len().div_ceil(n);
+    let mut out: Vec<(f64, f64)> = p.iter().step_by(step).copied().collect();
+    if let Some(&last) = p.last() {
+        out.push(last);
+    }
+    out
+}
+
+/// Draws the series legend of a chart in the common style.
+pub(crate) fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    pos: SeriesLabelPosition,
+) -> Draw<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .label_font(("sans-serif", 12))
+        .position(pos)
+        .draw()
+        .map_err(de)
+}
+
+/// A line of a 2-D panel.
+pub(crate) struct Line<'a> {
+    pub(crate) label: &'a str,
+    pub(crate) points: &'a [(f64, f64)],
+    pub(crate) color: RGBColor,
+}
+
+/// A panel of lines against a common x, with optional horizontal marks.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn line_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    lines: &[Line],
+    marks: &[(String, f64)],
+    markers: &[(f64, f64)],
+    x_span: Option<(f64, f64)>,
+) -> Draw<Panel> {
+    let (mut x0, mut x1, mut y0, mut y1) = range_of(lines.iter().map(|l| l.points));
+    if let Some((a, b)) = x_span {
+        x0 = x0.min(a);
+        x1 = x1.max(b);
+    }
+    let (dy0, dy1) = (y0, y1);
+    for (_, v) in marks {
+        y0 = y0.min(*v);
+        y1 = y1.max(*v);
+    }
+    let (x0, x1) = if x0.is_finite() {
+        (x0, if x1 > x0 { x1 } else { x0 + 1.0 })
+    } else {
+        (0.0, 1.0)
+    };
+    let (y0, y1) = pad(y0, y1);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(de)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 14))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(de)?;
+    for l in lines {
+        let color = l.color;
+        chart
+            .draw_series(LineSeries::new(thin(l.points, 4000), color.stroke_width(2)))
+            .map_err(de)?
+            .label(l.label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+            });
+    }
+    for (label, v) in marks {
+        let v = *v;
+        chart
+            .draw_series(LineSeries::new(
+                vec![(x0, v), (x1, v)],
+                STEADY_COLOR.stroke_width(1),
+            ))
+            .map_err(de)?
+            .label(label.as_str())
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], STEADY_COLOR.stroke_width(1))
+            });
+    }
+    if !markers.is_empty() {
+        chart
+            .draw_series(
+                markers
+                    .iter()
+                    .map(|&(x, y)| Cross::new((x, y), 5, GREY_.stroke_width(2))),
+            )
+            .map_err(de)?
+            .label("not autorotating")
+            .legend(|(x, y)| Cross::new((x + 9, y), 5, GREY_.stroke_width(2)));
+    }
+    if lines.len() > 1 || !marks.is_empty() || !markers.is_empty() {
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+    }
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    Ok(Panel {
+        title: title.to_string(),
+        area_px: [xr.start, xr.end, yr.start, yr.end],
+        x_range: [x0, x1],
+        y_range: [y0, y1],
+        log: false,
+        marks: marks.to_vec(),
+        data_range: [dy0, dy1],
+    })
+}
+
+pub(crate) fn write_index(dir: &Path, figs: &[FigureInfo]) -> Result<()> {
+    let path = dir.join("figures.json");
+    let text = serde_json::to_string_pretty(figs).expect("figures serialise");
+    std::fs::write(&path, text + "\n").map_err(|e| Error::io(&path, e))
+}
+
+// ---------------------------------------------------------------- sweeps
+
+/// A colour map (perceptually ordered, dark blue to yellow).
+pub fn colormap(t: f64) -> RGBColor {
+    const ANCHORS: [(f64, f64, f64); 9] = [
+        (68.0, 1.0, 84.0),
+        (71.0, 44.0, 122.0),
+        (59.0, 81.0, 139.0),
+        (44.0, 113.0, 142.0),
+        (33.0, 144.0, 141.0),
+        (39.0, 173.0, 129.0),
+        (92.0, 200.0, 99.0),
+        (170.0, 220.0, 50.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let t = t.clamp(0.0, 1.0) * (ANCHORS.len() - 1) as f64;
+    let i = (t.floor() as usize).min(ANCHORS.len() - 2);
+    let f = t - i as f64;
+    let (a, b) = (ANCHORS[i], ANCHORS[i + 1]);
+    let mix = |x: f64, y: f64| (x + f * (y - x)).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// The part of a linear triangle `(x, y, v)` where `a ≤ v ≤ b`.
+pub(crate) fn clip_band(tri: &[(f64, f64, f64); 3], a: f64, b: f64) -> Vec<(f64, f64)> {
+    let mut poly: Vec<(f64, f64, f64)> = tri.to_vec();
+    for (level, keep_above) in [(a, true), (b, false)] {
+        if !level.is_finite() {
+            continue;
+        }
+        let inside = |p: &(f64, f64, f64)| {
+            if keep_above {
+                p.2 >= level
+            } else {
+                p.2 <= level
+            }
+        };
+        let mut next = Vec::new();
+        for k in 0..poly.len() {
+            let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
+            let (ip, iq) = (inside(&p), inside(&q));
+            if ip {
+                next.push(p);
+            }
+            if ip != iq {
+                let f = (level - p.2) / (q.2 - p.2);
+                next.push((p.0 + f * (q.0 - p.0), p.1 + f * (q.1 - p.1), level));
+            }
+        }
+        poly = next;
+        if poly.is_empty() {
+            break;
+        }
+    }
+    poly.into_iter().map(|p| (p.0, p.1)).collect()
+}
+
+/// The segment of a linear triangle where `v = level`, if it crosses.
+pub(crate) fn iso_segment(tri: &[(f64, f64, f64); 3], level: f64) -> Option<[(f64, f64); 2]> {
+    let mut pts = Vec::with_capacity(2);
+    for k in 0..3 {
+        let (p, q) = (tri[k], tri[(k + 1) % 3]);
+        if (p.2 < level) != (q.2 < level) {
+            let f = (level - p.2) / (q.2 - p.2);
+            pts.push((p.0 + f * (q.0 - p.0), p.1 + f * (q.1 - p.1)));
+        }
+    }
+    (pts.len() == 2).then(|| [pts[0], pts[1]])
+}
+
+pub(crate) type LogChart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<
+        plotters::coord::combinators::LogCoord<f64>,
+        plotters::coord::combinators::LogCoord<f64>,
+    >,
+>;
+
+/// A log-log chart of relative errors over the data range `(x0, x1, y0,
+/// y1)`, padded by a factor on each side.
+pub(crate) fn log_error_chart<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    x_desc: &str,
+    (x0, x1, y0, y1): (f64, f64, f64, f64),
+) -> Draw<LogChart<'a, DB>> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 17))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(
+            (x0 * 0.8..x1 * 1.25).log_scale(),
+            (y0 * 0.3..y1 * 3.0).log_scale(),
+        )
+        .map_err(de)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc("relative error")
+        .label_style(("sans-serif", 12))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(de)?;
+    Ok(chart)
+}
+
+pub(crate) type Chart2d<'a, 'b, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;

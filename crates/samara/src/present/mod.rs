@@ -1,0 +1,122 @@
+//! Layer 5, presentation: figures and pages drawn from result folders.
+//!
+//! Every figure is drawn from the files of its folder, so `samara plot DIR`
+//! redraws any run, sweep, branch, frontier or regime folder. [`chart`] is
+//! the toolkit every figure uses (panels with axes and units, legends,
+//! colour maps and iso-bands, log-log panels, the SVG+PNG writer and
+//! `figures.json` records); each figure family has its own file; [`report`]
+//! inlines them into one self-contained `report.html`.
+//!
+//! Text is rendered with the DejaVu Sans font embedded in the binary, so
+//! nothing depends on the fonts of the machine. Next to the figures,
+//! `figures.json` records each panel's data ranges and pixel area, and the
+//! values of its marked lines, so tests (and users) can check a drawing
+//! against the data.
+//!
+//! May use: every layer below; reads folders, never runs a simulation.
+
+pub mod report;
+
+use crate::error::{Error, Result};
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+mod chart;
+pub use chart::*;
+mod run_figures;
+pub use run_figures::*;
+mod sweep_maps;
+pub use sweep_maps::*;
+mod line_plots;
+use line_plots::*;
+mod convergence;
+use convergence::*;
+mod stability_maps;
+pub use stability_maps::*;
+mod branch;
+pub use branch::*;
+
+/// Draws whatever the folder holds (a run or a sweep). A failure inside
+/// the drawing library (it panics on some degenerate inputs) becomes an
+/// error instead of a crash.
+pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
+    let guarded = |f: fn(&Path) -> Result<Vec<FigureInfo>>| {
+        let prev = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(dir)));
+        std::panic::set_hook(prev);
+        r.unwrap_or_else(|p| {
+            let msg = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "the plotting library failed".into());
+            Err(Error::Plot {
+                name: dir.display().to_string(),
+                msg,
+            })
+        })
+    };
+    if dir.join("summary.json").exists() {
+        guarded(run_figures)
+    } else if dir.join("sweep.json").exists() {
+        guarded(sweep_figures)
+    } else if dir.join("branch.csv").exists() {
+        guarded(branch_figures)
+    } else if dir.join("frontier.json").exists() {
+        guarded(|d| Ok(vec![frontier_figure(d)?]))
+    } else {
+        Err(Error::Request(format!(
+            "{}: neither a run folder (summary.json), a sweep folder (sweep.json) nor a continuation folder (branch.csv)",
+            dir.display()
+        )))
+    }
+}
+
+/// The figure files of a folder, for reports.
+pub fn figure_files(dir: &Path, figs: &[FigureInfo]) -> Vec<(PathBuf, String)> {
+    figs.iter()
+        .map(|f| (dir.join(format!("{}.svg", f.name)), f.caption.clone()))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn band_clipping_conserves_area() {
+        let tri = [(0.0, 0.0, 0.0), (1.0, 0.0, 1.0), (0.0, 1.0, 2.0)];
+        let area = |p: &[(f64, f64)]| {
+            let mut s = 0.0;
+            for k in 0..p.len() {
+                let (a, b) = (p[k], p[(k + 1) % p.len()]);
+                s += a.0 * b.1 - b.0 * a.1;
+            }
+            s.abs() / 2.0
+        };
+        let total: f64 = [(f64::NEG_INFINITY, 0.5), (0.5, 1.2), (1.2, f64::INFINITY)]
+            .iter()
+            .map(|&(a, b)| area(&clip_band(&tri, a, b)))
+            .sum();
+        assert!((total - 0.5).abs() < 1e-12, "{total}");
+        let seg = iso_segment(&tri, 1.0).unwrap();
+        // v = x + 2y = 1 crosses the edges at (1, 0) and (0, 0.5).
+        let has = |p: (f64, f64)| {
+            seg.iter()
+                .any(|q| (q.0 - p.0).abs() < 1e-12 && (q.1 - p.1).abs() < 1e-12)
+        };
+        assert!(has((1.0, 0.0)) && has((0.0, 0.5)));
+    }
+
+    #[test]
+    fn colormap_is_ordered_dark_to_light() {
+        let lum = |c: RGBColor| 0.299 * c.0 as f64 + 0.587 * c.1 as f64 + 0.114 * c.2 as f64;
+        let mut prev = -1.0;
+        for k in 0..=20 {
+            let l = lum(colormap(k as f64 / 20.0));
+            assert!(l > prev);
+            prev = l;
+        }
+    }
+}

@@ -1,0 +1,523 @@
+//! The figures of one run folder: velocities, angles, gyration, the span
+//! loads and the 3-D trajectory, in SI units when the run has `[units]`.
+
+use super::*;
+use crate::error::{Error, Result};
+use crate::table::Table;
+use plotters::coord::Shift;
+use std::path::Path;
+
+/// Unit labels and factors of a run's figures.
+#[derive(Debug, Clone)]
+pub(crate) struct Units {
+    time: (f64, &'static str),
+    length: (f64, &'static str),
+    velocity: (f64, &'static str),
+    rate: (f64, &'static str),
+}
+
+impl Units {
+    fn of(summary: &serde_json::Value) -> Units {
+        let sc = &summary["si"]["scales"];
+        match (
+            sc["time_s"].as_f64(),
+            sc["length_m"].as_f64(),
+            sc["velocity_m_s"].as_f64(),
+            sc["rate_rad_s"].as_f64(),
+        ) {
+            (Some(t), Some(l), Some(v), Some(r)) => Units {
+                time: (t, "t [s]"),
+                length: (l, "[m]"),
+                velocity: (v, "[m/s]"),
+                rate: (r, "[rad/s]"),
+            },
+            _ => Units {
+                time: (1.0, "t [sqrt(c/g)]"),
+                length: (1.0, "[c]"),
+                velocity: (1.0, "[sqrt(g c)]"),
+                rate: (1.0, "[sqrt(g/c)]"),
+            },
+        }
+    }
+}
+
+/// What the run figures are drawn from.
+pub struct RunData {
+    series: Option<Table>,
+    span: Option<Table>,
+    summary: serde_json::Value,
+}
+
+impl RunData {
+    /// Reads a run folder.
+    pub fn load(dir: &Path) -> Result<RunData> {
+        let sp = dir.join("summary.json");
+        let text = std::fs::read_to_string(&sp).map_err(|e| Error::io(&sp, e))?;
+        let summary = serde_json::from_str(&text)
+            .map_err(|e| Error::Request(format!("{}: not a samara summary: {e}", sp.display())))?;
+        let ts = dir.join("timeseries.csv");
+        let series = if ts.exists() {
+            Some(Table::read(&ts)?)
+        } else {
+            None
+        };
+        let sc = dir.join("span.csv");
+        let span = if sc.exists() {
+            Some(Table::read(&sc)?)
+        } else {
+            None
+        };
+        Ok(RunData {
+            series,
+            span,
+            summary,
+        })
+    }
+
+    fn col(&self, name: &str, scale: f64) -> Vec<f64> {
+        let Some(t) = &self.series else {
+            return Vec::new();
+        };
+        let Some(c) = t.col(name) else {
+            return Vec::new();
+        };
+        t.rows
+            .iter()
+            .map(|r| {
+                r.get(c)
+                    .and_then(|v| v.parse::<f64>().ok())
+                    .map_or(f64::NAN, |v| v * scale)
+            })
+            .collect()
+    }
+
+    fn xy(&self, x: &str, sx: f64, y: &str, sy: f64) -> Vec<(f64, f64)> {
+        self.col(x, sx)
+            .into_iter()
+            .zip(self.col(y, sy))
+            .filter(|(a, b)| a.is_finite() && b.is_finite())
+            .collect()
+    }
+
+    fn steady(&self, key: &str) -> Option<f64> {
+        self.summary["steady"][key].as_f64()
+    }
+}
+
+/// Draws every figure of a run folder; returns what was drawn.
+pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
+    let data = RunData::load(dir)?;
+    let u = Units::of(&data.summary);
+    let mut out = Vec::new();
+    let (tf, tl) = u.time;
+    if data.series.is_some() {
+        // Velocities and spin.
+        let vel = |k: &str| data.xy("t", tf, k, u.velocity.0);
+        let (uu, vv, ww) = (vel("u"), vel("v"), vel("w"));
+        let om = data.xy("t", tf, "omega", u.rate.0);
+        let wmark: Vec<(String, f64)> = data
+            .steady("w_d")
+            .map(|w| vec![("steady w_d".to_string(), w * u.velocity.0)])
+            .unwrap_or_default();
+        let omark: Vec<(String, f64)> = data
+            .steady("omega")
+            .map(|w| vec![("steady Omega".to_string(), w * u.rate.0)])
+            .unwrap_or_default();
+        let info = render!(
+            dir,
+            "velocities",
+            (1000, 720),
+            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
+                root.fill(&WHITE).map_err(de)?;
+                let parts = root.split_evenly((2, 1));
+                let p1 = line_panel(
+                    &parts[0],
+                    "CG velocity in the lab frame (z down)",
+                    tl,
+                    &format!("velocity {}", u.velocity.1),
+                    &[
+                        Line {
+                            label: "u_G",
+                            points: &uu,
+                            color: BLUE_,
+                        },
+                        Line {
+                            label: "v_G",
+                            points: &vv,
+                            color: ORANGE_,
+                        },
+                        Line {
+                            label: "w_G (descent)",
+                            points: &ww,
+                            color: GREEN_,
+                        },
+                    ],
+                    &wmark,
+                    &[],
+                    None,
+                )?;
+                let p2 = line_panel(
+                    &parts[1],
+                    "spin about the vertical",
+                    tl,
+                    &format!("Omega {}", u.rate.1),
+                    &[Line {
+                        label: "Omega",
+                        points: &om,
+                        color: PURPLE_,
+                    }],
+                    &omark,
+                    &[],
+                    None,
+                )?;
+                Ok(FigureInfo {
+                name: "velocities".into(),
+                caption: "Velocities u_G, v_G, w_G and spin Omega against time, with the steady averages".into(),
+                panels: vec![p1, p2],
+                masked: vec![],
+                invalid: vec![],
+            })
+            }
+        );
+        out.push(info);
+
+        // Flight angles.
+        let beta = data.xy("t", tf, "beta_deg", 1.0);
+        let theta = data.xy("t", tf, "theta_deg", 1.0);
+        let mut marks = Vec::new();
+        if let Some(b) = data.steady("beta_deg") {
+            marks.push(("steady beta".to_string(), b));
+        }
+        if let Some(t) = data.steady("theta_deg") {
+            marks.push(("steady theta".to_string(), t));
+        }
+        let info = render!(dir, "angles", (1000, 480), |root: &DrawingArea<
+            _,
+            Shift,
+        >|
+         -> Draw<FigureInfo> {
+            root.fill(&WHITE).map_err(de)?;
+            let p = line_panel(
+                root,
+                "flight angles",
+                tl,
+                "angle [deg]",
+                &[
+                    Line {
+                        label: "coning beta",
+                        points: &beta,
+                        color: BLUE_,
+                    },
+                    Line {
+                        label: "pitch theta",
+                        points: &theta,
+                        color: ORANGE_,
+                    },
+                ],
+                &marks,
+                &[],
+                None,
+            )?;
+            Ok(FigureInfo {
+                name: "angles".into(),
+                caption: "Coning beta (tip above root positive) and pitch theta (nose up positive) against time".into(),
+                panels: vec![p],
+                masked: vec![],
+                invalid: vec![],
+            })
+        });
+        out.push(info);
+
+        // Radius of gyration.
+        let rg = data.xy("t", tf, "r_gyration", u.length.0);
+        let marks: Vec<(String, f64)> = data
+            .steady("r_gyration")
+            .map(|r| vec![("steady R_g".to_string(), r * u.length.0)])
+            .unwrap_or_default();
+        let info = render!(dir, "gyration", (1000, 420), |root: &DrawingArea<
+            _,
+            Shift,
+        >|
+         -> Draw<FigureInfo> {
+            root.fill(&WHITE).map_err(de)?;
+            let p = line_panel(
+                root,
+                "radius of gyration |x_ICR|",
+                tl,
+                &format!("R_g {}", u.length.1),
+                &[Line {
+                    label: "R_g",
+                    points: &rg,
+                    color: GREEN_,
+                }],
+                &marks,
+                &[],
+                None,
+            )?;
+            Ok(FigureInfo {
+                name: "gyration".into(),
+                caption: "Distance from the CG to the instantaneous axis of rotation".into(),
+                panels: vec![p],
+                masked: vec![],
+                invalid: vec![],
+            })
+        });
+        out.push(info);
+
+        // Trajectory in 3-D and from above.
+        let lf = u.length.0;
+        let cg: Vec<(f64, f64, f64)> = data
+            .col("x", lf)
+            .into_iter()
+            .zip(data.col("y", lf))
+            .zip(data.col("z", lf))
+            .map(|((x, y), z)| (x, -z, y))
+            .filter(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
+            .collect();
+        let tip: Vec<(f64, f64, f64)> = data
+            .col("tip_x", lf)
+            .into_iter()
+            .zip(data.col("tip_y", lf))
+            .zip(data.col("tip_z", lf))
+            .map(|((x, y), z)| (x, -z, y))
+            .filter(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
+            .collect();
+        let top_cg = data.xy("x", lf, "y", lf);
+        let icr: Vec<(f64, f64)> = data
+            .col("x", lf)
+            .into_iter()
+            .zip(data.col("icr_x", lf))
+            .zip(data.col("y", lf).into_iter().zip(data.col("icr_y", lf)))
+            .map(|((x, ix), (y, iy))| (x + ix, y + iy))
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect();
+        let ll = u.length.1;
+        let info = render!(
+            dir,
+            "trajectory",
+            (1200, 620),
+            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
+                root.fill(&WHITE).map_err(de)?;
+                let parts = root.split_evenly((1, 2));
+                let p1 = trajectory_3d(&parts[0], &cg, &tip, ll)?;
+                let p2 = top_view(&parts[1], &top_cg, &icr, ll)?;
+                Ok(FigureInfo {
+                name: "trajectory".into(),
+                caption: "Left: CG path and wing-tip helix (oblique projection, altitude up). Right: top view of the CG path and the instantaneous centre of rotation".into(),
+                panels: vec![p1, p2],
+                masked: vec![],
+                invalid: vec![],
+            })
+            }
+        );
+        out.push(info);
+    }
+
+    if let Some(span) = &data.span {
+        let col = |k: &str| -> Vec<(f64, f64)> {
+            (0..span.rows.len())
+                .filter_map(|r| Some((span.num(r, "y")?, span.num(r, k)?)))
+                .collect()
+        };
+        let (alpha, cl, cd) = (col("alpha_deg"), col("cl"), col("cd"));
+        let info = render!(
+            dir,
+            "span",
+            (1000, 720),
+            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
+                root.fill(&WHITE).map_err(de)?;
+                let parts = root.split_evenly((2, 1));
+                let p1 = line_panel(
+                    &parts[0],
+                    "angle of attack along the span (end of run)",
+                    "y [c]",
+                    "alpha [deg]",
+                    &[Line {
+                        label: "alpha",
+                        points: &alpha,
+                        color: BLUE_,
+                    }],
+                    &[],
+                    &[],
+                    None,
+                )?;
+                let p2 = line_panel(
+                    &parts[1],
+                    "section coefficients along the span",
+                    "y [c]",
+                    "coefficient",
+                    &[
+                        Line {
+                            label: "C_L",
+                            points: &cl,
+                            color: ORANGE_,
+                        },
+                        Line {
+                            label: "C_D",
+                            points: &cd,
+                            color: GREEN_,
+                        },
+                    ],
+                    &[],
+                    &[],
+                    None,
+                )?;
+                Ok(FigureInfo {
+                name: "span".into(),
+                caption: "Span distribution at the end of the run: angle of attack, C_L and C_D per strip".into(),
+                panels: vec![p1, p2],
+                masked: vec![],
+                invalid: vec![],
+            })
+            }
+        );
+        out.push(info);
+    }
+    write_index(dir, &out)?;
+    Ok(out)
+}
+
+pub(crate) fn trajectory_3d<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    cg: &[(f64, f64, f64)],
+    tip: &[(f64, f64, f64)],
+    unit: &str,
+) -> Draw<Panel> {
+    let all = cg.iter().chain(tip);
+    let (mut x0, mut x1, mut y0, mut y1, mut z0, mut z1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y, z) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+        z0 = z0.min(z);
+        z1 = z1.max(z);
+    }
+    // Same scale on the two horizontal axes.
+    let h = (x1 - x0).max(z1 - z0).max(1e-6) / 2.0;
+    let (xc, zc) = ((x0 + x1) / 2.0, (z0 + z1) / 2.0);
+    let (x0, x1, z0, z1) = (xc - h, xc + h, zc - h, zc + h);
+    let (y0, y1) = pad(y0, y1);
+    let mut chart = ChartBuilder::on(area)
+        .caption(
+            format!("trajectory (altitude up) {unit}"),
+            ("sans-serif", 18),
+        )
+        .margin(10)
+        .build_cartesian_3d(x0..x1, y0..y1, z0..z1)
+        .map_err(de)?;
+    chart.with_projection(|mut p| {
+        p.yaw = 0.6;
+        p.pitch = 0.25;
+        p.scale = 0.85;
+        p.into_matrix()
+    });
+    chart
+        .configure_axes()
+        .label_style(("sans-serif", 11))
+        .light_grid_style(BLACK.mix(0.08))
+        .max_light_lines(3)
+        .draw()
+        .map_err(de)?;
+    let stride = |p: &[(f64, f64, f64)]| -> Vec<(f64, f64, f64)> {
+        let step = p.len().div_ceil(6000).max(1);
+        p.iter().step_by(step).copied().collect()
+    };
+    chart
+        .draw_series(LineSeries::new(
+            stride(tip),
+            ORANGE_.mix(0.8).stroke_width(1),
+        ))
+        .map_err(de)?
+        .label("wing tip")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], ORANGE_.stroke_width(2)));
+    chart
+        .draw_series(LineSeries::new(stride(cg), BLUE_.stroke_width(2)))
+        .map_err(de)?
+        .label("CG")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE_.stroke_width(2)));
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+    let (xr, yr) = area.get_pixel_range();
+    Ok(Panel {
+        title: "trajectory".into(),
+        area_px: [xr.start, xr.end, yr.start, yr.end],
+        x_range: [x0, x1],
+        y_range: [y0, y1],
+        log: false,
+        marks: vec![],
+        data_range: [y0, y1],
+    })
+}
+
+pub(crate) fn top_view<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    cg: &[(f64, f64)],
+    icr: &[(f64, f64)],
+    unit: &str,
+) -> Draw<Panel> {
+    let (x0, x1, y0, y1) = range_of([cg, icr]);
+    let (x0, x1, y0, y1) = if x0.is_finite() {
+        (x0, x1, y0, y1)
+    } else {
+        (0.0, 1.0, 0.0, 1.0)
+    };
+    // Equal aspect: fit the larger span.
+    let (w, hgt) = area.dim_in_pixel();
+    let aspect = f64::from(w.max(1)) / f64::from(hgt.max(1));
+    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let half_y = ((y1 - y0) / 2.0).max((x1 - x0) / 2.0 / aspect).max(1e-6) * 1.08;
+    let half_x = half_y * aspect;
+    let mut chart = ChartBuilder::on(area)
+        .caption("top view", ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d((cx - half_x)..(cx + half_x), (cy - half_y)..(cy + half_y))
+        .map_err(de)?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("x_L {unit}"))
+        .y_desc(format!("y_L {unit}"))
+        .label_style(("sans-serif", 12))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(de)?;
+    chart
+        .draw_series(LineSeries::new(
+            thin(icr, 4000),
+            GREEN_.mix(0.7).stroke_width(1),
+        ))
+        .map_err(de)?
+        .label("ICR")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], GREEN_.stroke_width(2)));
+    chart
+        .draw_series(LineSeries::new(thin(cg, 4000), BLUE_.stroke_width(2)))
+        .map_err(de)?
+        .label("CG")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE_.stroke_width(2)));
+    if let Some(&p) = cg.first() {
+        chart
+            .draw_series(std::iter::once(Circle::new(p, 4, BLACK.filled())))
+            .map_err(de)?
+            .label("release")
+            .legend(|(x, y)| Circle::new((x + 9, y), 4, BLACK.filled()));
+    }
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    Ok(Panel {
+        title: "top view".into(),
+        area_px: [xr.start, xr.end, yr.start, yr.end],
+        x_range: [cx - half_x, cx + half_x],
+        y_range: [cy - half_y, cy + half_y],
+        log: false,
+        marks: vec![],
+        data_range: [y0, y1],
+    })
+}

@@ -1,0 +1,388 @@
+//! The figures of a sweep folder: what a sweep holds, which figures it
+//! gets, and the contour maps of two-key sweeps with masks and the Norberg
+//! line.
+
+use super::*;
+use crate::error::{Error, Result};
+use crate::table::Table;
+use plotters::coord::Shift;
+use std::path::Path;
+
+/// What a sweep's figures are drawn from.
+pub struct SweepData {
+    /// `results.csv`.
+    pub table: Table,
+    /// Axis keys, from `sweep.json`.
+    pub keys: Vec<String>,
+    /// Axis values.
+    pub values: Vec<Vec<f64>>,
+    /// The evaluator's name (`simulate`, `timestep`, …).
+    pub evaluator: String,
+    /// Base configuration.
+    pub base: Option<crate::config::Config>,
+    /// Study summary text, if any.
+    pub summary: Option<String>,
+}
+
+impl SweepData {
+    /// Reads a sweep folder.
+    pub fn load(dir: &Path) -> Result<SweepData> {
+        let sj = dir.join("sweep.json");
+        let text = std::fs::read_to_string(&sj).map_err(|e| Error::io(&sj, e))?;
+        let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+            Error::Request(format!("{}: not a samara sweep record: {e}", sj.display()))
+        })?;
+        let mut keys = Vec::new();
+        let mut values = Vec::new();
+        for a in v["axes"].as_array().cloned().unwrap_or_default() {
+            keys.push(a["key"].as_str().unwrap_or("").to_string());
+            values.push(
+                a["values"]
+                    .as_array()
+                    .cloned()
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap_or(f64::NAN))
+                    .collect(),
+            );
+        }
+        let base = v["base_config"]
+            .as_str()
+            .and_then(|t| crate::config::Config::from_toml_str(t, None).ok());
+        Ok(SweepData {
+            table: Table::read(&dir.join("results.csv"))?,
+            keys,
+            values,
+            evaluator: v["evaluator"].as_str().unwrap_or("").to_string(),
+            base,
+            summary: std::fs::read_to_string(dir.join("summary.txt")).ok(),
+        })
+    }
+}
+
+/// Columns drawn as contour maps / line plots, with labels.
+pub const SWEEP_QUANTITIES: &[(&str, &str)] = &[
+    ("w_d", "descent speed w_d [sqrt(g c)]"),
+    ("omega", "spin Omega [sqrt(g/c)]"),
+    ("lambda", "tip speed ratio lambda"),
+    ("r_gyration", "radius of gyration R_g [c]"),
+    ("beta_deg", "coning beta [deg]"),
+    ("theta_deg", "pitch theta [deg]"),
+    ("gamma_deg", "principal angle gamma [deg]"),
+    ("ixx_c", "I_xx about the nut centre (C) [rho_s c^5]"),
+    ("iyy_c", "I_yy about the nut centre (C) [rho_s c^5]"),
+    ("izz_c", "I_zz about the nut centre (C) [rho_s c^5]"),
+    ("ixy_c", "I_xy about the nut centre (C) [rho_s c^5]"),
+    ("cf_x", "force coefficient CF_x (B)"),
+    ("cf_z", "force coefficient CF_z (B)"),
+    ("cm_x", "moment coefficient CM_x (B)"),
+    ("cm_z", "moment coefficient CM_z (B)"),
+    ("cg_x", "CG x in C [c]"),
+    ("cg_y", "CG y in C [c]"),
+];
+
+/// Quantities defined at every valid point (mass properties), not only where
+/// the seed autorotates.
+pub(crate) fn defined_everywhere(col: &str) -> bool {
+    matches!(
+        col,
+        "gamma_deg" | "ixx_c" | "iyy_c" | "izz_c" | "ixy_c" | "cg_x" | "cg_y"
+    )
+}
+
+/// Draws every figure of a sweep folder.
+pub fn sweep_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
+    let d = SweepData::load(dir)?;
+    let mut out = Vec::new();
+    match d.evaluator.as_str() {
+        "timestep" => out.push(timestep_figure(dir, &d)?),
+        _ if d.keys.len() == 1 && d.keys[0] == "aero.strips" => {
+            out.push(strips_figure(dir, &d)?);
+            out.extend(line_figures(dir, &d)?);
+        }
+        _ if d.keys.len() == 2 => {
+            out.extend(contour_figures(dir, &d)?);
+            if dir.join("regime.csv").exists() {
+                out.push(regime_figure(dir)?);
+            }
+        }
+        _ if d.keys.len() == 1 => out.extend(line_figures(dir, &d)?),
+        _ => {}
+    }
+    write_index(dir, &out)?;
+    Ok(out)
+}
+
+pub(crate) fn outcome(t: &Table, r: usize) -> &str {
+    t.text(r, "outcome").unwrap_or("")
+}
+
+/// Filled contour maps of a 2-D sweep.
+pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>> {
+    let t = &d.table;
+    let (kx, ky) = (&d.keys[0], &d.keys[1]);
+    let (xs, ys) = (&d.values[0], &d.values[1]);
+    let (nx, ny) = (xs.len(), ys.len());
+    let increasing =
+        |v: &[f64]| v.iter().all(|x| x.is_finite()) && v.windows(2).all(|w| w[1] > w[0]);
+    // Maps need two numeric, increasing axes (a list of words, or values
+    // given in falling order, get no map).
+    if nx < 2 || ny < 2 || t.rows.len() != nx * ny || !increasing(xs) || !increasing(ys) {
+        return Ok(Vec::new());
+    }
+    // Row of node (i, j): the first axis varies slowest.
+    let row = |i: usize, j: usize| i * ny + j;
+    let nominal = d
+        .base
+        .as_ref()
+        .and_then(|b| Some((b.get_number(kx)?, b.get_number(ky)?)));
+    let norberg: Option<Vec<f64>> = t.col("norberg").map(|_| {
+        (0..t.rows.len())
+            .map(|r| t.num(r, "norberg").unwrap_or(f64::NAN))
+            .collect()
+    });
+    let frontier = frontier_curves(dir, kx, ky);
+    let mut out = Vec::new();
+    for &(col, label) in SWEEP_QUANTITIES {
+        if t.col(col).is_none() {
+            continue;
+        }
+        let every = defined_everywhere(col);
+        let value: Vec<Option<f64>> = (0..t.rows.len())
+            .map(|r| {
+                let ok = outcome(t, r) == "autorotating" || (every && outcome(t, r) != "invalid");
+                if ok {
+                    t.num(r, col)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        let vals: Vec<f64> = value.iter().flatten().copied().collect();
+        if vals.is_empty() {
+            continue;
+        }
+        let masked: Vec<usize> = (0..t.rows.len())
+            .filter(|&r| value[r].is_none() && outcome(t, r) != "invalid")
+            .collect();
+        let invalid: Vec<usize> = (0..t.rows.len())
+            .filter(|&r| outcome(t, r) == "invalid")
+            .collect();
+        let (lo, hi) = vals
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let name = format!("contour-{col}");
+        let info = render!(
+            dir,
+            name.as_str(),
+            (900, 680),
+            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
+                root.fill(&WHITE).map_err(de)?;
+                let (map, bar) = root.split_horizontally(760);
+                let levels = 10usize;
+                let span = if hi > lo { hi - lo } else { 1.0 };
+                let band =
+                    |v: f64| (((v - lo) / span * levels as f64).floor() as usize).min(levels - 1);
+                let band_color = |k: usize| colormap((k as f64 + 0.5) / levels as f64);
+                let (dx, dy) = (
+                    (xs[nx - 1] - xs[0]) / (nx - 1) as f64,
+                    (ys[ny - 1] - ys[0]) / (ny - 1) as f64,
+                );
+                let xr = (xs[0] - dx / 2.0)..(xs[nx - 1] + dx / 2.0);
+                let yr = (ys[0] - dy / 2.0)..(ys[ny - 1] + dy / 2.0);
+                let mut chart = ChartBuilder::on(&map)
+                    .caption(label, ("sans-serif", 18))
+                    .margin(12)
+                    .x_label_area_size(45)
+                    .y_label_area_size(65)
+                    .build_cartesian_2d(xr.clone(), yr.clone())
+                    .map_err(de)?;
+                chart
+                    .configure_mesh()
+                    .x_desc(kx.as_str())
+                    .y_desc(ky.as_str())
+                    .label_style(("sans-serif", 13))
+                    .axis_desc_style(("sans-serif", 14))
+                    .disable_mesh()
+                    .draw()
+                    .map_err(de)?;
+                // Every node's own cell first, in its band's colour (so a valid
+                // node next to masked ones still shows), then the interpolation.
+                let (hx, hy) = (dx / 2.0, dy / 2.0);
+                chart
+                    .draw_series((0..t.rows.len()).filter_map(|r| {
+                        let v = value[r]?;
+                        let (i, j) = (r / ny, r % ny);
+                        Some(Rectangle::new(
+                            [(xs[i] - hx, ys[j] - hy), (xs[i] + hx, ys[j] + hy)],
+                            band_color(band(v)).filled(),
+                        ))
+                    }))
+                    .map_err(de)?;
+                // Filled bands: each grid cell as two triangles, each clipped
+                // to every band it spans (piecewise-linear interpolation).
+                let mut polys: Vec<(Vec<(f64, f64)>, RGBColor)> = Vec::new();
+                let mut isolines: Vec<[(f64, f64); 2]> = Vec::new();
+                for i in 0..nx - 1 {
+                    for j in 0..ny - 1 {
+                        let corner =
+                            |a: usize, b: usize| value[row(a, b)].map(|v| (xs[a], ys[b], v));
+                        let (Some(p00), Some(p10), Some(p11), Some(p01)) = (
+                            corner(i, j),
+                            corner(i + 1, j),
+                            corner(i + 1, j + 1),
+                            corner(i, j + 1),
+                        ) else {
+                            continue;
+                        };
+                        for tri in [[p00, p10, p11], [p00, p11, p01]] {
+                            let tmin = tri.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+                            let tmax = tri.iter().map(|p| p.2).fold(f64::NEG_INFINITY, f64::max);
+                            for k in band(tmin)..=band(tmax) {
+                                let (a, b) = (
+                                    lo + span * k as f64 / levels as f64,
+                                    lo + span * (k + 1) as f64 / levels as f64,
+                                );
+                                let a = if k == 0 { f64::NEG_INFINITY } else { a };
+                                let b = if k == levels - 1 { f64::INFINITY } else { b };
+                                let poly = clip_band(&tri, a, b);
+                                if poly.len() >= 3 {
+                                    polys.push((poly, band_color(k)));
+                                }
+                            }
+                            for k in 1..levels {
+                                let l = lo + span * k as f64 / levels as f64;
+                                if let Some(seg) = iso_segment(&tri, l) {
+                                    isolines.push(seg);
+                                }
+                            }
+                        }
+                    }
+                }
+                chart
+                    .draw_series(polys.into_iter().map(|(p, c)| Polygon::new(p, c.filled())))
+                    .map_err(de)?;
+                chart
+                    .draw_series(
+                        isolines
+                            .into_iter()
+                            .map(|s| PathElement::new(s.to_vec(), BLACK.mix(0.35).stroke_width(1))),
+                    )
+                    .map_err(de)?;
+                // Masked and invalid nodes: a cell around each.
+                let cell = |r: usize, color: RGBColor| {
+                    let (i, j) = (r / ny, r % ny);
+                    Rectangle::new(
+                        [
+                            (xs[i] - dx / 2.0, ys[j] - dy / 2.0),
+                            (xs[i] + dx / 2.0, ys[j] + dy / 2.0),
+                        ],
+                        color.filled(),
+                    )
+                };
+                chart
+                    .draw_series(masked.iter().map(|&r| cell(r, MASK_COLOR)))
+                    .map_err(de)?
+                    .label("not autorotating")
+                    .legend(|(x, y)| {
+                        Rectangle::new([(x, y - 6), (x + 14, y + 6)], MASK_COLOR.filled())
+                    });
+                chart
+                    .draw_series(invalid.iter().map(|&r| cell(r, INVALID_COLOR)))
+                    .map_err(de)?
+                    .label("invalid (rod off the planform)")
+                    .legend(|(x, y)| {
+                        Rectangle::new([(x, y - 6), (x + 14, y + 6)], INVALID_COLOR.filled())
+                    });
+                // The Norberg line: CG 30 % of the chord behind the leading edge.
+                if let Some(nb) = &norberg {
+                    let mut segs = Vec::new();
+                    for i in 0..nx - 1 {
+                        for j in 0..ny - 1 {
+                            let c = |a: usize, b: usize| (xs[a], ys[b], nb[row(a, b)]);
+                            let quad = [c(i, j), c(i + 1, j), c(i + 1, j + 1), c(i, j + 1)];
+                            if quad.iter().any(|p| !p.2.is_finite()) {
+                                continue;
+                            }
+                            for tri in [[quad[0], quad[1], quad[2]], [quad[0], quad[2], quad[3]]] {
+                                if let Some(s) = iso_segment(&tri, 0.30) {
+                                    segs.push(s);
+                                }
+                            }
+                        }
+                    }
+                    if !segs.is_empty() {
+                        chart
+                            .draw_series(
+                                segs.into_iter()
+                                    .map(|s| PathElement::new(s.to_vec(), RED.stroke_width(3))),
+                            )
+                            .map_err(de)?
+                            .label("Norberg line (x_G + r_n = 0.30 c)")
+                            .legend(|(x, y)| {
+                                PathElement::new(vec![(x, y), (x + 18, y)], RED.stroke_width(3))
+                            });
+                    }
+                }
+                draw_frontier(&mut chart, &frontier)?;
+                if let Some((x, y)) = nominal {
+                    chart
+                        .draw_series(std::iter::once(Circle::new(
+                            (x, y),
+                            7,
+                            BLACK.stroke_width(3),
+                        )))
+                        .map_err(de)?
+                        .label("base case")
+                        .legend(|(x, y)| Circle::new((x + 7, y), 5, BLACK.stroke_width(2)));
+                }
+                legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+                let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+                // Colour bar.
+                let mut cb = ChartBuilder::on(&bar)
+                    .margin_top(40)
+                    .margin_bottom(57)
+                    .margin_right(40)
+                    .y_label_area_size(0)
+                    .right_y_label_area_size(60)
+                    .build_cartesian_2d(0.0..1.0, lo..(lo + span))
+                    .map_err(de)?;
+                cb.configure_mesh()
+                    .disable_mesh()
+                    .disable_x_axis()
+                    .label_style(("sans-serif", 11))
+                    .draw()
+                    .map_err(de)?;
+                cb.draw_series((0..levels).map(|k| {
+                    let (a, b) = (
+                        lo + span * k as f64 / levels as f64,
+                        lo + span * (k + 1) as f64 / levels as f64,
+                    );
+                    Rectangle::new([(0.0, a), (1.0, b)], band_color(k).filled())
+                }))
+                .map_err(de)?;
+                Ok(FigureInfo {
+                name: name.clone(),
+                caption: format!(
+                    "{label} over {kx} × {ky}; grey: does not autorotate, light: invalid; circle: base case; red: Norberg line"
+                ),
+                panels: vec![Panel {
+                    title: label.to_string(),
+                    area_px: [pxr.start, pxr.end, pyr.start, pyr.end],
+                    x_range: [xr.start, xr.end],
+                    y_range: [yr.start, yr.end],
+                    log: false,
+                    marks: vec![],
+                    data_range: [lo, hi],
+                }],
+                masked: masked.clone(),
+                invalid: invalid.clone(),
+            })
+            }
+        );
+        out.push(info);
+    }
+    Ok(out)
+}
