@@ -2,7 +2,7 @@
 //! stability, folds, Hopf points and orbit branches.
 
 use super::*;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::table::Table;
 use plotters::coord::Shift;
 use std::path::Path;
@@ -34,104 +34,91 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     };
     let (wd, om, be) = (pts("w_d"), pts("omega"), pts("beta_deg"));
     let name = "branch";
-    let info = render!(
-        dir,
-        name,
-        (1000, 900),
-        |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-            root.fill(&WHITE).map_err(de)?;
-            let parts = root.split_evenly((3, 1));
-            let mut panels = Vec::new();
-            for (k, (data, ylabel)) in [
-                (&wd, "w_d [sqrt(g c)]"),
-                (&om, "Omega [sqrt(g/c)]"),
-                (&be, "beta [deg]"),
-            ]
-            .iter()
-            .enumerate()
-            {
-                let xy: Vec<(f64, f64)> = data.iter().map(|d| (d.0, d.1)).collect();
-                let (x0, x1, y0, y1) = range_of([xy.as_slice()]);
-                if !x0.is_finite() {
+    let info = render!(dir, name, (1000, 900), |root| {
+        let parts = root.split_evenly((3, 1));
+        let mut panels = Vec::new();
+        for (k, (data, ylabel)) in [
+            (&wd, "w_d [sqrt(g c)]"),
+            (&om, "Omega [sqrt(g/c)]"),
+            (&be, "beta [deg]"),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let xy: Vec<(f64, f64)> = data.iter().map(|d| (d.0, d.1)).collect();
+            let (x0, x1, y0, y1) = range_of([xy.as_slice()]);
+            if !x0.is_finite() {
+                continue;
+            }
+            let (x0, x1) = pad(x0, x1);
+            let (y0p, y1p) = pad(y0, y1);
+            let mut chart = ChartBuilder::on(&parts[k])
+                .margin(8)
+                .x_label_area_size(35)
+                .y_label_area_size(65)
+                .build_cartesian_2d(x0..x1, y0p..y1p)
+                .map_err(de)?;
+            chart
+                .configure_mesh()
+                .x_desc(xlabel.as_str())
+                .y_desc(*ylabel)
+                .label_style(("sans-serif", 12))
+                .light_line_style(WHITE.mix(0.0))
+                .draw()
+                .map_err(de)?;
+            let mut first_s = true;
+            let mut first_u = true;
+            for w in data.windows(2) {
+                let stable = w[1].2 && w[0].2;
+                let color = if stable { BLUE_ } else { STEADY_COLOR };
+                let series = chart
+                    .draw_series(LineSeries::new(
+                        vec![(w[0].0, w[0].1), (w[1].0, w[1].1)],
+                        color.stroke_width(2),
+                    ))
+                    .map_err(de)?;
+                if stable && first_s {
+                    series.label("stable").legend(|(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], BLUE_.stroke_width(2))
+                    });
+                    first_s = false;
+                } else if !stable && first_u {
+                    series.label("unstable").legend(|(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], STEADY_COLOR.stroke_width(2))
+                    });
+                    first_u = false;
+                }
+            }
+            for (kind, color, label) in [
+                ("fold", BLACK, "fold"),
+                ("hopf", ORANGE_, "Hopf"),
+                ("branch_point", PURPLE_, "branch point"),
+            ] {
+                let sp = points_where(data, |d| d.3 == kind, |d| (d.0, d.1));
+                if sp.is_empty() {
                     continue;
                 }
-                let (x0, x1) = pad(x0, x1);
-                let (y0p, y1p) = pad(y0, y1);
-                let mut chart = ChartBuilder::on(&parts[k])
-                    .margin(8)
-                    .x_label_area_size(35)
-                    .y_label_area_size(65)
-                    .build_cartesian_2d(x0..x1, y0p..y1p)
-                    .map_err(de)?;
                 chart
-                    .configure_mesh()
-                    .x_desc(xlabel.as_str())
-                    .y_desc(*ylabel)
-                    .label_style(("sans-serif", 12))
-                    .light_line_style(WHITE.mix(0.0))
-                    .draw()
-                    .map_err(de)?;
-                let mut first_s = true;
-                let mut first_u = true;
-                for w in data.windows(2) {
-                    let stable = w[1].2 && w[0].2;
-                    let color = if stable { BLUE_ } else { STEADY_COLOR };
-                    let series = chart
-                        .draw_series(LineSeries::new(
-                            vec![(w[0].0, w[0].1), (w[1].0, w[1].1)],
-                            color.stroke_width(2),
-                        ))
-                        .map_err(de)?;
-                    if stable && first_s {
-                        series.label("stable").legend(|(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 18, y)], BLUE_.stroke_width(2))
-                        });
-                        first_s = false;
-                    } else if !stable && first_u {
-                        series.label("unstable").legend(|(x, y)| {
-                            PathElement::new(
-                                vec![(x, y), (x + 18, y)],
-                                STEADY_COLOR.stroke_width(2),
-                            )
-                        });
-                        first_u = false;
-                    }
-                }
-                for (kind, color, label) in [
-                    ("fold", BLACK, "fold"),
-                    ("hopf", ORANGE_, "Hopf"),
-                    ("branch_point", PURPLE_, "branch point"),
-                ] {
-                    let sp: Vec<(f64, f64)> = data
-                        .iter()
-                        .filter(|d| d.3 == kind)
-                        .map(|d| (d.0, d.1))
-                        .collect();
-                    if sp.is_empty() {
-                        continue;
-                    }
-                    chart
-                        .draw_series(
-                            sp.iter()
-                                .map(|&p| TriangleMarker::new(p, 8, color.filled())),
-                        )
-                        .map_err(de)?
-                        .label(label)
-                        .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, color.filled()));
-                }
-                legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
-                let (xr, yr) = chart.plotting_area().get_pixel_range();
-                panels.push(Panel {
-                    title: ylabel.to_string(),
-                    area_px: [xr.start, xr.end, yr.start, yr.end],
-                    x_range: [x0, x1],
-                    y_range: [y0p, y1p],
-                    log: false,
-                    marks: vec![],
-                    data_range: [y0, y1],
-                });
+                    .draw_series(
+                        sp.iter()
+                            .map(|&p| TriangleMarker::new(p, 8, color.filled())),
+                    )
+                    .map_err(de)?
+                    .label(label)
+                    .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, color.filled()));
             }
-            Ok(FigureInfo {
+            legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+            let (xr, yr) = chart.plotting_area().get_pixel_range();
+            panels.push(Panel::at(
+                ylabel,
+                (xr, yr),
+                [x0, x1],
+                [y0p, y1p],
+                false,
+                [y0, y1],
+            ));
+        }
+        Ok(FigureInfo {
             name: name.into(),
             caption: format!(
                 "Steady autorotation branch against {xlabel}: stable (blue) and unstable (red) parts, with the located bifurcations"
@@ -140,8 +127,7 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
             masked: vec![],
             invalid: vec![],
         })
-        }
-    );
+    });
     write_index(dir, std::slice::from_ref(&info))?;
     Ok(vec![info])
 }

@@ -87,37 +87,125 @@ pub(crate) fn de<E: std::fmt::Display>(e: E) -> String {
 
 /// Draws a figure into `<dir>/<name>.svg` and `.png`.
 macro_rules! render {
-    ($dir:expr, $name:expr, $size:expr, $draw:expr) => {{
+    ($dir:expr, $name:expr, $size:expr, |$root:ident| $body:block) => {{
         init_fonts();
         let svg = $dir.join(format!("{}.svg", $name));
         let png = $dir.join(format!("{}.png", $name));
         let info = {
             let root = SVGBackend::new(&svg, $size).into_drawing_area();
-            let info = ($draw)(&root).map_err(|msg| Error::Plot {
-                name: $name.to_string(),
-                msg,
-            })?;
-            root.present().map_err(|e| Error::Plot {
-                name: $name.to_string(),
-                msg: e.to_string(),
-            })?;
-            info
+            let drawn = root.fill(&WHITE).map_err(de).and_then(|_| {
+                (|$root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> { $body })(&root)
+            });
+            presented($name, &root, drawn)?
         };
-        {
-            let root = BitMapBackend::new(&png, $size).into_drawing_area();
-            ($draw)(&root).map_err(|msg| Error::Plot {
-                name: $name.to_string(),
-                msg,
-            })?;
-            root.present().map_err(|e| Error::Plot {
-                name: $name.to_string(),
-                msg: e.to_string(),
-            })?;
-        }
+        let root = BitMapBackend::new(&png, $size).into_drawing_area();
+        let drawn = root
+            .fill(&WHITE)
+            .map_err(de)
+            .and_then(|_| (|$root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> { $body })(&root));
+        presented($name, &root, drawn)?;
         info
     }};
 }
 pub(crate) use render;
+
+/// Finishes one backend's drawing of figure `name`: the drawing's result,
+/// once the backend has written its file.
+pub(crate) fn presented<T, DB: DrawingBackend>(
+    name: &str,
+    root: &DrawingArea<DB, Shift>,
+    drawn: Draw<T>,
+) -> Result<T> {
+    let fail = |msg: String| Error::Plot {
+        name: name.to_string(),
+        msg,
+    };
+    let value = drawn.map_err(fail)?;
+    root.present().map_err(|e| fail(e.to_string()))?;
+    Ok(value)
+}
+
+impl Panel {
+    /// A panel without marks drawn in `px` (the chart's plotting area).
+    pub(crate) fn at(
+        title: &str,
+        px: (std::ops::Range<i32>, std::ops::Range<i32>),
+        x_range: [f64; 2],
+        y_range: [f64; 2],
+        log: bool,
+        data_range: [f64; 2],
+    ) -> Panel {
+        let (xr, yr) = px;
+        Panel {
+            title: title.to_string(),
+            area_px: [xr.start, xr.end, yr.start, yr.end],
+            x_range,
+            y_range,
+            log,
+            marks: Vec::new(),
+            data_range,
+        }
+    }
+}
+
+/// The `(x, y)` of the items that `keep` selects.
+pub(crate) fn points_where<T>(
+    items: &[T],
+    keep: impl Fn(&T) -> bool,
+    xy: impl Fn(&T) -> (f64, f64),
+) -> Vec<(f64, f64)> {
+    items.iter().filter(|t| keep(t)).map(xy).collect()
+}
+
+/// A line through `pts` with a dot at each, labelled in the legend.
+pub(crate) fn dotted_line<DB: DrawingBackend>(
+    chart: &mut LogChart<'_, DB>,
+    pts: &[(f64, f64)],
+    color: RGBColor,
+    label: &str,
+) -> Draw<()> {
+    chart
+        .draw_series(LineSeries::new(pts.to_vec(), color.stroke_width(2)))
+        .map_err(de)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+    chart
+        .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
+        .map_err(de)?;
+    Ok(())
+}
+
+/// Node spacing and the cell-centred axis ranges of a regular grid.
+pub(crate) fn grid_cells(
+    xs: &[f64],
+    ys: &[f64],
+) -> (f64, f64, std::ops::Range<f64>, std::ops::Range<f64>) {
+    let (nx, ny) = (xs.len(), ys.len());
+    let (dx, dy) = (
+        (xs[nx - 1] - xs[0]) / (nx - 1) as f64,
+        (ys[ny - 1] - ys[0]) / (ny - 1) as f64,
+    );
+    let xr = (xs[0] - dx / 2.0)..(xs[nx - 1] + dx / 2.0);
+    let yr = (ys[0] - dy / 2.0)..(ys[ny - 1] + dy / 2.0);
+    (dx, dy, xr, yr)
+}
+
+/// A chart over the cells of a regular grid, with the common caption and
+/// label areas of every map.
+pub(crate) fn map_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    xr: std::ops::Range<f64>,
+    yr: std::ops::Range<f64>,
+) -> Draw<Chart2d<'a, 'a, DB>> {
+    ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(65)
+        .build_cartesian_2d(xr, yr)
+        .map_err(de)
+}
 
 pub(crate) fn pad(lo: f64, hi: f64) -> (f64, f64) {
     if !lo.is_finite() || !hi.is_finite() {
@@ -187,6 +275,93 @@ pub(crate) struct Line<'a> {
     pub(crate) label: &'a str,
     pub(crate) points: &'a [(f64, f64)],
     pub(crate) color: RGBColor,
+}
+
+/// What one line panel shows: its titles, lines, horizontal marks, crossed
+/// points and the least x range it spans.
+pub(crate) struct LinePanel<'a> {
+    pub(crate) title: &'a str,
+    pub(crate) x_desc: &'a str,
+    pub(crate) y_desc: &'a str,
+    pub(crate) lines: Vec<Line<'a>>,
+    pub(crate) marks: Vec<(String, f64)>,
+    pub(crate) markers: &'a [(f64, f64)],
+    pub(crate) x_span: Option<(f64, f64)>,
+}
+
+impl<'a> LinePanel<'a> {
+    /// A panel of `lines` with no marks.
+    pub(crate) fn new(
+        title: &'a str,
+        x_desc: &'a str,
+        y_desc: &'a str,
+        lines: Vec<Line<'a>>,
+    ) -> Self {
+        LinePanel {
+            title,
+            x_desc,
+            y_desc,
+            lines,
+            marks: Vec::new(),
+            markers: &[],
+            x_span: None,
+        }
+    }
+
+    /// The same panel with horizontal marks `(label, value)`.
+    pub(crate) fn marks(mut self, marks: Vec<(String, f64)>) -> Self {
+        self.marks = marks;
+        self
+    }
+
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Draw<Panel> {
+        line_panel(
+            area,
+            self.title,
+            self.x_desc,
+            self.y_desc,
+            &self.lines,
+            &self.marks,
+            self.markers,
+            self.x_span,
+        )
+    }
+}
+
+impl FigureInfo {
+    /// A figure without masked or invalid nodes.
+    pub(crate) fn new(name: &str, caption: &str, panels: Vec<Panel>) -> FigureInfo {
+        FigureInfo {
+            name: name.to_string(),
+            caption: caption.to_string(),
+            panels,
+            masked: Vec::new(),
+            invalid: Vec::new(),
+        }
+    }
+}
+
+/// Writes a figure of line panels stacked top to bottom (SVG and PNG).
+pub(crate) fn line_figure(
+    dir: &Path,
+    name: &str,
+    caption: &str,
+    size: (u32, u32),
+    panels: &[LinePanel],
+) -> Result<FigureInfo> {
+    Ok(render!(dir, name, size, |root| {
+        let drawn = if panels.len() == 1 {
+            vec![panels[0].draw(root)?]
+        } else {
+            let parts = root.split_evenly((panels.len(), 1));
+            panels
+                .iter()
+                .zip(&parts)
+                .map(|(p, a)| p.draw(a))
+                .collect::<Draw<Vec<Panel>>>()?
+        };
+        Ok(FigureInfo::new(name, caption, drawn))
+    }))
 }
 
 /// A panel of lines against a common x, with optional horizontal marks.

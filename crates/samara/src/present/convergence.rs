@@ -2,7 +2,7 @@
 //! the step or strip count on log-log axes with fitted slopes.
 
 use super::*;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use plotters::coord::Shift;
 use std::path::Path;
 
@@ -37,83 +37,69 @@ pub(crate) fn timestep_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
         })
         .collect();
     let name = "timestep-errors";
-    let info = render!(
-        dir,
-        name,
-        (1100, 560),
-        |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-            root.fill(&WHITE).map_err(de)?;
-            let parts = root.split_evenly((1, 2));
-            let mut panels = Vec::new();
-            for (k, (title, which)) in [
-                ("error of the state at t = 10", 1usize),
-                ("error of the steady w_d", 2),
-            ]
-            .iter()
-            .enumerate()
-            {
-                let all: Vec<(f64, f64)> = series
-                    .iter()
-                    .flat_map(|s| {
-                        if *which == 1 {
-                            s.1.clone()
-                        } else {
-                            s.2.clone()
-                        }
-                    })
-                    .collect();
-                let (x0, x1, y0, y1) = range_of([all.as_slice()]);
-                if !x0.is_finite() {
-                    continue;
-                }
-                let mut chart =
-                    log_error_chart(&parts[k], title, "dt [sqrt(c/g)]", (x0, x1, y0, y1))?;
-                for (n, (m, a, b)) in series.iter().enumerate() {
-                    let pts = if *which == 1 { a } else { b };
-                    let color = [BLUE_, ORANGE_, GREEN_, PURPLE_][n % 4];
-                    let order = orders.iter().find(|o| &o.0 == m).and_then(|o| {
-                        if *which == 1 {
-                            o.1
-                        } else {
-                            o.2
-                        }
-                    });
-                    let label = match order {
-                        Some(o) => format!("{m} (slope {o:.2})"),
-                        None => m.clone(),
-                    };
-                    chart
-                        .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
-                        .map_err(de)?
-                        .label(label)
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                        });
-                    chart
-                        .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                        .map_err(de)?;
-                }
-                legend(&mut chart, SeriesLabelPosition::LowerRight)?;
-                let (xr, yr) = chart.plotting_area().get_pixel_range();
-                panels.push(Panel {
-                    title: title.to_string(),
-                    area_px: [xr.start, xr.end, yr.start, yr.end],
-                    x_range: [x0 * 0.8, x1 * 1.25],
-                    y_range: [y0 * 0.3, y1 * 3.0],
-                    log: true,
-                    marks: vec![],
-                    data_range: [y0, y1],
-                });
+    let info = render!(dir, name, (1100, 560), |root| {
+        let parts = root.split_evenly((1, 2));
+        let mut panels = Vec::new();
+        for (k, (title, which)) in [
+            ("error of the state at t = 10", 1usize),
+            ("error of the steady w_d", 2),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let all: Vec<(f64, f64)> = series
+                .iter()
+                .flat_map(|s| {
+                    if *which == 1 {
+                        s.1.clone()
+                    } else {
+                        s.2.clone()
+                    }
+                })
+                .collect();
+            let (x0, x1, y0, y1) = range_of([all.as_slice()]);
+            if !x0.is_finite() {
+                continue;
             }
-            Ok(FigureInfo {
+            let mut chart = log_error_chart(&parts[k], title, "dt [sqrt(c/g)]", (x0, x1, y0, y1))?;
+            for (n, (m, a, b)) in series.iter().enumerate() {
+                let pts = if *which == 1 { a } else { b };
+                let color = [BLUE_, ORANGE_, GREEN_, PURPLE_][n % 4];
+                let order =
+                    orders.iter().find(|o| &o.0 == m).and_then(
+                        |o| {
+                            if *which == 1 {
+                                o.1
+                            } else {
+                                o.2
+                            }
+                        },
+                    );
+                let label = match order {
+                    Some(o) => format!("{m} (slope {o:.2})"),
+                    None => m.clone(),
+                };
+                dotted_line(&mut chart, pts, color, &label)?;
+            }
+            legend(&mut chart, SeriesLabelPosition::LowerRight)?;
+            let (xr, yr) = chart.plotting_area().get_pixel_range();
+            panels.push(Panel::at(
+                title,
+                (xr, yr),
+                [x0 * 0.8, x1 * 1.25],
+                [y0 * 0.3, y1 * 3.0],
+                true,
+                [y0, y1],
+            ));
+        }
+        Ok(FigureInfo {
             name: name.into(),
             caption: "Time-step study: errors against dt on log axes, per integrator, with fitted slopes (the order)".into(),
             panels,
             masked: vec![],
             invalid: vec![],
         })
-        }
-    );
+    });
     Ok(info)
 }
 
@@ -145,56 +131,33 @@ pub(crate) fn strips_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
         })
         .collect();
     let name = "strips-errors";
-    let info = render!(
-        dir,
-        name,
-        (900, 520),
-        |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-            root.fill(&WHITE).map_err(de)?;
-            let all: Vec<(f64, f64)> = series.iter().flat_map(|s| s.1.clone()).collect();
-            let (x0, x1, y0, y1) = range_of([all.as_slice()]);
-            let (x0, x1, y0, y1) = if x0.is_finite() {
-                (x0, x1, y0, y1)
-            } else {
-                (1.0, 10.0, 1e-6, 1.0)
-            };
-            let mut chart = log_error_chart(
-                root,
-                "strip count: relative error against the largest N",
-                "strips N",
-                (x0, x1, y0, y1),
-            )?;
-            for (n, (k, pts)) in series.iter().enumerate() {
-                let color = [BLUE_, ORANGE_, GREEN_][n % 3];
-                chart
-                    .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
-                    .map_err(de)?
-                    .label(*k)
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-                    });
-                chart
-                    .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                    .map_err(de)?;
-            }
-            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-            let (xr, yr) = chart.plotting_area().get_pixel_range();
-            Ok(FigureInfo {
+    let info = render!(dir, name, (900, 520), |root| {
+        let all: Vec<(f64, f64)> = series.iter().flat_map(|s| s.1.clone()).collect();
+        let (x0, x1, y0, y1) = range_of([all.as_slice()]);
+        let (x0, x1, y0, y1) = if x0.is_finite() {
+            (x0, x1, y0, y1)
+        } else {
+            (1.0, 10.0, 1e-6, 1.0)
+        };
+        let mut chart = log_error_chart(
+            root,
+            "strip count: relative error against the largest N",
+            "strips N",
+            (x0, x1, y0, y1),
+        )?;
+        for (n, (k, pts)) in series.iter().enumerate() {
+            let color = [BLUE_, ORANGE_, GREEN_][n % 3];
+            dotted_line(&mut chart, pts, color, k)?;
+        }
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        Ok(FigureInfo {
             name: name.into(),
             caption: "Strip study: relative error of the steady w_d, Omega and lambda against the largest N".into(),
-            panels: vec![Panel {
-                title: "strips".into(),
-                area_px: [xr.start, xr.end, yr.start, yr.end],
-                x_range: [x0 * 0.8, x1 * 1.25],
-                y_range: [y0 * 0.3, y1 * 3.0],
-                log: true,
-                marks: vec![],
-                data_range: [y0, y1],
-            }],
+            panels: vec![Panel::at("strips", (xr, yr), [x0 * 0.8, x1 * 1.25], [y0 * 0.3, y1 * 3.0], true, [y0, y1])],
             masked: vec![],
             invalid: vec![],
         })
-        }
-    );
+    });
     Ok(info)
 }

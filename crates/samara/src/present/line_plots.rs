@@ -2,8 +2,7 @@
 //! the points that do not autorotate marked.
 
 use super::*;
-use crate::error::{Error, Result};
-use plotters::coord::Shift;
+use crate::error::Result;
 use std::path::Path;
 
 pub(crate) fn line_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>> {
@@ -67,24 +66,15 @@ pub(crate) fn line_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>>
                 color: BLUE_,
             })
             .collect();
-        let info = render!(
-            dir,
-            name.as_str(),
-            (900, 480),
-            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-                root.fill(&WHITE).map_err(de)?;
-                let p = line_panel(root, label, key, col, &lines, &[], &markers, x_span)?;
-                Ok(FigureInfo {
-                    name: name.clone(),
-                    caption: format!(
-                        "{label} against {key}; crosses mark points that do not autorotate"
-                    ),
-                    panels: vec![p],
-                    masked: masked.clone(),
-                    invalid: invalid.clone(),
-                })
-            }
-        );
+        let caption = format!("{label} against {key}; crosses mark points that do not autorotate");
+        let panel = LinePanel {
+            markers: &markers,
+            x_span,
+            ..LinePanel::new(label, key, col, lines)
+        };
+        let mut info = line_figure(dir, &name, &caption, (900, 480), &[panel])?;
+        info.masked = masked.clone();
+        info.invalid = invalid.clone();
         out.push(info);
     }
     Ok(out)

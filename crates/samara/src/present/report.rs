@@ -206,20 +206,30 @@ pub fn run_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     write(dir, &page(&format!("samara run: {case}"), &b))
 }
 
-/// Writes `report.html` for a sweep folder.
-pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let sj = dir.join("sweep.json");
-    let text = std::fs::read_to_string(&sj).map_err(|e| Error::io(&sj, e))?;
-    let v: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| Error::Request(format!("{}: {e}", sj.display())))?;
-    let name = v["name"].as_str().unwrap_or("sweep");
+/// Reads the JSON record of a folder (`sweep.json`, `continuation.json`).
+fn read_record(path: &Path) -> Result<serde_json::Value> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    serde_json::from_str(&text).map_err(|e| Error::Request(format!("{}: {e}", path.display())))
+}
+
+/// The page heading: the command's kind and subject, and the command line
+/// that made the folder.
+fn heading(kind: &str, name: &str, record: &serde_json::Value) -> String {
     let mut b = String::new();
-    let _ = writeln!(b, "<h1>samara sweep: {}</h1>", esc(name));
+    let _ = writeln!(b, "<h1>samara {kind}: {}</h1>", esc(name));
     let _ = writeln!(
         b,
         "<p><code>{}</code></p>",
-        esc(v["command"].as_str().unwrap_or(""))
+        esc(record["command"].as_str().unwrap_or(""))
     );
+    b
+}
+
+/// Writes `report.html` for a sweep folder.
+pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let v = read_record(&dir.join("sweep.json"))?;
+    let name = v["name"].as_str().unwrap_or("sweep");
+    let mut b = heading("sweep", name, &v);
     let _ = writeln!(b, "<table><tr><th>axis</th><th>values</th></tr>");
     for a in v["axes"].as_array().cloned().unwrap_or_default() {
         let vals: Vec<String> = a["values"]
@@ -268,18 +278,9 @@ pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 
 /// Writes `report.html` for a continuation folder.
 pub fn branch_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let cj = dir.join("continuation.json");
-    let text = std::fs::read_to_string(&cj).map_err(|e| Error::io(&cj, e))?;
-    let v: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| Error::Request(format!("{}: {e}", cj.display())))?;
+    let v = read_record(&dir.join("continuation.json"))?;
     let name = v["parameter"].as_str().unwrap_or("p");
-    let mut b = String::new();
-    let _ = writeln!(b, "<h1>samara continue: {}</h1>", esc(name));
-    let _ = writeln!(
-        b,
-        "<p><code>{}</code></p>",
-        esc(v["command"].as_str().unwrap_or(""))
-    );
+    let mut b = heading("continue", name, &v);
     let _ = writeln!(
         b,
         "<p>{} points; {}.</p><h2>Bifurcations</h2><table><tr><th>type</th><th>{}</th><th>w_d</th><th>Ω</th><th>β [deg]</th><th>θ [deg]</th><th>least-damped eigenvalue</th></tr>",

@@ -99,6 +99,18 @@ impl RunData {
             .collect()
     }
 
+    /// Lab points `(x, altitude, y)` of three columns `x, y, z` (z down),
+    /// as the oblique 3-D view draws them.
+    fn altitude_up(&self, cols: [&str; 3], scale: f64) -> Vec<(f64, f64, f64)> {
+        let [x, y, z] = cols.map(|c| self.col(c, scale));
+        x.into_iter()
+            .zip(y)
+            .zip(z)
+            .map(|((x, y), z)| (x, -z, y))
+            .filter(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
+            .collect()
+    }
+
     fn steady(&self, key: &str) -> Option<f64> {
         self.summary["steady"][key].as_f64()
     }
@@ -123,19 +135,19 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
             .steady("omega")
             .map(|w| vec![("steady Omega".to_string(), w * u.rate.0)])
             .unwrap_or_default();
-        let info = render!(
+        let vlabel = format!("velocity {}", u.velocity.1);
+        let olabel = format!("Omega {}", u.rate.1);
+        out.push(line_figure(
             dir,
             "velocities",
+            "Velocities u_G, v_G, w_G and spin Omega against time, with the steady averages",
             (1000, 720),
-            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-                root.fill(&WHITE).map_err(de)?;
-                let parts = root.split_evenly((2, 1));
-                let p1 = line_panel(
-                    &parts[0],
+            &[
+                LinePanel::new(
                     "CG velocity in the lab frame (z down)",
                     tl,
-                    &format!("velocity {}", u.velocity.1),
-                    &[
+                    &vlabel,
+                    vec![
                         Line {
                             label: "u_G",
                             points: &uu,
@@ -152,34 +164,21 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                             color: GREEN_,
                         },
                     ],
-                    &wmark,
-                    &[],
-                    None,
-                )?;
-                let p2 = line_panel(
-                    &parts[1],
+                )
+                .marks(wmark),
+                LinePanel::new(
                     "spin about the vertical",
                     tl,
-                    &format!("Omega {}", u.rate.1),
-                    &[Line {
+                    &olabel,
+                    vec![Line {
                         label: "Omega",
                         points: &om,
                         color: PURPLE_,
                     }],
-                    &omark,
-                    &[],
-                    None,
-                )?;
-                Ok(FigureInfo {
-                name: "velocities".into(),
-                caption: "Velocities u_G, v_G, w_G and spin Omega against time, with the steady averages".into(),
-                panels: vec![p1, p2],
-                masked: vec![],
-                invalid: vec![],
-            })
-            }
-        );
-        out.push(info);
+                )
+                .marks(omark),
+            ],
+        )?);
 
         // Flight angles.
         let beta = data.xy("t", tf, "beta_deg", 1.0);
@@ -191,18 +190,16 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
         if let Some(t) = data.steady("theta_deg") {
             marks.push(("steady theta".to_string(), t));
         }
-        let info = render!(dir, "angles", (1000, 480), |root: &DrawingArea<
-            _,
-            Shift,
-        >|
-         -> Draw<FigureInfo> {
-            root.fill(&WHITE).map_err(de)?;
-            let p = line_panel(
-                root,
+        out.push(line_figure(
+            dir,
+            "angles",
+            "Coning beta (tip above root positive) and pitch theta (nose up positive) against time",
+            (1000, 480),
+            &[LinePanel::new(
                 "flight angles",
                 tl,
                 "angle [deg]",
-                &[
+                vec![
                     Line {
                         label: "coning beta",
                         points: &beta,
@@ -214,19 +211,9 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                         color: ORANGE_,
                     },
                 ],
-                &marks,
-                &[],
-                None,
-            )?;
-            Ok(FigureInfo {
-                name: "angles".into(),
-                caption: "Coning beta (tip above root positive) and pitch theta (nose up positive) against time".into(),
-                panels: vec![p],
-                masked: vec![],
-                invalid: vec![],
-            })
-        });
-        out.push(info);
+            )
+            .marks(marks)],
+        )?);
 
         // Radius of gyration.
         let rg = data.xy("t", tf, "r_gyration", u.length.0);
@@ -234,54 +221,29 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
             .steady("r_gyration")
             .map(|r| vec![("steady R_g".to_string(), r * u.length.0)])
             .unwrap_or_default();
-        let info = render!(dir, "gyration", (1000, 420), |root: &DrawingArea<
-            _,
-            Shift,
-        >|
-         -> Draw<FigureInfo> {
-            root.fill(&WHITE).map_err(de)?;
-            let p = line_panel(
-                root,
+        let rlabel = format!("R_g {}", u.length.1);
+        out.push(line_figure(
+            dir,
+            "gyration",
+            "Distance from the CG to the instantaneous axis of rotation",
+            (1000, 420),
+            &[LinePanel::new(
                 "radius of gyration |x_ICR|",
                 tl,
-                &format!("R_g {}", u.length.1),
-                &[Line {
+                &rlabel,
+                vec![Line {
                     label: "R_g",
                     points: &rg,
                     color: GREEN_,
                 }],
-                &marks,
-                &[],
-                None,
-            )?;
-            Ok(FigureInfo {
-                name: "gyration".into(),
-                caption: "Distance from the CG to the instantaneous axis of rotation".into(),
-                panels: vec![p],
-                masked: vec![],
-                invalid: vec![],
-            })
-        });
-        out.push(info);
+            )
+            .marks(marks)],
+        )?);
 
         // Trajectory in 3-D and from above.
         let lf = u.length.0;
-        let cg: Vec<(f64, f64, f64)> = data
-            .col("x", lf)
-            .into_iter()
-            .zip(data.col("y", lf))
-            .zip(data.col("z", lf))
-            .map(|((x, y), z)| (x, -z, y))
-            .filter(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
-            .collect();
-        let tip: Vec<(f64, f64, f64)> = data
-            .col("tip_x", lf)
-            .into_iter()
-            .zip(data.col("tip_y", lf))
-            .zip(data.col("tip_z", lf))
-            .map(|((x, y), z)| (x, -z, y))
-            .filter(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
-            .collect();
+        let cg = data.altitude_up(["x", "y", "z"], lf);
+        let tip = data.altitude_up(["tip_x", "tip_y", "tip_z"], lf);
         let top_cg = data.xy("x", lf, "y", lf);
         let icr: Vec<(f64, f64)> = data
             .col("x", lf)
@@ -292,24 +254,18 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
             .filter(|p| p.0.is_finite() && p.1.is_finite())
             .collect();
         let ll = u.length.1;
-        let info = render!(
-            dir,
-            "trajectory",
-            (1200, 620),
-            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-                root.fill(&WHITE).map_err(de)?;
-                let parts = root.split_evenly((1, 2));
-                let p1 = trajectory_3d(&parts[0], &cg, &tip, ll)?;
-                let p2 = top_view(&parts[1], &top_cg, &icr, ll)?;
-                Ok(FigureInfo {
+        let info = render!(dir, "trajectory", (1200, 620), |root| {
+            let parts = root.split_evenly((1, 2));
+            let p1 = trajectory_3d(&parts[0], &cg, &tip, ll)?;
+            let p2 = top_view(&parts[1], &top_cg, &icr, ll)?;
+            Ok(FigureInfo {
                 name: "trajectory".into(),
                 caption: "Left: CG path and wing-tip helix (oblique projection, altitude up). Right: top view of the CG path and the instantaneous centre of rotation".into(),
                 panels: vec![p1, p2],
                 masked: vec![],
                 invalid: vec![],
             })
-            }
-        );
+        });
         out.push(info);
     }
 
@@ -320,33 +276,27 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                 .collect()
         };
         let (alpha, cl, cd) = (col("alpha_deg"), col("cl"), col("cd"));
-        let info = render!(
+        out.push(line_figure(
             dir,
             "span",
+            "Span distribution at the end of the run: angle of attack, C_L and C_D per strip",
             (1000, 720),
-            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-                root.fill(&WHITE).map_err(de)?;
-                let parts = root.split_evenly((2, 1));
-                let p1 = line_panel(
-                    &parts[0],
+            &[
+                LinePanel::new(
                     "angle of attack along the span (end of run)",
                     "y [c]",
                     "alpha [deg]",
-                    &[Line {
+                    vec![Line {
                         label: "alpha",
                         points: &alpha,
                         color: BLUE_,
                     }],
-                    &[],
-                    &[],
-                    None,
-                )?;
-                let p2 = line_panel(
-                    &parts[1],
+                ),
+                LinePanel::new(
                     "section coefficients along the span",
                     "y [c]",
                     "coefficient",
-                    &[
+                    vec![
                         Line {
                             label: "C_L",
                             points: &cl,
@@ -358,20 +308,9 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                             color: GREEN_,
                         },
                     ],
-                    &[],
-                    &[],
-                    None,
-                )?;
-                Ok(FigureInfo {
-                name: "span".into(),
-                caption: "Span distribution at the end of the run: angle of attack, C_L and C_D per strip".into(),
-                panels: vec![p1, p2],
-                masked: vec![],
-                invalid: vec![],
-            })
-            }
-        );
-        out.push(info);
+                ),
+            ],
+        )?);
     }
     write_index(dir, &out)?;
     Ok(out)
@@ -445,15 +384,14 @@ pub(crate) fn trajectory_3d<DB: DrawingBackend>(
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE_.stroke_width(2)));
     legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     let (xr, yr) = area.get_pixel_range();
-    Ok(Panel {
-        title: "trajectory".into(),
-        area_px: [xr.start, xr.end, yr.start, yr.end],
-        x_range: [x0, x1],
-        y_range: [y0, y1],
-        log: false,
-        marks: vec![],
-        data_range: [y0, y1],
-    })
+    Ok(Panel::at(
+        "trajectory",
+        (xr, yr),
+        [x0, x1],
+        [y0, y1],
+        false,
+        [y0, y1],
+    ))
 }
 
 pub(crate) fn top_view<DB: DrawingBackend>(
@@ -511,13 +449,12 @@ pub(crate) fn top_view<DB: DrawingBackend>(
     }
     legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     let (xr, yr) = chart.plotting_area().get_pixel_range();
-    Ok(Panel {
-        title: "top view".into(),
-        area_px: [xr.start, xr.end, yr.start, yr.end],
-        x_range: [cx - half_x, cx + half_x],
-        y_range: [cy - half_y, cy + half_y],
-        log: false,
-        marks: vec![],
-        data_range: [y0, y1],
-    })
+    Ok(Panel::at(
+        "top view",
+        (xr, yr),
+        [cx - half_x, cx + half_x],
+        [cy - half_y, cy + half_y],
+        false,
+        [y0, y1],
+    ))
 }

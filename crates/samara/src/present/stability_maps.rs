@@ -101,97 +101,68 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
         })
         .collect();
     let name = "regime";
-    let info = render!(
-        dir,
-        name,
-        (900, 680),
-        |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-            root.fill(&WHITE).map_err(de)?;
-            let (dx, dy) = (
-                (xs[nx - 1] - xs[0]) / (nx - 1) as f64,
-                (ys[ny - 1] - ys[0]) / (ny - 1) as f64,
-            );
-            let xr = (xs[0] - dx / 2.0)..(xs[nx - 1] + dx / 2.0);
-            let yr = (ys[0] - dy / 2.0)..(ys[ny - 1] + dy / 2.0);
-            let mut chart = ChartBuilder::on(root)
-                .caption("autorotation regime", ("sans-serif", 18))
-                .margin(12)
-                .x_label_area_size(45)
-                .y_label_area_size(65)
-                .build_cartesian_2d(xr.clone(), yr.clone())
-                .map_err(de)?;
+    let info = render!(dir, name, (900, 680), |root| {
+        let (dx, dy, xr, yr) = grid_cells(&xs, &ys);
+        let mut chart = map_chart(root, "autorotation regime", xr.clone(), yr.clone())?;
+        chart
+            .configure_mesh()
+            .x_desc(kx.as_str())
+            .y_desc(ky.as_str())
+            .disable_mesh()
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(de)?;
+        for (regime, color, label) in [
+            ("steady", BLUE_, "steady (stable equilibrium)"),
+            ("oscillating", ORANGE_, "oscillating (stable orbit)"),
+            (
+                "unresolved",
+                PURPLE_,
+                "autorotating, no stable equilibrium or orbit (quasi-periodic?)",
+            ),
+            ("none", MASK_COLOR, "no stable autorotation"),
+            ("invalid", INVALID_COLOR, "invalid"),
+        ] {
+            let sel = points_where(&cells, |c| c.2 == regime, |c| (c.0, c.1));
+            if sel.is_empty() {
+                continue;
+            }
             chart
-                .configure_mesh()
-                .x_desc(kx.as_str())
-                .y_desc(ky.as_str())
-                .disable_mesh()
-                .label_style(("sans-serif", 13))
-                .draw()
-                .map_err(de)?;
-            for (regime, color, label) in [
-                ("steady", BLUE_, "steady (stable equilibrium)"),
-                ("oscillating", ORANGE_, "oscillating (stable orbit)"),
-                (
-                    "unresolved",
-                    PURPLE_,
-                    "autorotating, no stable equilibrium or orbit (quasi-periodic?)",
-                ),
-                ("none", MASK_COLOR, "no stable autorotation"),
-                ("invalid", INVALID_COLOR, "invalid"),
-            ] {
-                let sel: Vec<(f64, f64)> = cells
-                    .iter()
-                    .filter(|c| c.2 == regime)
-                    .map(|c| (c.0, c.1))
-                    .collect();
-                if sel.is_empty() {
-                    continue;
-                }
-                chart
-                    .draw_series(sel.iter().map(|&(x, y)| {
-                        Rectangle::new(
-                            [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)],
-                            color.mix(0.85).filled(),
-                        )
-                    }))
-                    .map_err(de)?
-                    .label(label)
-                    .legend(move |(x, y)| {
-                        Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled())
-                    });
-            }
-            let basin: Vec<(f64, f64)> = cells.iter().filter(|c| c.3).map(|c| (c.0, c.1)).collect();
-            if !basin.is_empty() {
-                chart
-                    .draw_series(
-                        basin
-                            .iter()
-                            .map(|&p| Cross::new(p, 6, BLACK.stroke_width(2))),
+                .draw_series(sel.iter().map(|&(x, y)| {
+                    Rectangle::new(
+                        [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)],
+                        color.mix(0.85).filled(),
                     )
-                    .map_err(de)?
-                    .label("stable state exists, drop from rest tumbled (outside its basin)")
-                    .legend(|(x, y)| Cross::new((x + 7, y), 5, BLACK.stroke_width(2)));
-            }
-            draw_frontier(&mut chart, &frontier)?;
-            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-            let (pxr, pyr) = chart.plotting_area().get_pixel_range();
-            Ok(FigureInfo {
+                }))
+                .map_err(de)?
+                .label(label)
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled())
+                });
+        }
+        let basin: Vec<(f64, f64)> = cells.iter().filter(|c| c.3).map(|c| (c.0, c.1)).collect();
+        if !basin.is_empty() {
+            chart
+                .draw_series(
+                    basin
+                        .iter()
+                        .map(|&p| Cross::new(p, 6, BLACK.stroke_width(2))),
+                )
+                .map_err(de)?
+                .label("stable state exists, drop from rest tumbled (outside its basin)")
+                .legend(|(x, y)| Cross::new((x + 7, y), 5, BLACK.stroke_width(2)));
+        }
+        draw_frontier(&mut chart, &frontier)?;
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+        Ok(FigureInfo {
             name: name.into(),
             caption: format!("Regime over {kx} × {ky} from the equilibrium and orbit solvers, with the stability frontier"),
-            panels: vec![Panel {
-                title: "regime".into(),
-                area_px: [pxr.start, pxr.end, pyr.start, pyr.end],
-                x_range: [xr.start, xr.end],
-                y_range: [yr.start, yr.end],
-                log: false,
-                marks: vec![],
-                data_range: [0.0, 0.0],
-            }],
+            panels: vec![Panel::at("regime", (pxr, pyr), [xr.start, xr.end], [yr.start, yr.end], false, [0.0, 0.0])],
             masked: vec![],
             invalid: vec![],
         })
-        }
-    );
+    });
     Ok(info)
 }
 
@@ -225,59 +196,45 @@ pub fn frontier_figure(dir: &Path) -> Result<FigureInfo> {
         })
         .collect();
     let name = "frontier";
-    let info = render!(
-        dir,
-        name,
-        (900, 680),
-        |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-            root.fill(&WHITE).map_err(de)?;
-            let (xa, xb) = (x0.min(x1), x0.max(x1));
-            let (ya, yb) = (y0.min(y1), y0.max(y1));
-            let mut chart = ChartBuilder::on(root)
-                .caption(
-                    "stability frontier of steady autorotation",
-                    ("sans-serif", 18),
-                )
-                .margin(12)
-                .x_label_area_size(45)
-                .y_label_area_size(65)
-                .build_cartesian_2d(xa..xb, ya..yb)
-                .map_err(de)?;
-            chart
-                .configure_mesh()
-                .x_desc(kx.as_str())
-                .y_desc(ky.as_str())
-                .label_style(("sans-serif", 13))
-                .draw()
-                .map_err(de)?;
-            draw_frontier(&mut chart, &curves)?;
-            chart
-                .draw_series(
-                    pts.iter()
-                        .filter(|p| !p.2)
-                        .map(|&(x, y, _)| Cross::new((x, y), 4, GREY_.stroke_width(1))),
-                )
-                .map_err(de)?
-                .label("bifurcation among unstable states")
-                .legend(|(x, y)| Cross::new((x + 7, y), 4, GREY_.stroke_width(1)));
-            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-            let (pxr, pyr) = chart.plotting_area().get_pixel_range();
-            Ok(FigureInfo {
+    let info = render!(dir, name, (900, 680), |root| {
+        let (xa, xb) = (x0.min(x1), x0.max(x1));
+        let (ya, yb) = (y0.min(y1), y0.max(y1));
+        let mut chart = ChartBuilder::on(root)
+            .caption(
+                "stability frontier of steady autorotation",
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(45)
+            .y_label_area_size(65)
+            .build_cartesian_2d(xa..xb, ya..yb)
+            .map_err(de)?;
+        chart
+            .configure_mesh()
+            .x_desc(kx.as_str())
+            .y_desc(ky.as_str())
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(de)?;
+        draw_frontier(&mut chart, &curves)?;
+        chart
+            .draw_series(
+                pts.iter()
+                    .filter(|p| !p.2)
+                    .map(|&(x, y, _)| Cross::new((x, y), 4, GREY_.stroke_width(1))),
+            )
+            .map_err(de)?
+            .label("bifurcation among unstable states")
+            .legend(|(x, y)| Cross::new((x + 7, y), 4, GREY_.stroke_width(1)));
+        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+        Ok(FigureInfo {
             name: name.into(),
             caption: format!("Frontier of stable steady autorotation over {kx} × {ky}: fold (black) and Hopf (orange) curves"),
-            panels: vec![Panel {
-                title: "frontier".into(),
-                area_px: [pxr.start, pxr.end, pyr.start, pyr.end],
-                x_range: [xa, xb],
-                y_range: [ya, yb],
-                log: false,
-                marks: vec![],
-                data_range: [ya, yb],
-            }],
+            panels: vec![Panel::at("frontier", (pxr, pyr), [xa, xb], [ya, yb], false, [ya, yb])],
             masked: vec![],
             invalid: vec![],
         })
-        }
-    );
+    });
     Ok(info)
 }

@@ -174,214 +174,186 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
                 (a.min(v), b.max(v))
             });
         let name = format!("contour-{col}");
-        let info = render!(
-            dir,
-            name.as_str(),
-            (900, 680),
-            |root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> {
-                root.fill(&WHITE).map_err(de)?;
-                let (map, bar) = root.split_horizontally(760);
-                let levels = 10usize;
-                let span = if hi > lo { hi - lo } else { 1.0 };
-                let band =
-                    |v: f64| (((v - lo) / span * levels as f64).floor() as usize).min(levels - 1);
-                let band_color = |k: usize| colormap((k as f64 + 0.5) / levels as f64);
-                let (dx, dy) = (
-                    (xs[nx - 1] - xs[0]) / (nx - 1) as f64,
-                    (ys[ny - 1] - ys[0]) / (ny - 1) as f64,
-                );
-                let xr = (xs[0] - dx / 2.0)..(xs[nx - 1] + dx / 2.0);
-                let yr = (ys[0] - dy / 2.0)..(ys[ny - 1] + dy / 2.0);
-                let mut chart = ChartBuilder::on(&map)
-                    .caption(label, ("sans-serif", 18))
-                    .margin(12)
-                    .x_label_area_size(45)
-                    .y_label_area_size(65)
-                    .build_cartesian_2d(xr.clone(), yr.clone())
-                    .map_err(de)?;
-                chart
-                    .configure_mesh()
-                    .x_desc(kx.as_str())
-                    .y_desc(ky.as_str())
-                    .label_style(("sans-serif", 13))
-                    .axis_desc_style(("sans-serif", 14))
-                    .disable_mesh()
-                    .draw()
-                    .map_err(de)?;
-                // Every node's own cell first, in its band's colour (so a valid
-                // node next to masked ones still shows), then the interpolation.
-                let (hx, hy) = (dx / 2.0, dy / 2.0);
-                chart
-                    .draw_series((0..t.rows.len()).filter_map(|r| {
-                        let v = value[r]?;
-                        let (i, j) = (r / ny, r % ny);
-                        Some(Rectangle::new(
-                            [(xs[i] - hx, ys[j] - hy), (xs[i] + hx, ys[j] + hy)],
-                            band_color(band(v)).filled(),
-                        ))
-                    }))
-                    .map_err(de)?;
-                // Filled bands: each grid cell as two triangles, each clipped
-                // to every band it spans (piecewise-linear interpolation).
-                let mut polys: Vec<(Vec<(f64, f64)>, RGBColor)> = Vec::new();
-                let mut isolines: Vec<[(f64, f64); 2]> = Vec::new();
-                for i in 0..nx - 1 {
-                    for j in 0..ny - 1 {
-                        let corner =
-                            |a: usize, b: usize| value[row(a, b)].map(|v| (xs[a], ys[b], v));
-                        let (Some(p00), Some(p10), Some(p11), Some(p01)) = (
-                            corner(i, j),
-                            corner(i + 1, j),
-                            corner(i + 1, j + 1),
-                            corner(i, j + 1),
-                        ) else {
-                            continue;
-                        };
-                        for tri in [[p00, p10, p11], [p00, p11, p01]] {
-                            let tmin = tri.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
-                            let tmax = tri.iter().map(|p| p.2).fold(f64::NEG_INFINITY, f64::max);
-                            for k in band(tmin)..=band(tmax) {
-                                let (a, b) = (
-                                    lo + span * k as f64 / levels as f64,
-                                    lo + span * (k + 1) as f64 / levels as f64,
-                                );
-                                let a = if k == 0 { f64::NEG_INFINITY } else { a };
-                                let b = if k == levels - 1 { f64::INFINITY } else { b };
-                                let poly = clip_band(&tri, a, b);
-                                if poly.len() >= 3 {
-                                    polys.push((poly, band_color(k)));
-                                }
-                            }
-                            for k in 1..levels {
-                                let l = lo + span * k as f64 / levels as f64;
-                                if let Some(seg) = iso_segment(&tri, l) {
-                                    isolines.push(seg);
-                                }
-                            }
-                        }
-                    }
-                }
-                chart
-                    .draw_series(polys.into_iter().map(|(p, c)| Polygon::new(p, c.filled())))
-                    .map_err(de)?;
-                chart
-                    .draw_series(
-                        isolines
-                            .into_iter()
-                            .map(|s| PathElement::new(s.to_vec(), BLACK.mix(0.35).stroke_width(1))),
-                    )
-                    .map_err(de)?;
-                // Masked and invalid nodes: a cell around each.
-                let cell = |r: usize, color: RGBColor| {
+        let info = render!(dir, name.as_str(), (900, 680), |root| {
+            let (map, bar) = root.split_horizontally(760);
+            let levels = 10usize;
+            let span = if hi > lo { hi - lo } else { 1.0 };
+            let band =
+                |v: f64| (((v - lo) / span * levels as f64).floor() as usize).min(levels - 1);
+            let band_color = |k: usize| colormap((k as f64 + 0.5) / levels as f64);
+            let (dx, dy, xr, yr) = grid_cells(xs, ys);
+            let mut chart = map_chart(&map, label, xr.clone(), yr.clone())?;
+            chart
+                .configure_mesh()
+                .x_desc(kx.as_str())
+                .y_desc(ky.as_str())
+                .label_style(("sans-serif", 13))
+                .axis_desc_style(("sans-serif", 14))
+                .disable_mesh()
+                .draw()
+                .map_err(de)?;
+            // Every node's own cell first, in its band's colour (so a valid
+            // node next to masked ones still shows), then the interpolation.
+            let (hx, hy) = (dx / 2.0, dy / 2.0);
+            chart
+                .draw_series((0..t.rows.len()).filter_map(|r| {
+                    let v = value[r]?;
                     let (i, j) = (r / ny, r % ny);
-                    Rectangle::new(
-                        [
-                            (xs[i] - dx / 2.0, ys[j] - dy / 2.0),
-                            (xs[i] + dx / 2.0, ys[j] + dy / 2.0),
-                        ],
-                        color.filled(),
-                    )
-                };
-                chart
-                    .draw_series(masked.iter().map(|&r| cell(r, MASK_COLOR)))
-                    .map_err(de)?
-                    .label("not autorotating")
-                    .legend(|(x, y)| {
-                        Rectangle::new([(x, y - 6), (x + 14, y + 6)], MASK_COLOR.filled())
-                    });
-                chart
-                    .draw_series(invalid.iter().map(|&r| cell(r, INVALID_COLOR)))
-                    .map_err(de)?
-                    .label("invalid (rod off the planform)")
-                    .legend(|(x, y)| {
-                        Rectangle::new([(x, y - 6), (x + 14, y + 6)], INVALID_COLOR.filled())
-                    });
-                // The Norberg line: CG 30 % of the chord behind the leading edge.
-                if let Some(nb) = &norberg {
-                    let mut segs = Vec::new();
-                    for i in 0..nx - 1 {
-                        for j in 0..ny - 1 {
-                            let c = |a: usize, b: usize| (xs[a], ys[b], nb[row(a, b)]);
-                            let quad = [c(i, j), c(i + 1, j), c(i + 1, j + 1), c(i, j + 1)];
-                            if quad.iter().any(|p| !p.2.is_finite()) {
-                                continue;
-                            }
-                            for tri in [[quad[0], quad[1], quad[2]], [quad[0], quad[2], quad[3]]] {
-                                if let Some(s) = iso_segment(&tri, 0.30) {
-                                    segs.push(s);
-                                }
-                            }
-                        }
-                    }
-                    if !segs.is_empty() {
-                        chart
-                            .draw_series(
-                                segs.into_iter()
-                                    .map(|s| PathElement::new(s.to_vec(), RED.stroke_width(3))),
-                            )
-                            .map_err(de)?
-                            .label("Norberg line (x_G + r_n = 0.30 c)")
-                            .legend(|(x, y)| {
-                                PathElement::new(vec![(x, y), (x + 18, y)], RED.stroke_width(3))
-                            });
-                    }
-                }
-                draw_frontier(&mut chart, &frontier)?;
-                if let Some((x, y)) = nominal {
-                    chart
-                        .draw_series(std::iter::once(Circle::new(
-                            (x, y),
-                            7,
-                            BLACK.stroke_width(3),
-                        )))
-                        .map_err(de)?
-                        .label("base case")
-                        .legend(|(x, y)| Circle::new((x + 7, y), 5, BLACK.stroke_width(2)));
-                }
-                legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-                let (pxr, pyr) = chart.plotting_area().get_pixel_range();
-                // Colour bar.
-                let mut cb = ChartBuilder::on(&bar)
-                    .margin_top(40)
-                    .margin_bottom(57)
-                    .margin_right(40)
-                    .y_label_area_size(0)
-                    .right_y_label_area_size(60)
-                    .build_cartesian_2d(0.0..1.0, lo..(lo + span))
-                    .map_err(de)?;
-                cb.configure_mesh()
-                    .disable_mesh()
-                    .disable_x_axis()
-                    .label_style(("sans-serif", 11))
-                    .draw()
-                    .map_err(de)?;
-                cb.draw_series((0..levels).map(|k| {
-                    let (a, b) = (
-                        lo + span * k as f64 / levels as f64,
-                        lo + span * (k + 1) as f64 / levels as f64,
-                    );
-                    Rectangle::new([(0.0, a), (1.0, b)], band_color(k).filled())
+                    Some(Rectangle::new(
+                        [(xs[i] - hx, ys[j] - hy), (xs[i] + hx, ys[j] + hy)],
+                        band_color(band(v)).filled(),
+                    ))
                 }))
                 .map_err(de)?;
-                Ok(FigureInfo {
+            // Filled bands: each grid cell as two triangles, each clipped
+            // to every band it spans (piecewise-linear interpolation).
+            let mut polys: Vec<(Vec<(f64, f64)>, RGBColor)> = Vec::new();
+            let mut isolines: Vec<[(f64, f64); 2]> = Vec::new();
+            for i in 0..nx - 1 {
+                for j in 0..ny - 1 {
+                    let corner = |a: usize, b: usize| value[row(a, b)].map(|v| (xs[a], ys[b], v));
+                    let (Some(p00), Some(p10), Some(p11), Some(p01)) = (
+                        corner(i, j),
+                        corner(i + 1, j),
+                        corner(i + 1, j + 1),
+                        corner(i, j + 1),
+                    ) else {
+                        continue;
+                    };
+                    for tri in [[p00, p10, p11], [p00, p11, p01]] {
+                        let tmin = tri.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+                        let tmax = tri.iter().map(|p| p.2).fold(f64::NEG_INFINITY, f64::max);
+                        for k in band(tmin)..=band(tmax) {
+                            let (a, b) = (
+                                lo + span * k as f64 / levels as f64,
+                                lo + span * (k + 1) as f64 / levels as f64,
+                            );
+                            let a = if k == 0 { f64::NEG_INFINITY } else { a };
+                            let b = if k == levels - 1 { f64::INFINITY } else { b };
+                            let poly = clip_band(&tri, a, b);
+                            if poly.len() >= 3 {
+                                polys.push((poly, band_color(k)));
+                            }
+                        }
+                        for k in 1..levels {
+                            let l = lo + span * k as f64 / levels as f64;
+                            if let Some(seg) = iso_segment(&tri, l) {
+                                isolines.push(seg);
+                            }
+                        }
+                    }
+                }
+            }
+            chart
+                .draw_series(polys.into_iter().map(|(p, c)| Polygon::new(p, c.filled())))
+                .map_err(de)?;
+            chart
+                .draw_series(
+                    isolines
+                        .into_iter()
+                        .map(|s| PathElement::new(s.to_vec(), BLACK.mix(0.35).stroke_width(1))),
+                )
+                .map_err(de)?;
+            // Masked and invalid nodes: a cell around each.
+            let cell = |r: usize, color: RGBColor| {
+                let (i, j) = (r / ny, r % ny);
+                Rectangle::new(
+                    [
+                        (xs[i] - dx / 2.0, ys[j] - dy / 2.0),
+                        (xs[i] + dx / 2.0, ys[j] + dy / 2.0),
+                    ],
+                    color.filled(),
+                )
+            };
+            for (nodes, color, label) in [
+                (&masked, MASK_COLOR, "not autorotating"),
+                (&invalid, INVALID_COLOR, "invalid (rod off the planform)"),
+            ] {
+                chart
+                    .draw_series(nodes.iter().map(|&r| cell(r, color)))
+                    .map_err(de)?
+                    .label(label)
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled())
+                    });
+            }
+            // The Norberg line: CG 30 % of the chord behind the leading edge.
+            if let Some(nb) = &norberg {
+                let mut segs = Vec::new();
+                for i in 0..nx - 1 {
+                    for j in 0..ny - 1 {
+                        let c = |a: usize, b: usize| (xs[a], ys[b], nb[row(a, b)]);
+                        let quad = [c(i, j), c(i + 1, j), c(i + 1, j + 1), c(i, j + 1)];
+                        if quad.iter().any(|p| !p.2.is_finite()) {
+                            continue;
+                        }
+                        for tri in [[quad[0], quad[1], quad[2]], [quad[0], quad[2], quad[3]]] {
+                            if let Some(s) = iso_segment(&tri, 0.30) {
+                                segs.push(s);
+                            }
+                        }
+                    }
+                }
+                if !segs.is_empty() {
+                    chart
+                        .draw_series(
+                            segs.into_iter()
+                                .map(|s| PathElement::new(s.to_vec(), RED.stroke_width(3))),
+                        )
+                        .map_err(de)?
+                        .label("Norberg line (x_G + r_n = 0.30 c)")
+                        .legend(|(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 18, y)], RED.stroke_width(3))
+                        });
+                }
+            }
+            draw_frontier(&mut chart, &frontier)?;
+            if let Some((x, y)) = nominal {
+                chart
+                    .draw_series(std::iter::once(Circle::new(
+                        (x, y),
+                        7,
+                        BLACK.stroke_width(3),
+                    )))
+                    .map_err(de)?
+                    .label("base case")
+                    .legend(|(x, y)| Circle::new((x + 7, y), 5, BLACK.stroke_width(2)));
+            }
+            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+            let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+            // Colour bar.
+            let mut cb = ChartBuilder::on(&bar)
+                .margin_top(40)
+                .margin_bottom(57)
+                .margin_right(40)
+                .y_label_area_size(0)
+                .right_y_label_area_size(60)
+                .build_cartesian_2d(0.0..1.0, lo..(lo + span))
+                .map_err(de)?;
+            cb.configure_mesh()
+                .disable_mesh()
+                .disable_x_axis()
+                .label_style(("sans-serif", 11))
+                .draw()
+                .map_err(de)?;
+            cb.draw_series((0..levels).map(|k| {
+                let (a, b) = (
+                    lo + span * k as f64 / levels as f64,
+                    lo + span * (k + 1) as f64 / levels as f64,
+                );
+                Rectangle::new([(0.0, a), (1.0, b)], band_color(k).filled())
+            }))
+            .map_err(de)?;
+            Ok(FigureInfo {
                 name: name.clone(),
                 caption: format!(
                     "{label} over {kx} × {ky}; grey: does not autorotate, light: invalid; circle: base case; red: Norberg line"
                 ),
-                panels: vec![Panel {
-                    title: label.to_string(),
-                    area_px: [pxr.start, pxr.end, pyr.start, pyr.end],
-                    x_range: [xr.start, xr.end],
-                    y_range: [yr.start, yr.end],
-                    log: false,
-                    marks: vec![],
-                    data_range: [lo, hi],
-                }],
+                panels: vec![Panel::at(label, (pxr, pyr), [xr.start, xr.end], [yr.start, yr.end], false, [lo, hi])],
                 masked: masked.clone(),
                 invalid: invalid.clone(),
             })
-            }
-        );
+        });
         out.push(info);
     }
     Ok(out)

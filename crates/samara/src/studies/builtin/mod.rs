@@ -1,0 +1,297 @@
+//! The thesis's validation and parametric studies (MODEL §9), each a thin
+//! definition over the sweep engine, with a text summary.
+
+use crate::config::Config;
+use crate::error::{Error, Result};
+use crate::model::seed::Seed;
+use crate::studies::engine::{Axis, Sweep, SweepOptions, SweepOutcome};
+use crate::studies::evaluate::Simulate;
+use std::fmt::Write as _;
+use std::path::Path;
+
+mod timestep;
+pub use timestep::*;
+mod summary;
+pub use summary::*;
+
+/// The built-in studies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Study {
+    /// Error against time step, per integrator, with the fitted order.
+    Timestep,
+    /// Steady values against the strip count.
+    Strips,
+    /// Rod moved over the MODEL §9 grid (21 × 18), exact mass properties.
+    RodPosition,
+    /// Rod mass fraction 0–0.5 at constant total mass.
+    RodMass,
+    /// `rod-position` and `rod-mass` with the CG fixed at its base value.
+    FixedCg,
+    /// The principal-axis angle varied with moments and CG held.
+    Gamma,
+}
+
+/// Names, in the order they are listed.
+pub const STUDIES: &[&str] = &[
+    "timestep",
+    "strips",
+    "rod-position",
+    "rod-mass",
+    "fixed-cg",
+    "gamma",
+];
+
+impl Study {
+    /// Parses a study name.
+    pub fn from_name(name: &str) -> Result<Study> {
+        Ok(match name {
+            "timestep" => Study::Timestep,
+            "strips" => Study::Strips,
+            "rod-position" => Study::RodPosition,
+            "rod-mass" => Study::RodMass,
+            "fixed-cg" => Study::FixedCg,
+            "gamma" => Study::Gamma,
+            other => {
+                return Err(Error::Request(format!(
+                    "unknown study `{other}` (known: {})",
+                    STUDIES.join(", ")
+                )))
+            }
+        })
+    }
+
+    /// The name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Study::Timestep => "timestep",
+            Study::Strips => "strips",
+            Study::RodPosition => "rod-position",
+            Study::RodMass => "rod-mass",
+            Study::FixedCg => "fixed-cg",
+            Study::Gamma => "gamma",
+        }
+    }
+
+    /// The preset used when the user gives neither a preset nor a file: the
+    /// rod and inertia studies need mass properties that follow the
+    /// geometry, so they start from `thesis-geometry`.
+    pub fn default_preset(self) -> &'static str {
+        match self {
+            Study::Timestep | Study::Strips => "thesis",
+            _ => "thesis-geometry",
+        }
+    }
+
+    /// Settings the study makes unless the user's file or `--set` says
+    /// otherwise.
+    pub fn defaults(self) -> Vec<String> {
+        match self {
+            // A smooth polar, so the integrators show their order (the
+            // default polar's jumps at 0°/90° cap it), and full-length runs.
+            Study::Timestep => vec![
+                "aero.polar=sinusoidal".into(),
+                "analysis.stop_when_steady=false".into(),
+            ],
+            Study::Strips => vec!["analysis.stop_when_steady=false".into()],
+            _ => vec!["analysis.stop_when_steady=true".into()],
+        }
+    }
+}
+
+/// What a study produced.
+#[derive(Debug, Clone)]
+pub struct StudyReport {
+    /// The printed summary.
+    pub text: String,
+    /// The sweeps run (one, or two for `fixed-cg`), with their folders.
+    pub sweeps: Vec<SweepOutcome>,
+}
+
+/// Runs a study on `base` into `dir` and leaves its summary in
+/// `summary.txt` beside the results.
+pub fn run(
+    study: Study,
+    base: &Config,
+    dir: &Path,
+    opts: &SweepOptions,
+    command: &str,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<StudyReport> {
+    run_with(
+        study,
+        base,
+        dir,
+        opts,
+        Simulate::default(),
+        command,
+        progress,
+    )
+}
+
+/// [`run`] with the evaluator's options (`--steady`).
+pub fn run_with(
+    study: Study,
+    base: &Config,
+    dir: &Path,
+    opts: &SweepOptions,
+    sim: Simulate,
+    command: &str,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<StudyReport> {
+    let report = run_inner(study, base, dir, opts, sim, command, progress)?;
+    for o in &report.sweeps {
+        let path = o.dir.join("summary.txt");
+        let text = format!(
+            "samara study {} (base preset {})\n{}",
+            study.name(),
+            base.preset,
+            report.text
+        );
+        std::fs::write(&path, text).map_err(|e| Error::io(&path, e))?;
+    }
+    Ok(report)
+}
+
+fn run_inner(
+    study: Study,
+    base: &Config,
+    dir: &Path,
+    opts: &SweepOptions,
+    sim: Simulate,
+    command: &str,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<StudyReport> {
+    let sweep = |name: &str, base: Config, axes: Vec<Axis>| Sweep {
+        name: name.to_string(),
+        base,
+        axes,
+        command: command.to_string(),
+    };
+    match study {
+        Study::RodPosition => {
+            let s = sweep("rod-position", base.clone(), rod_position_axes());
+            let o = s.run(&sim, dir, opts, progress)?;
+            let text = summarize_2d(&s, &o.table);
+            Ok(StudyReport {
+                text,
+                sweeps: vec![o],
+            })
+        }
+        Study::RodMass => {
+            let s = sweep("rod-mass", base.clone(), vec![rod_mass_axis()]);
+            let o = s.run(&sim, dir, opts, progress)?;
+            let text = summarize_1d(
+                &o.table,
+                "geometry.rod.mass_fraction",
+                "rod mass fraction f",
+            );
+            Ok(StudyReport {
+                text,
+                sweeps: vec![o],
+            })
+        }
+        Study::FixedCg => {
+            let fixed = with_fixed_cg(base)?;
+            let s1 = sweep("fixed-cg/rod-position", fixed.clone(), rod_position_axes());
+            let o1 = s1.run(&sim, &dir.join("rod-position"), opts, progress)?;
+            let s2 = sweep("fixed-cg/rod-mass", fixed.clone(), vec![rod_mass_axis()]);
+            let o2 = s2.run(&sim, &dir.join("rod-mass"), opts, progress)?;
+            let mut text = format!(
+                "CG fixed at (x_G, y_G) = ({:.6}, {:.6}) for every point; only the inertia follows the rod.\n\n",
+                fixed.mass.cg_x, fixed.mass.cg_y
+            );
+            text += "rod position:\n";
+            text += &summarize_2d(&s1, &o1.table);
+            text += "\nrod mass:\n";
+            text += &summarize_1d(
+                &o2.table,
+                "geometry.rod.mass_fraction",
+                "rod mass fraction f",
+            );
+            Ok(StudyReport {
+                text,
+                sweeps: vec![o1, o2],
+            })
+        }
+        Study::Gamma => {
+            let seed = Seed::from_config(base)?;
+            let p = seed.mass.principal;
+            let held = with_fixed_cg(base)?.with_overrides(&[
+                "mass.inertia=principal".to_string(),
+                format!("mass.principal.I_px={}", p.i_px),
+                format!("mass.principal.I_py={}", p.i_py),
+                format!("mass.principal.I_pz={}", p.i_pz),
+            ])?;
+            let axis = Axis::numbers(
+                "mass.principal.gamma_deg",
+                (0..=25).map(|k| -5.0 + k as f64),
+            );
+            let s = sweep("gamma", held, vec![axis]);
+            let o = s.run(&sim, dir, opts, progress)?;
+            let mut text = format!(
+                "principal moments held at I_px = {:.7}, I_py = {:.7}, I_pz = {:.7}, CG at ({:.6}, {:.6}); base gamma = {:.3} deg\n",
+                p.i_px, p.i_py, p.i_pz, seed.mass.cg_c.x, seed.mass.cg_c.y, p.gamma_deg
+            );
+            text += &summarize_1d(&o.table, "mass.principal.gamma_deg", "gamma [deg]");
+            Ok(StudyReport {
+                text,
+                sweeps: vec![o],
+            })
+        }
+        Study::Strips => {
+            let axis = Axis::numbers(
+                "aero.strips",
+                [
+                    10.0, 20.0, 25.0, 40.0, 50.0, 80.0, 100.0, 200.0, 400.0, 800.0,
+                ],
+            );
+            let s = sweep("strips", base.clone(), vec![axis]);
+            let o = s.run(&sim, dir, opts, progress)?;
+            let text = summarize_strips(&o.table);
+            Ok(StudyReport {
+                text,
+                sweeps: vec![o],
+            })
+        }
+        Study::Timestep => {
+            let ev = TimestepEval::new(base)?;
+            let axes = vec![
+                Axis::words("integrator.method", &["ab4", "rk4", "dp5"]),
+                Axis::numbers("integrator.dt", TIMESTEPS.iter().copied()),
+            ];
+            let s = sweep("timestep", base.clone(), axes);
+            let o = s.run(&ev, dir, opts, progress)?;
+            let text = summarize_timestep(&o.table);
+            Ok(StudyReport {
+                text,
+                sweeps: vec![o],
+            })
+        }
+    }
+}
+
+/// MODEL §9: `Δx ∈ [0, 0.30]` step 0.015 (21), `Δy ∈ [0, 0.425]` step 0.025 (18).
+pub fn rod_position_axes() -> Vec<Axis> {
+    vec![
+        Axis::numbers("geometry.rod.dx", (0..21).map(|i| 0.015 * i as f64)),
+        Axis::numbers("geometry.rod.dy", (0..18).map(|j| 0.025 * j as f64)),
+    ]
+}
+
+/// `f` from 0 to 0.5 in 41 points.
+pub fn rod_mass_axis() -> Axis {
+    Axis::numbers(
+        "geometry.rod.mass_fraction",
+        (0..41).map(|i| 0.0125 * i as f64),
+    )
+}
+
+/// The base with its CG imposed at its own computed value.
+pub fn with_fixed_cg(base: &Config) -> Result<Config> {
+    let seed = Seed::from_config(base)?;
+    base.with_overrides(&[
+        "mass.cg=fixed".to_string(),
+        format!("mass.cg_x={}", seed.mass.cg_c.x),
+        format!("mass.cg_y={}", seed.mass.cg_c.y),
+    ])
+}

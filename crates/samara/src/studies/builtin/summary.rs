@@ -1,0 +1,247 @@
+//! The text summaries of the studies: outcome counts, optima, stability,
+//! one- and two-key sweeps, and strip convergence.
+
+use super::*;
+use crate::flight::analysis::Outcome;
+use crate::studies::engine::Sweep;
+use crate::table::Table;
+
+pub(crate) fn is_auto(t: &Table, r: usize) -> bool {
+    t.text(r, "outcome") == Some(Outcome::Autorotating.as_str())
+}
+
+/// Counts of outcomes, one line.
+pub fn summarize_counts(t: &Table) -> String {
+    counts(t) + "\n"
+}
+
+pub(crate) fn counts(t: &Table) -> String {
+    let n = t.rows.len();
+    let count = |o: &str| (0..n).filter(|&r| t.text(r, "outcome") == Some(o)).count();
+    format!(
+        "{n} points: {} autorotating, {} not autorotating, {} diverged, {} invalid",
+        count("autorotating"),
+        count("not_autorotating"),
+        count("diverged"),
+        count("invalid")
+    )
+}
+
+/// Minimum `w_d` and maximum `λ` among autorotating rows, described by `at`.
+pub(crate) fn optima(t: &Table, at: &dyn Fn(usize) -> String) -> String {
+    let auto: Vec<usize> = (0..t.rows.len()).filter(|&r| is_auto(t, r)).collect();
+    let best = |key: &str, min: bool| {
+        auto.iter()
+            .filter_map(|&r| t.num(r, key).map(|v| (r, v)))
+            .min_by(|a, b| {
+                if min {
+                    a.1.total_cmp(&b.1)
+                } else {
+                    b.1.total_cmp(&a.1)
+                }
+            })
+    };
+    let mut s = String::new();
+    if let Some((r, v)) = best("w_d", true) {
+        let _ = writeln!(s, "  slowest descent: w_d = {v:.4} at {}", at(r));
+    }
+    if let Some((r, v)) = best("lambda", false) {
+        let _ = writeln!(s, "  highest tip speed ratio: lambda = {v:.4} at {}", at(r));
+    }
+    s
+}
+
+/// With `--steady`: how many autorotating points have a stable equilibrium,
+/// and which do not.
+pub(crate) fn summarize_stability(t: &Table, at: &dyn Fn(usize) -> String) -> String {
+    if t.col("eq_stable").is_none() {
+        return String::new();
+    }
+    let auto: Vec<usize> = (0..t.rows.len()).filter(|&r| is_auto(t, r)).collect();
+    let stable = auto
+        .iter()
+        .filter(|&&r| t.text(r, "eq_stable") == Some("true"))
+        .count();
+    let unstable: Vec<String> = auto
+        .iter()
+        .filter(|&&r| t.text(r, "eq_stable") == Some("false"))
+        .map(|&r| at(r))
+        .collect();
+    let missing = auto
+        .iter()
+        .filter(|&&r| t.text(r, "eq_status").is_some_and(|s| s != "converged"))
+        .count();
+    let mut s = format!(
+        "  steady solver: of {} autorotating points, {stable} have a stable equilibrium, {} an unstable one, {missing} none found\n",
+        auto.len(),
+        unstable.len()
+    );
+    if !unstable.is_empty() {
+        let shown: Vec<String> = unstable.iter().take(12).cloned().collect();
+        s += &format!(
+            "    unstable equilibrium although the simulation autorotates (a wobble or a slow divergence): {}{}\n",
+            shown.join("; "),
+            if unstable.len() > 12 { " …" } else { "" }
+        );
+    }
+    s
+}
+
+/// Summary of a 1-D sweep: counts, the autorotating intervals, the optima.
+pub fn summarize_1d(t: &Table, key: &str, label: &str) -> String {
+    let mut s = counts(t) + "\n";
+    let x = |r: usize| t.num(r, key).unwrap_or(f64::NAN);
+    let mut intervals: Vec<(f64, f64)> = Vec::new();
+    for r in 0..t.rows.len() {
+        if is_auto(t, r) {
+            match intervals.last_mut() {
+                Some(last) if r > 0 && is_auto(t, r - 1) => last.1 = x(r),
+                _ => intervals.push((x(r), x(r))),
+            }
+        }
+    }
+    if intervals.is_empty() {
+        let _ = writeln!(s, "  no autorotation anywhere in the sweep");
+    } else {
+        let list: Vec<String> = intervals
+            .iter()
+            .map(|(a, b)| format!("[{a}, {b}]"))
+            .collect();
+        let _ = writeln!(s, "  autorotating for {label} in {}", list.join(" ∪ "));
+    }
+    s + &optima(t, &|r| format!("{label} = {}", x(r)))
+        + &summarize_stability(t, &|r| format!("{}", x(r)))
+}
+
+/// Summary of the rod-position grid: counts, the rearmost autorotating rod
+/// position per spanwise row (the frontier), the Norberg line, the optima.
+pub(crate) fn summarize_2d(sweep: &Sweep, t: &Table) -> String {
+    let (kx, ky) = (&sweep.axes[0].key, &sweep.axes[1].key);
+    let mut s = counts(t) + "\n";
+    let ys: Vec<f64> = sweep.axes[1]
+        .values
+        .iter()
+        .filter_map(|v| v.as_float())
+        .collect();
+    let mut any = false;
+    let _ = writeln!(
+        s,
+        "  rearmost autorotating rod position (dx) for each spanwise shift dy:"
+    );
+    let mut line = String::new();
+    for (j, y) in ys.iter().enumerate() {
+        let rows: Vec<usize> = (0..t.rows.len())
+            .filter(|&r| t.num(r, ky) == Some(*y))
+            .collect();
+        let auto: Vec<f64> = rows
+            .iter()
+            .filter(|&&r| is_auto(t, r))
+            .filter_map(|&r| t.num(r, kx))
+            .collect();
+        let cellv = match auto.iter().copied().reduce(f64::max) {
+            Some(m) => {
+                any = true;
+                format!("{m:.3}")
+            }
+            None => "none".into(),
+        };
+        let _ = write!(line, "    dy={y:.3}: {cellv}");
+        if j % 3 == 2 {
+            let _ = writeln!(s, "{line}");
+            line.clear();
+        }
+    }
+    if !line.is_empty() {
+        let _ = writeln!(s, "{line}");
+    }
+    if !any {
+        let _ = writeln!(s, "  no autorotation anywhere in the grid");
+    }
+    // Norberg (1973): stable autorotation needs the CG within 30 % of the
+    // chord behind the leading edge, x_G + r_n <= 0.30 c.
+    let all: Vec<f64> = (0..t.rows.len())
+        .filter_map(|r| t.num(r, "norberg"))
+        .collect();
+    let constant = all.windows(2).all(|w| (w[0] - w[1]).abs() < 1e-12);
+    if constant && !all.is_empty() {
+        let _ = writeln!(
+            s,
+            "  CG fixed: Norberg ratio (x_G + r_n)/c = {:.4} at every point",
+            all[0]
+        );
+        return s + &optima(t, &|r| {
+            format!(
+                "dx = {}, dy = {}",
+                t.num(r, kx).unwrap_or(f64::NAN),
+                t.num(r, ky).unwrap_or(f64::NAN)
+            )
+        });
+    }
+    let norberg: Vec<f64> = (0..t.rows.len())
+        .filter(|&r| t.num(r, ky) == Some(0.0))
+        .filter_map(|r| Some((t.num(r, kx)?, t.num(r, "norberg")?)))
+        .filter(|&(_, n)| n <= 0.30)
+        .map(|(x, _)| x)
+        .collect();
+    if let Some(m) = norberg.iter().copied().reduce(f64::max) {
+        let _ = writeln!(
+            s,
+            "  Norberg line (x_G + r_n = 0.30 c) at dy = 0: CG ahead of it up to dx = {m:.3}"
+        );
+    }
+    s + &optima(t, &|r| {
+        format!(
+            "dx = {}, dy = {}",
+            t.num(r, kx).unwrap_or(f64::NAN),
+            t.num(r, ky).unwrap_or(f64::NAN)
+        )
+    })
+}
+
+pub(crate) fn summarize_strips(t: &Table) -> String {
+    let mut s = counts(t) + "\n";
+    let n = t.rows.len();
+    let Some(reference) = (0..n).rev().find(|&r| is_auto(t, r)) else {
+        return s + "  no autorotating point to compare\n";
+    };
+    let (rw, ro, rl) = (
+        t.num(reference, "w_d").unwrap_or(f64::NAN),
+        t.num(reference, "omega").unwrap_or(f64::NAN),
+        t.num(reference, "lambda").unwrap_or(f64::NAN),
+    );
+    let _ = writeln!(
+        s,
+        "  reference N = {}: w_d = {rw:.6}, Omega = {ro:.6}, lambda = {rl:.6}",
+        t.text(reference, "aero.strips").unwrap_or("?")
+    );
+    let _ = writeln!(
+        s,
+        "  {:>6} {:>10} {:>10} {:>10} {:>11} {:>11} {:>11}",
+        "N", "w_d", "Omega", "lambda", "err w_d", "err Omega", "err lambda"
+    );
+    for r in 0..reference {
+        if !is_auto(t, r) {
+            let _ = writeln!(
+                s,
+                "  {:>6} {}",
+                t.text(r, "aero.strips").unwrap_or("?"),
+                t.text(r, "outcome").unwrap_or("")
+            );
+            continue;
+        }
+        let (w, o, l) = (
+            t.num(r, "w_d").unwrap_or(f64::NAN),
+            t.num(r, "omega").unwrap_or(f64::NAN),
+            t.num(r, "lambda").unwrap_or(f64::NAN),
+        );
+        let _ = writeln!(
+            s,
+            "  {:>6} {w:>10.6} {o:>10.6} {l:>10.6} {:>11.2e} {:>11.2e} {:>11.2e}",
+            t.text(r, "aero.strips").unwrap_or("?"),
+            (w - rw).abs() / rw,
+            (o - ro).abs() / ro,
+            (l - rl).abs() / rl
+        );
+    }
+    s
+}
