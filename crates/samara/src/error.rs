@@ -42,13 +42,14 @@ pub enum Error {
     #[error("{0}")]
     Numerical(String),
     /// Reading or writing a file.
-    #[error("{}: {source}", path.display())]
+    // The cause is in the message and deliberately not a `source`: a
+    // front end printing the chain would say it twice.
+    #[error("{}: {cause}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// The underlying error.
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// Drawing a figure.
     #[error("plot {name}: {msg}")]
@@ -68,17 +69,17 @@ impl Error {
         rule: impl Into<String>,
     ) -> Self {
         Error::Invalid {
-            key: key.into(),
-            value: value.to_string(),
+            key: abbreviate(&key.into()),
+            value: abbreviate(&readable_number(value.to_string())),
             rule: rule.into(),
         }
     }
 
     /// Wraps an I/O error with the path it concerns.
-    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+    pub fn io(path: impl Into<PathBuf>, cause: std::io::Error) -> Self {
         Error::Io {
             path: path.into(),
-            source,
+            cause,
         }
     }
 
@@ -89,5 +90,41 @@ impl Error {
             self,
             Error::Invalid { .. } | Error::Config(_) | Error::PolarTable { .. } | Error::Request(_)
         )
+    }
+}
+
+/// A number that prints with more than 20 digits (`1e300` as a float)
+/// in scientific notation; anything else unchanged.
+fn readable_number(s: String) -> String {
+    if s.len() > 20 {
+        if let Ok(v) = s.parse::<f64>() {
+            return format!("{v:e}");
+        }
+    }
+    s
+}
+
+/// Echoes user text back at most 80 characters long, saying how long it
+/// was (a pasted file as a key should not fill the terminal).
+pub fn abbreviate(s: &str) -> String {
+    const MAX: usize = 80;
+    if s.chars().count() <= MAX {
+        return s.to_string();
+    }
+    let head: String = s.chars().take(MAX).collect();
+    format!("{head}… ({} characters)", s.chars().count())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_values_are_abbreviated_and_huge_numbers_are_scientific() {
+        let e = Error::invalid("geometry.rod.diameter", 1e300, "too big").to_string();
+        assert_eq!(e, "geometry.rod.diameter = 1e300: too big");
+        let key = "k".repeat(10_000);
+        let e = Error::invalid(key, 1, "x").to_string();
+        assert!(e.len() < 200 && e.contains("(10000 characters)"), "{e}");
     }
 }

@@ -88,7 +88,10 @@ fn absurd_step_diverges_without_writing_nan() {
     let mut keep = Collect::default();
     let (_, r) = run(&cfg, &mut keep).unwrap();
     assert_eq!(r.summary.outcome, Outcome::Diverged);
-    assert!(r.summary.reason.unwrap().contains("non-finite"));
+    // Caught as it grows without bound, before it overflows (or, at
+    // worst, when it does).
+    let why = r.summary.reason.unwrap();
+    assert!(why.contains("without bound") || why.contains("non-finite"), "{why}");
     for f in &keep.0 {
         let s = f.state;
         assert!(s

@@ -81,8 +81,9 @@ pub fn set_key(table: &mut toml::Table, key: &str, value: toml::Value) -> Result
 pub(crate) fn describe_de_error(path: &str, msg: &str) -> String {
     // The TOML layer appends its own location on a new line; the path says it.
     let msg = msg.split('\n').next().unwrap_or(msg).trim();
+    let path = &crate::error::abbreviate(path);
     if let Some(rest) = msg.strip_prefix("unknown field `") {
-        let field = rest.split('`').next().unwrap_or("");
+        let field = &crate::error::abbreviate(rest.split('`').next().unwrap_or(""));
         let full = if path.is_empty() || path == "." {
             field.to_string()
         } else if path.ends_with(field) {

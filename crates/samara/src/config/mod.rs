@@ -17,6 +17,38 @@ mod sections;
 pub use sections::*;
 mod keys;
 pub use keys::*;
+mod validate;
+pub use validate::*;
+
+/// Largest configuration file samara reads [bytes].
+pub const MAX_CONFIG_BYTES: u64 = 1_000_000;
+/// Largest polar table samara reads [bytes].
+pub const MAX_TABLE_BYTES: u64 = 10_000_000;
+
+/// Reads a text file the user named, refusing anything that is not a
+/// regular file (`/dev/zero`, a FIFO, a folder) or is larger than `max`
+/// bytes, so an input can never make samara read without end.
+pub fn read_input_file(path: &Path, max: u64) -> std::result::Result<String, String> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        return Err("not a regular file".into());
+    }
+    if meta.len() > max {
+        return Err(format!(
+            "{} bytes, more than the {max} bytes samara reads",
+            meta.len()
+        ));
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(max + 1).read_to_string(&mut text))
+        .map_err(|e| e.to_string())?;
+    if text.len() as u64 > max {
+        return Err(format!("more than the {max} bytes samara reads"));
+    }
+    Ok(text)
+}
 
 /// Names of the built-in presets, in the order they are listed to users.
 pub const PRESETS: &[&str] = &["thesis", "thesis-geometry"];
@@ -126,6 +158,7 @@ impl Config {
             let inner = e.into_inner();
             Error::Config(describe_de_error(&path, &inner.to_string()))
         })?;
+        cfg.validate()?;
         Ok(cfg)
     }
 
@@ -216,7 +249,7 @@ pub fn resolve_with(
 ) -> Result<Config> {
     let base = match file {
         Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
+            let text = read_input_file(path, MAX_CONFIG_BYTES).map_err(|e| {
                 Error::Config(format!(
                     "{}: cannot read the configuration file: {e}",
                     path.display()

@@ -88,15 +88,7 @@ pub struct Scales {
 impl Scales {
     /// The scales of `[units]` for a seed of density ratio `rho`.
     pub fn new(u: &UnitsConfig, rho: f64) -> Result<Scales> {
-        for (k, v) in [
-            ("units.chord_m", u.chord_m),
-            ("units.g", u.g),
-            ("units.fluid_density", u.fluid_density),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(Error::invalid(k, v, "must be a finite number > 0"));
-            }
-        }
+        u.validate()?;
         Ok(Scales {
             length_m: u.chord_m,
             velocity_m_s: (u.g * u.chord_m).sqrt(),

@@ -2,7 +2,7 @@
 //! `dynamics → integrate → analysis`, in that fixed order.
 
 use crate::config::{Config, IntegratorConfig, MethodKind};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::flight::analysis::{Analyzer, Flight, Outcome, Summary};
 use crate::flight::dynamics::{Dynamics, State};
 use crate::flight::integrate::{self, Control, End, Failure, StepStats, Tolerances};
@@ -51,76 +51,27 @@ pub struct RunResult {
     pub wall_s: f64,
 }
 
-/// Checks the integrator settings, naming the key of a bad value.
+/// Checks the integrator settings, naming the key of a bad value (the
+/// `[integrator]` part of [`Config::validate`]).
 pub fn validate(cfg: &IntegratorConfig) -> Result<()> {
-    let pos = |k: &str, v: f64| {
-        if v.is_finite() && v > 0.0 {
-            Ok(())
-        } else {
-            Err(Error::invalid(k, v, "must be a finite number > 0"))
-        }
-    };
-    pos("integrator.dt", cfg.dt)?;
-    pos("integrator.t_end", cfg.t_end)?;
-    pos("integrator.rtol", cfg.rtol)?;
-    pos("integrator.atol", cfg.atol)?;
-    let steps = grid_steps(cfg);
-    if steps > cfg.max_steps as f64 {
-        return Err(Error::invalid(
-            "integrator.dt",
-            cfg.dt,
-            format!(
-                "gives about {steps:.3e} steps to t_end = {}, more than integrator.max_steps = {} \
-                 (raise integrator.max_steps if you mean it)",
-                cfg.t_end, cfg.max_steps
-            ),
-        ));
-    }
-    if cfg.output_every == 0 {
-        return Err(Error::invalid("integrator.output_every", 0, "must be >= 1"));
-    }
-    if cfg.max_steps == 0 {
-        return Err(Error::invalid("integrator.max_steps", 0, "must be >= 1"));
-    }
-    Ok(())
+    cfg.validate()
 }
 
-/// Steps of the time grid `t_end / dt` (for the adaptive method, the
-/// analysis samples; its own steps adapt).
+/// Steps of the time grid (see [`IntegratorConfig::grid_steps`]).
 pub fn grid_steps(cfg: &IntegratorConfig) -> f64 {
-    (cfg.t_end / cfg.dt).ceil()
+    cfg.grid_steps()
 }
 
-/// Samples a run streams to its observer: every `output_every`-th grid
-/// point, plus the first and the last.
+/// Samples a run streams (see [`IntegratorConfig::output_samples`]).
 pub fn output_samples(cfg: &IntegratorConfig) -> f64 {
-    (grid_steps(cfg) / cfg.output_every.max(1) as f64).floor() + 2.0
+    cfg.output_samples()
 }
 
 /// Simulates a seed from the configured initial state, streaming output
 /// samples to `obs`.
 pub fn simulate(seed: &Seed, cfg: &Config, obs: &mut dyn Observer) -> Result<RunResult> {
-    validate(&cfg.integrator)?;
-    let a = &cfg.analysis;
-    if a.average_revolutions == 0 || a.judge_revolutions == 0 {
-        return Err(Error::invalid(
-            "analysis.average_revolutions",
-            a.average_revolutions.min(a.judge_revolutions),
-            "revolution counts must be >= 1",
-        ));
-    }
-    for (k, v) in [
-        ("analysis.min_revolutions", a.min_revolutions),
-        ("analysis.lambda_min", a.lambda_min),
-        ("analysis.beta_max_deg", a.beta_max_deg),
-        ("analysis.steady_tol", a.steady_tol),
-        ("analysis.amplitude_tol", a.amplitude_tol),
-        ("analysis.tumble_time", a.tumble_time),
-    ] {
-        if !v.is_finite() || v < 0.0 {
-            return Err(Error::invalid(k, v, "must be a finite number >= 0"));
-        }
-    }
+    cfg.integrator.validate()?;
+    cfg.analysis.validate()?;
     let state0 = State::initial(&cfg.initial)?;
     Ok(simulate_from(seed, cfg, state0, obs))
 }
@@ -141,6 +92,7 @@ pub fn simulate_from(
     let mut k = 0u64;
     let mut last_flight: Option<Flight> = None;
     let mut last_written = u64::MAX;
+    let mut runaway: Option<(f64, String)> = None;
     let tol = Tolerances {
         rtol: ic.rtol,
         atol: ic.atol,
@@ -155,6 +107,11 @@ pub fn simulate_from(
         tol,
         |p| {
             let state = State::from_vec(&p.y);
+            if let Some(why) = unbounded(&state, p.t) {
+                // Not analysed and not written: a blown-up state is no result.
+                runaway = Some((p.t, why));
+                return Control::Stop;
+            }
             let (flight, stop) = analyzer.push(p.t, &state, &p.aux);
             if k % every == 0 {
                 obs.sample(&flight);
@@ -177,17 +134,33 @@ pub fn simulate_from(
         obs.sample(&final_flight);
     }
     obs.progress(final_flight.t, ic.t_end);
-    let diverged_at = match end {
-        End::Failed(Failure::NonFinite { t }) | End::Failed(Failure::StepTooSmall { t }) => Some(t),
+    let hint = match ic.method {
+        MethodKind::Adaptive => "try smaller integrator.rtol and integrator.atol",
+        _ => "try a smaller integrator.dt or integrator.method = \"adaptive\"",
+    };
+    let diverged = match (&runaway, end) {
+        (Some((t, why)), _) => Some(format!("{why} at t = {t:.4} ({hint})")),
+        (None, End::Failed(Failure::NonFinite { t })) => Some(format!(
+            "the state became non-finite at t = {t:.4} ({hint})"
+        )),
+        (None, End::Failed(Failure::StepTooSmall { t })) => Some(format!(
+            "the adaptive step shrank to nothing at t = {t:.4} ({hint})"
+        )),
         _ => None,
     };
-    let summary = analyzer.finish(final_flight.t, diverged_at);
-    let final_state = State::from_vec(&last.y);
+    let is_diverged = diverged.is_some();
+    let summary = analyzer.finish(final_flight.t, diverged);
+    // After a blow-up, the last state kept is the last one analysed.
+    let final_state = if runaway.is_some() {
+        final_flight.state
+    } else {
+        State::from_vec(&last.y)
+    };
     let mut span = Vec::with_capacity(seed.aero.strips.n);
     let u_body = final_state.rotation().transpose() * final_state.u_lab;
     seed.aero
         .loads_detailed(&u_body, &final_state.omega_body, &mut span);
-    debug_assert!(summary.outcome != Outcome::Diverged || diverged_at.is_some());
+    debug_assert!(summary.outcome != Outcome::Diverged || is_diverged);
     RunResult {
         summary,
         final_state,
@@ -196,6 +169,38 @@ pub fn simulate_from(
         stats,
         method: ic.method,
         wall_s: clock.elapsed().as_secs_f64(),
+    }
+}
+
+/// Bounds no flight of a seed can reach; a state beyond one is a numerical
+/// blow-up, classified `diverged`. Falling from rest, gravity alone gives
+/// `|u| <= |u_0| + t` (in `sqrt(g c)`), and drag only slows the seed; a
+/// seed spins at a few `sqrt(g/c)`; the integrated quaternion keeps unit
+/// norm to the integrator's accuracy.
+pub const MAX_SPEED: f64 = 1e3;
+/// See [`MAX_SPEED`]; body rates [sqrt(g/c)].
+pub const MAX_RATE: f64 = 1e4;
+/// See [`MAX_SPEED`]; largest drift of the quaternion norm from 1.
+pub const MAX_QUATERNION_DRIFT: f64 = 0.1;
+
+/// Why a state is beyond any physical flight (see [`MAX_SPEED`]).
+pub fn unbounded(s: &State, t: f64) -> Option<String> {
+    let u = s.u_lab.norm();
+    let w = s.omega_body.norm();
+    let qn = s.q.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if !(u.is_finite() && w.is_finite() && qn.is_finite() && s.x_lab.iter().all(|v| v.is_finite()))
+    {
+        Some("the state became non-finite".into())
+    } else if u > MAX_SPEED + t {
+        Some(format!("the speed grew without bound (|u| = {u:.3e})"))
+    } else if w > MAX_RATE {
+        Some(format!("the spin grew without bound (|omega| = {w:.3e})"))
+    } else if (qn - 1.0).abs() > MAX_QUATERNION_DRIFT {
+        Some(format!(
+            "the attitude quaternion lost its unit norm (|q| = {qn:.3e})"
+        ))
+    } else {
+        None
     }
 }
 

@@ -11,7 +11,7 @@ use crate::model::polar::{Polar, PolarEval};
 use nalgebra::Vector3;
 
 /// Largest strip count accepted.
-pub const MAX_STRIPS: usize = 100_000;
+pub use crate::config::MAX_STRIPS;
 
 use crate::model::polar::LANES;
 

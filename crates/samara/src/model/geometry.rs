@@ -144,6 +144,13 @@ impl Geometry {
             check_finite("geometry.rod.dx", rc.dx)?;
             check_finite("geometry.rod.dy", rc.dy)?;
             check_positive("geometry.rod.density_ratio", rc.density_ratio)?;
+            if rc.diameter >= 1.0 {
+                return Err(Error::invalid(
+                    "geometry.rod.diameter",
+                    rc.diameter,
+                    "must be < 1 (the rod lies in a wing whose largest chord is c = 1)",
+                ));
+            }
             if rc.length_fraction > 1.0 {
                 return Err(Error::invalid(
                     "geometry.rod.length_fraction",

@@ -380,10 +380,13 @@ impl TablePolar {
     /// Reads `alpha_deg, cl, cd[, cm]` rows. An optional header line, blank
     /// lines and `#` comments are skipped.
     pub fn from_file(path: &Path, cm_const: f64) -> Result<TablePolar> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::PolarTable {
-            path: path.to_path_buf(),
-            msg: format!("cannot read: {e}"),
-        })?;
+        let text =
+            crate::config::read_input_file(path, crate::config::MAX_TABLE_BYTES).map_err(|e| {
+                Error::PolarTable {
+                    path: path.to_path_buf(),
+                    msg: format!("cannot read: {e}"),
+                }
+            })?;
         TablePolar::parse(&text, path, cm_const)
     }
 
@@ -454,6 +457,12 @@ impl TablePolar {
                         vals[0]
                     )));
                 }
+            }
+            if vals[2] < 0.0 {
+                return Err(err(format!(
+                    "line {line_no}: cd = {} is negative (drag cannot push a section forward)",
+                    vals[2]
+                )));
             }
             alpha.push(vals[0]);
             cl.push(vals[1]);

@@ -53,6 +53,21 @@ impl Seed {
                 "must be a finite number > 0",
             ));
         }
+        // Each value may be in range and their product still overflow (a
+        // density of 1e300): a seed whose mass properties are not finite
+        // numbers cannot fly.
+        let finite = mass.m_total.is_finite()
+            && mass.m_total > 0.0
+            && mass.inertia_b.iter().all(|v| v.is_finite())
+            && mass.cg_c.iter().all(|v| v.is_finite());
+        if !finite {
+            return Err(Error::invalid(
+                "mass",
+                format!("total {:e}", mass.m_total),
+                "the mass properties are not finite positive numbers (a density or size under \
+                 [geometry] or [mass] is too large)",
+            ));
+        }
         Ok(Seed::assemble(
             geometry,
             mass,

@@ -251,14 +251,13 @@ impl<'a> Analyzer<'a> {
         self.buf.len()
     }
 
-    /// The judgement at the end of the run.
-    pub fn finish(&self, t_final: f64, diverged_at: Option<f64>) -> Summary {
-        if let Some(td) = diverged_at {
+    /// The judgement at the end of the run; `diverged` is why the run was
+    /// cut short as diverged, when it was.
+    pub fn finish(&self, t_final: f64, diverged: Option<String>) -> Summary {
+        if let Some(why) = diverged {
             return Summary {
                 outcome: Outcome::Diverged,
-                reason: Some(format!(
-                    "the state became non-finite at t = {td:.4} (try a smaller integrator.dt or integrator.method = \"adaptive\")"
-                )),
+                reason: Some(why),
                 regime: None,
                 t_final,
                 revolutions: self.revolutions(),

@@ -1,0 +1,224 @@
+//! One validation of a whole configuration, run whenever one is built
+//! (`Config::from_table`, and so every file, preset, `--set` and sweep
+//! point): every key's own range, checked before any command runs or
+//! writes. Rules that need the geometry (the rod on the planform, the nut
+//! in the trapezium, positive-definite inertia) are checked when the seed
+//! is built (`Seed::from_config`), which every command that flies or
+//! solves a seed does before it touches the disk.
+
+use super::*;
+
+/// Most strips a seed may have (a guard against typos; 100 is the default).
+pub const MAX_STRIPS: usize = 100_000;
+
+fn finite(key: &str, v: f64) -> Result<()> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, v, "must be a finite number"))
+    }
+}
+
+fn positive(key: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, v, "must be a finite number > 0"))
+    }
+}
+
+fn non_negative(key: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, v, "must be a finite number >= 0"))
+    }
+}
+
+fn at_least_one(key: &str, v: u64) -> Result<()> {
+    if v >= 1 {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, v, "must be >= 1"))
+    }
+}
+
+impl IntegratorConfig {
+    /// Checks every `[integrator]` key and the step budget.
+    pub fn validate(&self) -> Result<()> {
+        positive("integrator.dt", self.dt)?;
+        positive("integrator.t_end", self.t_end)?;
+        positive("integrator.rtol", self.rtol)?;
+        positive("integrator.atol", self.atol)?;
+        at_least_one("integrator.output_every", self.output_every as u64)?;
+        at_least_one("integrator.max_steps", self.max_steps)?;
+        if self.dt > self.t_end {
+            return Err(Error::invalid(
+                "integrator.dt",
+                self.dt,
+                format!(
+                    "must not exceed integrator.t_end = {} (a run ends at t_end)",
+                    self.t_end
+                ),
+            ));
+        }
+        let steps = self.grid_steps();
+        if steps > self.max_steps as f64 {
+            return Err(Error::invalid(
+                "integrator.dt",
+                self.dt,
+                format!(
+                    "gives about {steps:.3e} steps to t_end = {}, more than integrator.max_steps = {} \
+                     (raise integrator.max_steps if you mean it)",
+                    self.t_end, self.max_steps
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Steps of the time grid `t_end / dt` (for the adaptive method, the
+    /// analysis samples; its own steps adapt).
+    pub fn grid_steps(&self) -> f64 {
+        (self.t_end / self.dt).ceil()
+    }
+
+    /// Samples a run streams to its observer: every `output_every`-th grid
+    /// point, plus the first and the last.
+    pub fn output_samples(&self) -> f64 {
+        (self.grid_steps() / self.output_every.max(1) as f64).floor() + 2.0
+    }
+}
+
+impl AnalysisConfig {
+    /// Checks every `[analysis]` key.
+    pub fn validate(&self) -> Result<()> {
+        at_least_one(
+            "analysis.average_revolutions",
+            self.average_revolutions as u64,
+        )?;
+        at_least_one("analysis.judge_revolutions", self.judge_revolutions as u64)?;
+        for (k, v) in [
+            ("analysis.min_revolutions", self.min_revolutions),
+            ("analysis.lambda_min", self.lambda_min),
+            ("analysis.beta_max_deg", self.beta_max_deg),
+            ("analysis.steady_tol", self.steady_tol),
+            ("analysis.amplitude_tol", self.amplitude_tol),
+            ("analysis.tumble_time", self.tumble_time),
+        ] {
+            non_negative(k, v)?;
+        }
+        Ok(())
+    }
+}
+
+impl UnitsConfig {
+    /// Checks every `[units]` key.
+    pub fn validate(&self) -> Result<()> {
+        positive("units.chord_m", self.chord_m)?;
+        positive("units.g", self.g)?;
+        positive("units.fluid_density", self.fluid_density)
+    }
+}
+
+impl InitialConfig {
+    /// Checks the initial spin and the full state, when given.
+    pub fn validate(&self) -> Result<()> {
+        finite("initial.omega0", self.omega0)?;
+        if let Some(s) = &self.state {
+            for (k, vals) in [
+                ("initial.state.x_lab", &s.x_lab[..]),
+                ("initial.state.u_lab", &s.u_lab[..]),
+                ("initial.state.q", &s.q[..]),
+                ("initial.state.omega_body", &s.omega_body[..]),
+            ] {
+                if let Some(bad) = vals.iter().find(|v| !v.is_finite()) {
+                    return Err(Error::invalid(
+                        k,
+                        bad,
+                        "every component must be a finite number",
+                    ));
+                }
+            }
+            if s.q.iter().map(|v| v * v).sum::<f64>().sqrt() < 1e-12 {
+                return Err(Error::invalid(
+                    "initial.state.q",
+                    format!("{:?}", s.q),
+                    "must not be zero",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl AeroConfig {
+    /// Checks the strip count, the pitching moment and the sinusoidal
+    /// polar's coefficients (a polar table is checked when it is read).
+    pub fn validate(&self) -> Result<()> {
+        if self.strips == 0 || self.strips > MAX_STRIPS {
+            return Err(Error::invalid(
+                "aero.strips",
+                self.strips,
+                format!("must be in 1..={MAX_STRIPS}"),
+            ));
+        }
+        finite("aero.cm", self.cm)?;
+        let s = &self.sinusoidal;
+        finite("aero.sinusoidal.a", s.a)?;
+        finite("aero.sinusoidal.b", s.b)?;
+        finite("aero.sinusoidal.c", s.c)?;
+        if self.polar == PolarKind::Sinusoidal && s.b < s.c.abs() {
+            return Err(Error::invalid(
+                "aero.sinusoidal.b",
+                s.b,
+                format!(
+                    "must be >= |aero.sinusoidal.c| = {} (C_D = b - c cos 2 alpha must not be negative)",
+                    s.c.abs()
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl Config {
+    /// Checks every key's own range (see the module comment), naming the
+    /// first bad key.
+    pub fn validate(&self) -> Result<()> {
+        if let Some(name) = &self.name {
+            check_case_name(name)?;
+        }
+        positive("fluid.density_ratio", self.fluid.density_ratio)?;
+        self.aero.validate()?;
+        self.initial.validate()?;
+        self.integrator.validate()?;
+        self.analysis.validate()?;
+        at_least_one("output.max_bytes", self.output.max_bytes)?;
+        if let Some(u) = &self.units {
+            u.validate()?;
+        }
+        Ok(())
+    }
+}
+
+/// A case name becomes one folder name (`out/run-<name>`): it must be one
+/// plain path component.
+pub fn check_case_name(name: &str) -> Result<()> {
+    let ok = !name.is_empty()
+        && name.len() <= 100
+        && name != "."
+        && name != ".."
+        && name
+            .chars()
+            .all(|c| c.is_alphanumeric() || matches!(c, '-' | '_' | '.' | '+'));
+    if ok {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "name",
+            format!("{name:?}"),
+            "must be 1 to 100 letters, digits, '-', '_', '.' or '+' (it names one output folder)",
+        ))
+    }
+}
