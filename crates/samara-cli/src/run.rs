@@ -67,12 +67,14 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     };
     let result = sim::simulate(&seed, &cfg, &mut obs)?;
     obs.bar.finish();
-    let report = writer.finish(&cfg, &seed, &result)?;
-    let figures = if cfg.output.plots {
-        Some(samara::present::report::plot_and_report(&dir)?)
-    } else {
-        None
-    };
+    let (report, figures) = writer.finish_with(&cfg, &seed, &result, |staged, _| {
+        Ok(if cfg.output.plots {
+            let (figs, _) = samara::present::report::plot_and_report(staged)?;
+            Some((figs, dir.join("report.html")))
+        } else {
+            None
+        })
+    })?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {

@@ -194,8 +194,8 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
     let orbit_param = param.clone();
     let prob = SeedProblem::new(param);
     let mut opts = Options::new(start, stop);
-    opts.max_points = args.max_points.max(2);
-    opts.h_max = args.max_step.clamp(1e-6, 1.0);
+    opts.max_points = args.max_points;
+    opts.h_max = args.max_step;
     let branch = continuation::continue_range(&prob, &start_cfg, start, stop, &opts)?;
     let wall = clock.elapsed().as_secs_f64();
     let name = prob.param.name();

@@ -73,6 +73,13 @@ fn options(r: &SweepRunArgs) -> anyhow::Result<SweepOptions> {
     if r.jobs == Some(0) {
         return Err(samara::Error::Request("--jobs 0: need at least one thread".into()).into());
     }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if let Some(j) = r.jobs.filter(|&j| j > cores) {
+        eprintln!(
+            "warning: --jobs {j} is more than the {cores} cores of this machine; \
+             the extra threads only share them"
+        );
+    }
     Ok(SweepOptions {
         jobs: r.jobs,
         fresh: r.fresh,

@@ -15,8 +15,9 @@
 //! 1. [`model`]: the immutable [`Seed`] — geometry, mass, polars, strips.
 //!
 //! Under all of them lies the foundation: [`config`] (the TOML schema,
-//! presets and overrides), [`error`] (typed errors naming the bad input)
-//! and [`table`] (the CSV tables of results).
+//! presets, overrides and their validation), [`error`] (typed errors naming
+//! the bad input), [`table`] (the CSV tables of results) and [`folder`]
+//! (atomic run folders, locked sweep folders).
 //!
 //! Everything is non-dimensional (docs/MODEL.md §1): lengths in the maximum
 //! chord `c`, velocities in `sqrt(g c)`, times in `sqrt(c/g)`.
@@ -29,6 +30,7 @@
 pub mod config;
 pub mod error;
 pub mod flight;
+pub mod folder;
 pub mod model;
 pub mod present;
 pub mod stability;

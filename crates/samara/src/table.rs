@@ -100,3 +100,97 @@ impl Table {
         std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
     }
 }
+
+/// Numeric columns of a large CSV file, read with a uniform stride so that
+/// at most `max_rows` rows (the first and the last among them) are kept:
+/// what a figure needs of a long time series, in memory that does not
+/// grow with the file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Columns {
+    /// Column names.
+    pub header: Vec<String>,
+    /// One vector per column; a cell that is not a number is NaN.
+    pub cols: Vec<Vec<f64>>,
+    /// Every `stride`-th data row was kept.
+    pub stride: usize,
+}
+
+impl Columns {
+    /// Reads `path` (a header, then rows; truncated rows are skipped).
+    pub fn read_decimated(path: &Path, max_rows: usize) -> Result<Columns> {
+        let bad = |e: csv::Error| Error::Request(format!("{}: {e}", path.display()));
+        let open = || {
+            csv::ReaderBuilder::new()
+                .flexible(true)
+                .from_path(path)
+                .map_err(bad)
+        };
+        let mut rdr = open()?;
+        let header: Vec<String> = rdr
+            .headers()
+            .map_err(bad)?
+            .iter()
+            .map(str::to_string)
+            .collect();
+        let width = header.len();
+        let mut rec = csv::StringRecord::new();
+        let mut rows = 0usize;
+        while rdr.read_record(&mut rec).map_err(bad)? {
+            if rec.len() == width {
+                rows += 1;
+            }
+        }
+        let stride = rows.div_ceil(max_rows.max(2) - 1).max(1);
+        let mut cols = vec![Vec::with_capacity(rows / stride + 2); width];
+        let mut rdr = open()?;
+        let mut i = 0usize;
+        while rdr.read_record(&mut rec).map_err(bad)? {
+            if rec.len() != width {
+                continue;
+            }
+            if i.is_multiple_of(stride) || i + 1 == rows {
+                for (c, v) in cols.iter_mut().zip(rec.iter()) {
+                    c.push(v.parse::<f64>().unwrap_or(f64::NAN));
+                }
+            }
+            i += 1;
+        }
+        Ok(Columns {
+            header,
+            cols,
+            stride,
+        })
+    }
+
+    /// A column by name.
+    pub fn col(&self, name: &str) -> Option<&[f64]> {
+        let c = self.header.iter().position(|h| h == name)?;
+        Some(&self.cols[c])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimated_columns_keep_the_first_and_last_rows_within_the_cap() {
+        let dir = std::env::temp_dir().join(format!("samara-columns-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("t.csv");
+        let mut text = String::from("t,x\n");
+        for i in 0..1001 {
+            text += &format!("{i},{}\n", 2 * i);
+        }
+        text += "10"; // a truncated last line (one cell short) is skipped
+        std::fs::write(&path, &text).unwrap();
+        let all = Columns::read_decimated(&path, 5000).unwrap();
+        assert_eq!(all.col("t").unwrap().len(), 1001);
+        let few = Columns::read_decimated(&path, 100).unwrap();
+        let t = few.col("t").unwrap();
+        assert!(t.len() <= 101, "{}", t.len());
+        assert_eq!((t[0], *t.last().unwrap()), (0.0, 1000.0));
+        assert_eq!(few.col("x").unwrap()[1], 2.0 * few.stride as f64);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

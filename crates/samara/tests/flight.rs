@@ -91,7 +91,10 @@ fn absurd_step_diverges_without_writing_nan() {
     // Caught as it grows without bound, before it overflows (or, at
     // worst, when it does).
     let why = r.summary.reason.unwrap();
-    assert!(why.contains("without bound") || why.contains("non-finite"), "{why}");
+    assert!(
+        why.contains("without bound") || why.contains("non-finite"),
+        "{why}"
+    );
     for f in &keep.0 {
         let s = f.state;
         assert!(s

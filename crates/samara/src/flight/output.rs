@@ -5,6 +5,7 @@ use crate::config::{Config, GeometryConfig, UnitsConfig};
 use crate::error::{Error, Result};
 use crate::flight::analysis::{Amplitude, Flight, Outcome, Regime, Steady, Window};
 use crate::flight::sim::{Observer, RunResult};
+use crate::folder::Staged;
 use crate::model::mass::MassReport;
 use crate::model::seed::Seed;
 use crate::model::thesis;
@@ -114,7 +115,11 @@ fn num(x: f64) -> String {
 }
 
 /// Writes a run folder; as an [`Observer`] it streams `timeseries.csv`.
+/// Everything is written into a staging folder beside the target and put
+/// in place whole when the run is complete (see [`crate::folder::Staged`]):
+/// a killed, failed or refused run leaves the target as it was.
 pub struct RunWriter {
+    staged: Staged,
     dir: PathBuf,
     csv: Option<BufWriter<File>>,
     scales: Option<Scales>,
@@ -178,12 +183,16 @@ pub fn human_bytes(b: f64) -> String {
 }
 
 impl RunWriter {
-    /// Creates `dir` (and parents), writes `config.toml` and opens
-    /// `timeseries.csv` when the configuration asks for it. A run whose
-    /// output would exceed its budget is refused first.
+    /// Prepares the run folder `dir` (a new, empty or run folder), writes
+    /// `config.toml` and opens `timeseries.csv` when the configuration asks
+    /// for it, all in staging. A run whose output would exceed its budget,
+    /// or whose target is a sweep or a foreign folder, is refused before
+    /// anything is written.
     pub fn create(dir: &Path, cfg: &Config) -> Result<RunWriter> {
+        cfg.validate()?;
         check_output_budget(cfg)?;
-        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        let staged = Staged::run_folder(dir)?;
+        let dir = staged.dir();
         let path = dir.join("config.toml");
         std::fs::write(&path, cfg.to_toml_string()).map_err(|e| Error::io(&path, e))?;
         let scales = match &cfg.units {
@@ -201,12 +210,11 @@ impl RunWriter {
             writeln!(w, "{header}").map_err(|e| Error::io(&path, e))?;
             Some(w)
         } else {
-            // A stale series from an earlier run in the same folder would mislead.
-            let _ = std::fs::remove_file(dir.join("timeseries.csv"));
             None
         };
         Ok(RunWriter {
             dir: dir.to_path_buf(),
+            staged,
             csv,
             scales,
             error: None,
@@ -214,9 +222,14 @@ impl RunWriter {
         })
     }
 
-    /// The folder.
+    /// Where the files are until the run is complete (the staging folder).
     pub fn dir(&self) -> &Path {
         &self.dir
+    }
+
+    /// The run folder the files will be in.
+    pub fn target(&self) -> &Path {
+        self.staged.target()
     }
 
     fn row(&mut self, f: &Flight) {
@@ -267,9 +280,29 @@ impl RunWriter {
         l.push('\n');
     }
 
-    /// Writes `span.csv` and `summary.json`, flushes the time series, and
-    /// returns the summary it wrote.
-    pub fn finish(mut self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
+    /// Writes `span.csv` and `summary.json` (last), flushes the time series,
+    /// puts the folder in place and returns the summary it wrote.
+    pub fn finish(self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
+        Ok(self.finish_with(cfg, seed, result, |_, _| Ok(()))?.0)
+    }
+
+    /// [`RunWriter::finish`], calling `extra` on the complete staged folder
+    /// before it is put in place (to draw figures into it), so that the
+    /// folder appears with everything or not at all.
+    pub fn finish_with<T>(
+        mut self,
+        cfg: &Config,
+        seed: &Seed,
+        result: &RunResult,
+        extra: impl FnOnce(&Path, &RunReport) -> Result<T>,
+    ) -> Result<(RunReport, T)> {
+        let report = self.write_rest(cfg, seed, result)?;
+        let value = extra(&self.dir, &report)?;
+        self.staged.commit()?;
+        Ok((report, value))
+    }
+
+    fn write_rest(&mut self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
         if let Some(e) = self.error.take() {
             return Err(e);
         }

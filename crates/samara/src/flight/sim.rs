@@ -113,11 +113,11 @@ pub fn simulate_from(
                 return Control::Stop;
             }
             let (flight, stop) = analyzer.push(p.t, &state, &p.aux);
-            if k % every == 0 {
+            if k.is_multiple_of(every) {
                 obs.sample(&flight);
                 last_written = k;
             }
-            if k % progress_every == 0 {
+            if k.is_multiple_of(progress_every) {
                 obs.progress(p.t, ic.t_end);
             }
             last_flight = Some(flight);

@@ -71,7 +71,7 @@ impl Strips {
             s.kf.push(0.5 * c * dy);
             s.km.push(0.5 * c * c * dy);
         }
-        while s.kf.len() % LANES != 0 {
+        while !s.kf.len().is_multiple_of(LANES) {
             s.rx.push(0.0);
             s.ry.push(0.0);
             s.kf.push(0.0);

@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::error::{Error, Result};
-use crate::table::Table;
+use crate::table::{Columns, Table};
 use plotters::coord::Shift;
 use std::path::Path;
 
@@ -41,9 +41,14 @@ impl Units {
     }
 }
 
+/// Most samples of a time series a run's figures are drawn from (a longer
+/// series is read with a stride): a line needs no more points than its
+/// panel has pixels, and memory stays bounded whatever `t_end` was.
+pub const MAX_FIGURE_ROWS: usize = 20_000;
+
 /// What the run figures are drawn from.
 pub struct RunData {
-    series: Option<Table>,
+    series: Option<Columns>,
     span: Option<Table>,
     summary: serde_json::Value,
 }
@@ -57,7 +62,7 @@ impl RunData {
             .map_err(|e| Error::Request(format!("{}: not a samara summary: {e}", sp.display())))?;
         let ts = dir.join("timeseries.csv");
         let series = if ts.exists() {
-            Some(Table::read(&ts)?)
+            Some(Columns::read_decimated(&ts, MAX_FIGURE_ROWS)?)
         } else {
             None
         };
@@ -81,14 +86,7 @@ impl RunData {
         let Some(c) = t.col(name) else {
             return Vec::new();
         };
-        t.rows
-            .iter()
-            .map(|r| {
-                r.get(c)
-                    .and_then(|v| v.parse::<f64>().ok())
-                    .map_or(f64::NAN, |v| v * scale)
-            })
-            .collect()
+        c.iter().map(|v| v * scale).collect()
     }
 
     fn xy(&self, x: &str, sx: f64, y: &str, sy: f64) -> Vec<(f64, f64)> {

@@ -18,6 +18,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 
+/// Most lines per direction a frontier may trace (`--lines`).
+pub const MAX_LINES: usize = 10_000;
+
 /// One located frontier point.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrontierPoint {
@@ -160,7 +163,11 @@ pub fn trace(
             )));
         }
     }
-    let lines = lines.max(2);
+    if !(2..=MAX_LINES).contains(&lines) {
+        return Err(Error::Request(format!(
+            "--lines {lines}: must be in 2..={MAX_LINES} (each line is one continuation)"
+        )));
+    }
     let jobs: Vec<(u8, f64)> = (0..lines)
         .map(|j| {
             (

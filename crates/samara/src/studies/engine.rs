@@ -11,6 +11,7 @@
 
 use crate::config::{parse_value, Config};
 use crate::error::{Error, Result};
+use crate::folder::{FolderKind, FolderLock};
 use crate::table::{cell, fmt_f64, Table};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -174,6 +175,10 @@ pub fn point_config(base: &Config, axes: &[Axis], values: &[&toml::Value]) -> Re
     base.with_overrides(&sets)
 }
 
+/// Most points one sweep may have (a million flights is about an hour on
+/// two cores; more is almost always a typo in a `--grid`).
+pub const MAX_POINTS: usize = 10_000_000;
+
 /// What is computed at every point.
 pub trait Evaluator: Sync {
     /// Short name, recorded in `sweep.json`.
@@ -249,6 +254,28 @@ impl Sweep {
         self.axes.iter().map(|a| a.values.len()).product()
     }
 
+    /// The number of points, refused above [`MAX_POINTS`] before anything
+    /// is allocated (the product of the axes, counted without overflow).
+    pub fn checked_len(&self) -> Result<usize> {
+        let mut n: u128 = 1;
+        for a in &self.axes {
+            n = n.saturating_mul(a.values.len() as u128);
+        }
+        if n > MAX_POINTS as u128 {
+            let sizes: Vec<String> = self
+                .axes
+                .iter()
+                .map(|a| format!("{} ({})", a.key, a.values.len()))
+                .collect();
+            return Err(Error::Request(format!(
+                "the grid {} has {n} points, more than the {MAX_POINTS} a sweep may have; \
+                 use coarser axes or split the sweep",
+                sizes.join(" × ")
+            )));
+        }
+        Ok(n as usize)
+    }
+
     /// Whether the sweep has no points.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
@@ -316,20 +343,40 @@ impl Sweep {
     ) -> Result<SweepOutcome> {
         let clock = Instant::now();
         self.check_keys()?;
-        std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        let total = self.checked_len()?;
+        if FolderKind::of(dir) == FolderKind::Run {
+            return Err(Error::Request(format!(
+                "{}: is a run folder; a sweep writes only into a new, an empty or a sweep folder \
+                 (choose another --out)",
+                dir.display()
+            )));
+        }
+        // Held until this returns; the system drops it if the process dies.
+        let _lock = FolderLock::take(dir)?;
         let header = self.header(ev);
         let fingerprint = self.fingerprint(ev);
         let results = dir.join("results.csv");
         let record_path = dir.join("sweep.json");
-        let total = self.len();
 
         // What an earlier run of the same sweep left.
         let mut done: Vec<Option<Vec<String>>> = vec![None; total];
         if !opts.fresh && results.exists() {
-            let old_fp = std::fs::read_to_string(&record_path)
-                .ok()
-                .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-                .and_then(|v| v["fingerprint"].as_str().map(str::to_string));
+            let record = std::fs::read_to_string(&record_path).map_err(|e| {
+                Error::Request(format!(
+                    "{}: results.csv is there but its sweep.json cannot be read ({e}), so the \
+                     results cannot be checked; rerun with --fresh to start over",
+                    dir.display()
+                ))
+            })?;
+            let old_fp = serde_json::from_str::<serde_json::Value>(&record)
+                .map_err(|e| {
+                    Error::Request(format!(
+                        "{}: sweep.json is corrupt ({e}); rerun with --fresh to start over",
+                        dir.display()
+                    ))
+                })?
+                .get("fingerprint")
+                .and_then(|v| v.as_str().map(str::to_string));
             if old_fp.as_deref() != Some(fingerprint.as_str()) {
                 return Err(Error::Request(format!(
                     "{} holds results of a different sweep (configuration, axes or columns differ); \
@@ -339,10 +386,23 @@ impl Sweep {
             }
             let old = Table::read(&results)?;
             if old.header == header {
+                let naxes = self.axes.len();
                 for r in old.rows {
-                    if let Some(i) = r[0].parse::<usize>().ok().filter(|&i| i < total) {
-                        done[i] = Some(r);
+                    let Some(i) = r[0].parse::<usize>().ok().filter(|&i| i < total) else {
+                        continue;
+                    };
+                    let expected: Vec<String> = self.point(i).iter().map(|v| cell(v)).collect();
+                    if r.get(1..=naxes) != Some(&expected[..]) {
+                        return Err(Error::Request(format!(
+                            "{}: results.csv row of point {i} has axis values {:?}, but point {i} \
+                             is {:?}: the file was edited or mixed with another sweep; rerun \
+                             with --fresh to start over",
+                            dir.display(),
+                            r.get(1..=naxes).unwrap_or(&[]),
+                            expected
+                        )));
                     }
+                    done[i] = Some(r);
                 }
             }
         }
@@ -402,8 +462,9 @@ impl Sweep {
                 .collect::<Vec<_>>()
         };
         let new_rows = match opts.jobs {
+            // More threads than points would only idle.
             Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n.max(1))
+                .num_threads(n.clamp(1, missing.len().max(1)))
                 .build()
                 .map_err(|e| Error::Request(format!("--jobs {n}: {e}")))?
                 .install(work),

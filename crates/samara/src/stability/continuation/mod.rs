@@ -116,6 +116,9 @@ impl Branch {
     }
 }
 
+/// Most points a branch may have (`--max-points`).
+pub const MAX_BRANCH_POINTS: usize = 1_000_000;
+
 /// Settings of a continuation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
@@ -138,6 +141,23 @@ pub struct Options {
 }
 
 impl Options {
+    /// Checks the options a user sets (`--max-step`, `--max-points`).
+    pub fn validate(&self) -> Result<()> {
+        if !(self.h_max.is_finite() && self.h_max > 0.0 && self.h_max <= 1.0) {
+            return Err(Error::Request(format!(
+                "--max-step {}: must be a number in (0, 1] (a fraction of the parameter range)",
+                self.h_max
+            )));
+        }
+        if !(2..=MAX_BRANCH_POINTS).contains(&self.max_points) {
+            return Err(Error::Request(format!(
+                "--max-points {}: must be in 2..={MAX_BRANCH_POINTS}",
+                self.max_points
+            )));
+        }
+        Ok(())
+    }
+
     /// Defaults for a parameter range.
     pub fn new(p_start: f64, p_stop: f64) -> Options {
         Options {

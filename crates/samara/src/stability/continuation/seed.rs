@@ -165,6 +165,7 @@ pub fn continue_range(
     stop: f64,
     opts: &Options,
 ) -> Result<Branch> {
+    opts.validate()?;
     let (p0, eq) = find_start(prob, cfg, start, stop, 40)?;
     let forward = continue_branch(
         prob,
