@@ -74,9 +74,13 @@ pub struct CaseArgs {
 }
 
 impl CaseArgs {
-    /// Resolves the configuration.
+    /// Resolves the configuration and checks all of it, the rules that
+    /// need the geometry included, before a command does anything else.
     pub fn resolve(&self) -> samara::Result<samara::Config> {
-        samara::config::resolve(self.preset.as_deref(), self.config.as_deref(), &self.sets)
+        let cfg =
+            samara::config::resolve(self.preset.as_deref(), self.config.as_deref(), &self.sets)?;
+        samara::Seed::from_config(&cfg)?;
+        Ok(cfg)
     }
 }
 

@@ -205,6 +205,7 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
         .is_none()
         .then_some("thesis-geometry"));
     let cfg = samara::config::resolve(preset, args.case.config.as_deref(), &args.case.sets)?;
+    samara::Seed::from_config(&cfg)?;
     let (k1, a, b, k2, c, d) = match args.params.len() {
         0 => (
             "geometry.rod.dx".to_string(),

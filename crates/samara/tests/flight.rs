@@ -139,3 +139,38 @@ fn flight_quantities_at_the_start() {
     let last = keep.0.last().unwrap();
     assert!(last.psi > f0.psi);
 }
+
+/// A state that leaves any flight (a spin of 9000 that the seed's own
+/// coning feeds past 1e4) is a blow-up, `diverged`, and the hint fits the
+/// method: an adaptive run is not told to go adaptive. A start beyond any
+/// flight is refused.
+#[test]
+fn runaway_states_are_diverged_with_a_hint_for_the_method_in_use() {
+    let start = |w: f64| {
+        format!("initial.state={{ x_lab = [0,0,0], u_lab = [0,0,0], q = [1,0,0,0], omega_body = [{w},0,{w}] }}")
+    };
+    let cfg = Config::default().with_overrides(&[start(1e5)]).unwrap();
+    let e = run(&cfg, &mut Collect::default()).unwrap_err().to_string();
+    assert!(e.contains("initial.state"), "{e}");
+    // AB4 at dt = 0.01 cannot follow a spin of 1e4 (omega dt ~ 100).
+    let cfg = Config::default().with_overrides(&[start(7000.0)]).unwrap();
+    let (_, r) = run(&cfg, &mut Collect::default()).unwrap();
+    assert_eq!(
+        r.summary.outcome,
+        Outcome::Diverged,
+        "{:?}",
+        r.summary.reason
+    );
+    let why = r.summary.reason.unwrap();
+    assert!(why.contains("without bound"), "{why}");
+    assert!(why.contains("integrator.method = \"adaptive\""), "{why}");
+    // The adaptive method follows the same start to autorotation; had it
+    // failed, its hint would not suggest itself.
+    let cfg = cfg
+        .with_overrides(&["integrator.method=\"adaptive\""])
+        .unwrap();
+    let (_, r) = run(&cfg, &mut Collect::default()).unwrap();
+    assert_ne!(r.summary.outcome, Outcome::Diverged);
+    let hint = samara::flight::sim::divergence_hint(samara::config::MethodKind::Adaptive);
+    assert!(hint.contains("rtol") && !hint.contains("method"), "{hint}");
+}

@@ -2,7 +2,7 @@
 //! `dynamics → integrate → analysis`, in that fixed order.
 
 use crate::config::{Config, IntegratorConfig, MethodKind};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::flight::analysis::{Analyzer, Flight, Outcome, Summary};
 use crate::flight::dynamics::{Dynamics, State};
 use crate::flight::integrate::{self, Control, End, Failure, StepStats, Tolerances};
@@ -73,6 +73,15 @@ pub fn simulate(seed: &Seed, cfg: &Config, obs: &mut dyn Observer) -> Result<Run
     cfg.integrator.validate()?;
     cfg.analysis.validate()?;
     let state0 = State::initial(&cfg.initial)?;
+    if let Some(why) = unbounded(&state0, 0.0) {
+        return Err(Error::invalid(
+            "initial.state",
+            why.replace("grew without bound", "is beyond any flight"),
+            format!(
+                "a seed starts within |u| <= {MAX_SPEED}, |omega| <= {MAX_RATE} [non-dimensional]"
+            ),
+        ));
+    }
     Ok(simulate_from(seed, cfg, state0, obs))
 }
 
@@ -107,7 +116,8 @@ pub fn simulate_from(
         tol,
         |p| {
             let state = State::from_vec(&p.y);
-            if let Some(why) = unbounded(&state, p.t) {
+            // The first point is always analysed, so a run has a last flight.
+            if let Some(why) = unbounded(&state, p.t).filter(|_| k > 0) {
                 // Not analysed and not written: a blown-up state is no result.
                 runaway = Some((p.t, why));
                 return Control::Stop;
@@ -134,10 +144,7 @@ pub fn simulate_from(
         obs.sample(&final_flight);
     }
     obs.progress(final_flight.t, ic.t_end);
-    let hint = match ic.method {
-        MethodKind::Adaptive => "try smaller integrator.rtol and integrator.atol",
-        _ => "try a smaller integrator.dt or integrator.method = \"adaptive\"",
-    };
+    let hint = divergence_hint(ic.method);
     let diverged = match (&runaway, end) {
         (Some((t, why)), _) => Some(format!("{why} at t = {t:.4} ({hint})")),
         (None, End::Failed(Failure::NonFinite { t })) => Some(format!(
@@ -182,6 +189,14 @@ pub const MAX_SPEED: f64 = 1e3;
 pub const MAX_RATE: f64 = 1e4;
 /// See [`MAX_SPEED`]; largest drift of the quaternion norm from 1.
 pub const MAX_QUATERNION_DRIFT: f64 = 0.1;
+
+/// What to try when a run with `method` diverged.
+pub fn divergence_hint(method: MethodKind) -> &'static str {
+    match method {
+        MethodKind::Adaptive => "try smaller integrator.rtol and integrator.atol",
+        _ => "try a smaller integrator.dt or integrator.method = \"adaptive\"",
+    }
+}
 
 /// Why a state is beyond any physical flight (see [`MAX_SPEED`]).
 pub fn unbounded(s: &State, t: f64) -> Option<String> {
