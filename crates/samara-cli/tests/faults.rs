@@ -777,3 +777,69 @@ proptest! {
         prop_assert_eq!(target.exists(), cmd[0] == "run", "{:?} {}", cmd, set);
     }
 }
+
+/// `regime` reads its configuration from the sweep's record, `plot` only
+/// files: a bad value in the record, or a corrupt file, is refused with
+/// exit 2 and the folder left as it was.
+#[test]
+fn regime_and_plot_refuse_bad_folders_without_changing_them() {
+    let root = tempfile::tempdir().unwrap();
+    let d = root.path().join("sweep");
+    let (code, _, err) = samara(&[
+        "sweep",
+        "--quiet",
+        "--no-plots",
+        "--grid",
+        "geometry.rod.dx=0:0.1:2",
+        "--grid",
+        "geometry.rod.dy=0:0.1:2",
+        "--set",
+        "integrator.t_end=2",
+        "--out",
+        s(&d),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let record = std::fs::read_to_string(d.join("sweep.json")).unwrap();
+    // Geometry is checked per point in a sweep (a point may be the invalid
+    // one), so only the keys with a range of their own are refused here.
+    let own_range = |k: &str| {
+        !["units.", "geometry.", "mass."]
+            .iter()
+            .any(|p| k.starts_with(p))
+    };
+    for (key, values) in BAD.iter().filter(|(k, _)| own_range(k)) {
+        let (section, leaf) = key.rsplit_once('.').unwrap();
+        let v: serde_json::Value = serde_json::from_str(&record).unwrap();
+        let mut base: toml::Table = v["base_config"].as_str().unwrap().parse().unwrap();
+        let mut t = &mut base;
+        for part in section.split('.') {
+            t = t.get_mut(part).and_then(|x| x.as_table_mut()).unwrap();
+        }
+        let value: toml::Value = format!("x = {}", values[0])
+            .parse::<toml::Table>()
+            .unwrap()
+            .remove("x")
+            .unwrap();
+        t.insert(leaf.to_string(), value);
+        let mut v = v;
+        v["base_config"] = serde_json::Value::String(toml::to_string(&base).unwrap());
+        std::fs::write(
+            d.join("sweep.json"),
+            serde_json::to_string_pretty(&v).unwrap(),
+        )
+        .unwrap();
+        let before = snapshot(&d);
+        let (code, _, err) = samara(&["regime", "--quiet", s(&d)]);
+        assert_eq!(code, 2, "{key}: {err}");
+        assert!(err.contains(key), "{key}: {err}");
+        assert_eq!(snapshot(&d), before, "{key}");
+    }
+    let run = root.path().join("run");
+    old_run(&run);
+    std::fs::write(run.join("summary.json"), "{ truncated").unwrap();
+    let before = snapshot(&run);
+    let (code, _, err) = samara(&["plot", s(&run)]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("summary.json"), "{err}");
+    assert_eq!(snapshot(&run), before);
+}

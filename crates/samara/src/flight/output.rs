@@ -121,9 +121,155 @@ fn num(x: f64) -> String {
 pub struct RunWriter {
     staged: Staged,
     dir: PathBuf,
-    csv: Option<BufWriter<File>>,
+    csv: Option<CsvThread>,
+}
+
+impl Rows {
+    fn row(&mut self, f: &Flight) -> &str {
+        let s = &f.state;
+        let deg = 180.0 / std::f64::consts::PI;
+        let mut cells: [Option<f64>; 48] = [None; 48];
+        let mut n = 0;
+        let mut put = |v: Option<f64>| {
+            cells[n] = v;
+            n += 1;
+        };
+        put(Some(f.t));
+        s.x_lab.iter().for_each(|&v| put(Some(v)));
+        s.u_lab.iter().for_each(|&v| put(Some(v)));
+        s.q.iter().for_each(|&v| put(Some(v)));
+        s.omega_body.iter().for_each(|&v| put(Some(v)));
+        put(Some(f.w_d));
+        put(Some(f.omega));
+        put(Some(f.omega_abs));
+        put(Some(f.beta * deg));
+        put(Some(f.theta * deg));
+        put(Some(f.psi * deg));
+        put(f.lambda);
+        (0..3).for_each(|i| put(f.icr_lab.map(|v| v[i])));
+        put(f.r_g);
+        (0..3).for_each(|i| put(f.cf.map(|v| v[i])));
+        (0..3).for_each(|i| put(f.cm.map(|v| v[i])));
+        f.loads.force.iter().for_each(|&v| put(Some(v)));
+        f.loads.moment.iter().for_each(|&v| put(Some(v)));
+        f.tip_lab.iter().for_each(|&v| put(Some(v)));
+        if let Some(sc) = &self.scales {
+            put(Some(f.t * sc.time_s));
+            s.x_lab.iter().for_each(|&v| put(Some(v * sc.length_m)));
+            put(Some(f.w_d * sc.velocity_m_s));
+            put(Some(f.omega * sc.rate_rad_s));
+            put(Some(f.omega * sc.rate_rad_s / std::f64::consts::TAU));
+            put(f.r_g.map(|r| r * sc.length_m));
+        }
+        let l = &mut self.line;
+        l.clear();
+        let mut buf = ryu::Buffer::new();
+        for (i, c) in cells[..n].iter().enumerate() {
+            if i > 0 {
+                l.push(',');
+            }
+            push_num(l, &mut buf, *c);
+        }
+        l.push('\n');
+        l
+    }
+}
+
+/// Samples handed to the writer thread at a time.
+const BATCH: usize = 256;
+
+/// Formats and writes `timeseries.csv` on its own thread, so that the
+/// formatting overlaps the simulation (on two cores the run then costs
+/// about the larger of the two, not their sum).
+struct CsvThread {
+    batch: Vec<Flight>,
+    tx: Option<std::sync::mpsc::SyncSender<Vec<Flight>>>,
+    handle: Option<std::thread::JoinHandle<Result<()>>>,
+}
+
+impl CsvThread {
+    fn start(path: PathBuf, scales: Option<Scales>) -> Result<CsvThread> {
+        let mut w = BufWriter::with_capacity(
+            1 << 20,
+            File::create(&path).map_err(|e| Error::io(&path, e))?,
+        );
+        let mut header = COLUMNS.join(",");
+        if scales.is_some() {
+            header.push(',');
+            header.push_str(&SI_COLUMNS.join(","));
+        }
+        writeln!(w, "{header}").map_err(|e| Error::io(&path, e))?;
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Flight>>(16);
+        let handle = std::thread::spawn(move || -> Result<()> {
+            let mut rows = Rows {
+                scales,
+                line: String::with_capacity(1024),
+            };
+            let mut failed: Option<Error> = None;
+            // Keep draining after a failure so the simulation never blocks.
+            for batch in rx {
+                if failed.is_some() {
+                    continue;
+                }
+                for f in &batch {
+                    if let Err(e) = w.write_all(rows.row(f).as_bytes()) {
+                        failed = Some(Error::io(&path, e));
+                        break;
+                    }
+                }
+            }
+            match failed {
+                Some(e) => Err(e),
+                None => w.flush().map_err(|e| Error::io(&path, e)),
+            }
+        });
+        Ok(CsvThread {
+            batch: Vec::with_capacity(BATCH),
+            tx: Some(tx),
+            handle: Some(handle),
+        })
+    }
+
+    fn push(&mut self, f: &Flight) {
+        self.batch.push(*f);
+        if self.batch.len() == BATCH {
+            self.send();
+        }
+    }
+
+    fn send(&mut self) {
+        let full = std::mem::replace(&mut self.batch, Vec::with_capacity(BATCH));
+        if let Some(tx) = &self.tx {
+            let _ = tx.send(full);
+        }
+    }
+
+    /// Writes what is left and waits for the file to be complete.
+    fn finish(mut self) -> Result<()> {
+        self.send();
+        self.tx = None;
+        match self.handle.take().map(|h| h.join()) {
+            Some(Ok(r)) => r,
+            Some(Err(_)) => Err(Error::Numerical(
+                "the timeseries.csv writer thread panicked".into(),
+            )),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for CsvThread {
+    fn drop(&mut self) {
+        self.tx = None;
+        if let Some(h) = self.handle.take() {
+            let _ = h.join();
+        }
+    }
+}
+
+/// Turns samples into `timeseries.csv` lines.
+struct Rows {
     scales: Option<Scales>,
-    error: Option<Error>,
     line: String,
 }
 
@@ -200,15 +346,7 @@ impl RunWriter {
             None => None,
         };
         let csv = if cfg.output.timeseries {
-            let path = dir.join("timeseries.csv");
-            let mut w = BufWriter::new(File::create(&path).map_err(|e| Error::io(&path, e))?);
-            let mut header = COLUMNS.join(",");
-            if scales.is_some() {
-                header.push(',');
-                header.push_str(&SI_COLUMNS.join(","));
-            }
-            writeln!(w, "{header}").map_err(|e| Error::io(&path, e))?;
-            Some(w)
+            Some(CsvThread::start(dir.join("timeseries.csv"), scales)?)
         } else {
             None
         };
@@ -216,9 +354,6 @@ impl RunWriter {
             dir: dir.to_path_buf(),
             staged,
             csv,
-            scales,
-            error: None,
-            line: String::with_capacity(1024),
         })
     }
 
@@ -230,54 +365,6 @@ impl RunWriter {
     /// The run folder the files will be in.
     pub fn target(&self) -> &Path {
         self.staged.target()
-    }
-
-    fn row(&mut self, f: &Flight) {
-        let s = &f.state;
-        let deg = 180.0 / std::f64::consts::PI;
-        let mut cells: [Option<f64>; 48] = [None; 48];
-        let mut n = 0;
-        let mut put = |v: Option<f64>| {
-            cells[n] = v;
-            n += 1;
-        };
-        put(Some(f.t));
-        s.x_lab.iter().for_each(|&v| put(Some(v)));
-        s.u_lab.iter().for_each(|&v| put(Some(v)));
-        s.q.iter().for_each(|&v| put(Some(v)));
-        s.omega_body.iter().for_each(|&v| put(Some(v)));
-        put(Some(f.w_d));
-        put(Some(f.omega));
-        put(Some(f.omega_abs));
-        put(Some(f.beta * deg));
-        put(Some(f.theta * deg));
-        put(Some(f.psi * deg));
-        put(f.lambda);
-        (0..3).for_each(|i| put(f.icr_lab.map(|v| v[i])));
-        put(f.r_g);
-        (0..3).for_each(|i| put(f.cf.map(|v| v[i])));
-        (0..3).for_each(|i| put(f.cm.map(|v| v[i])));
-        f.loads.force.iter().for_each(|&v| put(Some(v)));
-        f.loads.moment.iter().for_each(|&v| put(Some(v)));
-        f.tip_lab.iter().for_each(|&v| put(Some(v)));
-        if let Some(sc) = &self.scales {
-            put(Some(f.t * sc.time_s));
-            s.x_lab.iter().for_each(|&v| put(Some(v * sc.length_m)));
-            put(Some(f.w_d * sc.velocity_m_s));
-            put(Some(f.omega * sc.rate_rad_s));
-            put(Some(f.omega * sc.rate_rad_s / std::f64::consts::TAU));
-            put(f.r_g.map(|r| r * sc.length_m));
-        }
-        let l = &mut self.line;
-        l.clear();
-        let mut buf = ryu::Buffer::new();
-        for (i, c) in cells[..n].iter().enumerate() {
-            if i > 0 {
-                l.push(',');
-            }
-            push_num(l, &mut buf, *c);
-        }
-        l.push('\n');
     }
 
     /// Writes `span.csv` and `summary.json` (last), flushes the time series,
@@ -303,12 +390,8 @@ impl RunWriter {
     }
 
     fn write_rest(&mut self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
-        if let Some(e) = self.error.take() {
-            return Err(e);
-        }
-        if let Some(mut w) = self.csv.take() {
-            let path = self.dir.join("timeseries.csv");
-            w.flush().map_err(|e| Error::io(&path, e))?;
+        if let Some(csv) = self.csv.take() {
+            csv.finish()?;
         }
         write_span(&self.dir.join("span.csv"), result)?;
         let report = RunReport::new(cfg, seed, result)?;
@@ -321,14 +404,8 @@ impl RunWriter {
 
 impl Observer for RunWriter {
     fn sample(&mut self, f: &Flight) {
-        if self.error.is_some() || self.csv.is_none() {
-            return;
-        }
-        self.row(f);
-        if let Some(w) = self.csv.as_mut() {
-            if let Err(e) = w.write_all(self.line.as_bytes()) {
-                self.error = Some(Error::io(self.dir.join("timeseries.csv"), e));
-            }
+        if let Some(csv) = self.csv.as_mut() {
+            csv.push(f);
         }
     }
 }

@@ -1,0 +1,42 @@
+//! The whole path of `samara run` on the default case, as the command
+//! takes it: validate, build the seed, simulate while streaming
+//! `timeseries.csv` into a staged folder, write `span.csv` and
+//! `summary.json`, optionally draw the five figures and `report.html`, and
+//! swap the folder into place.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use samara::config::Config;
+use samara::flight::output::RunWriter;
+use samara::flight::sim::simulate;
+use samara::Seed;
+
+fn run_into(dir: &std::path::Path, cfg: &Config, plots: bool) {
+    let seed = Seed::from_config(cfg).unwrap();
+    let mut w = RunWriter::create(dir, cfg).unwrap();
+    let r = simulate(&seed, cfg, &mut w).unwrap();
+    w.finish_with(cfg, &seed, &r, |staged, _| {
+        if plots {
+            samara::present::report::plot_and_report(staged)?;
+        }
+        Ok(())
+    })
+    .unwrap();
+}
+
+fn bench(c: &mut Criterion) {
+    let root = tempfile::tempdir().unwrap();
+    let dir = root.path().join("run");
+    let cfg = Config::default();
+    let mut group = c.benchmark_group("run_command");
+    group.sample_size(20);
+    group.bench_function("default_with_output", |b| {
+        b.iter(|| run_into(&dir, &cfg, false))
+    });
+    group.bench_function("default_with_figures", |b| {
+        b.iter(|| run_into(&dir, &cfg, true))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
