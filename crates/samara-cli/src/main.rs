@@ -37,7 +37,7 @@ enum Command {
     Orbit(orbit::OrbitArgs),
     /// Trace the two-parameter frontier where steady autorotation stops being stable.
     Frontier(orbit::FrontierArgs),
-    /// Classify every point of a 2-D sweep as steady, oscillating or none.
+    /// Classify every point of a 2-D sweep as steady, oscillating, unresolved or none.
     Regime(orbit::RegimeArgs),
     /// Draw the figures and report.html of an existing run or sweep folder.
     Plot {
@@ -121,13 +121,19 @@ fn main() -> ExitCode {
 
 fn plot(dir: &std::path::Path) -> anyhow::Result<()> {
     let mut dirs = vec![dir.to_path_buf()];
-    // A study with several sweeps (fixed-cg) keeps one per subfolder.
-    if !dir.join("summary.json").exists() && !dir.join("sweep.json").exists() {
+    // A folder of results (`out`, or a fixed-cg study with one sweep per
+    // subfolder) is drawn folder by folder.
+    let is_result = |d: &std::path::Path| {
+        ["sweep.json", "summary.json", "branch.csv", "frontier.json"]
+            .iter()
+            .any(|f| d.join(f).exists())
+    };
+    if !is_result(dir) {
         if let Ok(rd) = std::fs::read_dir(dir) {
             let mut subs: Vec<_> = rd
                 .flatten()
                 .map(|e| e.path())
-                .filter(|p| p.join("sweep.json").exists() || p.join("summary.json").exists())
+                .filter(|p| is_result(p))
                 .collect();
             subs.sort();
             if !subs.is_empty() {
@@ -138,13 +144,22 @@ fn plot(dir: &std::path::Path) -> anyhow::Result<()> {
     for d in dirs {
         let (figs, html) = samara::present::report::plot_and_report(&d)?;
         println!(
-            "{}: {} figures, {}",
+            "{}: {}, {}",
             d.display(),
-            figs.len(),
+            count(figs.len(), "figure"),
             html.display()
         );
     }
     Ok(())
+}
+
+/// `1 figure`, `5 figures`.
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
 }
 
 /// 2 for the user's input, 1 for everything else.

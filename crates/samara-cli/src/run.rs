@@ -81,9 +81,9 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         print!("{}", table(&report));
         match &figures {
             Some((figs, html)) => println!(
-                "output: {} ({} figures, {})",
+                "output: {} ({}, {})",
                 dir.display(),
-                figs.len(),
+                crate::count(figs.len(), "figure"),
                 html.display()
             ),
             None => println!("output: {}", dir.display()),

@@ -10,7 +10,8 @@ use std::path::{Path, PathBuf};
 /// Options shared by sweeps and studies.
 #[derive(clap::Args, Clone)]
 pub struct SweepRunArgs {
-    /// Output folder (default: out/sweep-<keys> or out/study-<name>).
+    /// Output folder (default: out/sweep-<keys> for a sweep,
+    /// out/study-<name>-<case> for a study; -steady is added with --steady).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Worker threads (default: all cores).

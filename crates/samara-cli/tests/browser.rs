@@ -1,7 +1,11 @@
 //! `report.html` in a real browser: headless Chromium (Debian package
 //! `chromium`) parses every inlined figure and the screenshot shows them.
-//! Without a browser on the machine the test says so and passes; `.ci/run`
-//! installs Chromium when it can. README: "Checking the report by hand".
+//!
+//! The check needs a browser, so it is `#[ignore]`d in a plain
+//! `cargo test` (which then lists it as ignored, never as passed) and run
+//! by `.ci/run`, which installs Chromium, with `--ignored`. Asked for
+//! without a browser on the machine, it fails. README: "Checking the
+//! report by hand".
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -41,11 +45,11 @@ fn browser(exe: &Path, profile: &Path, args: &[&str]) -> std::process::Output {
 }
 
 #[test]
+#[ignore = "needs headless Chromium: cargo test --release -p samara-cli --test browser -- --ignored"]
 fn report_renders_in_headless_chromium() {
-    let Some(exe) = chromium() else {
-        eprintln!("chromium not found: browser check skipped (see README, \"Checking the report by hand\")");
-        return;
-    };
+    let exe = chromium().expect(
+        "no Chromium found (install the `chromium` package, or set SAMARA_CHROMIUM to a Chromium executable)",
+    );
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
     let st = Command::new(env!("CARGO_BIN_EXE_samara"))

@@ -44,6 +44,13 @@ pub fn regime_map(
     dir: &Path,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<RegimePoint>> {
+    if !dir.join("sweep.json").exists() {
+        return Err(Error::Request(format!(
+            "{}: not a sweep folder (it has no sweep.json); a regime map classifies the points \
+             of a 2-D `samara sweep` or `samara study rod-position`",
+            dir.display()
+        )));
+    }
     let rec: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(dir.join("sweep.json"))
             .map_err(|e| Error::io(dir.join("sweep.json"), e))?,
