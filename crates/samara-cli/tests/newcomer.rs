@@ -71,3 +71,81 @@ fn help_texts_say_what_the_commands_do() {
         "{help}"
     );
 }
+
+/// The physics reference is in the repository, and every "MODEL §N" the
+/// program, the README and the docs cite is a section of it.
+#[test]
+fn every_model_reference_points_at_a_section_of_docs_model_md() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let model = std::fs::read_to_string(root.join("docs/MODEL.md")).expect("docs/MODEL.md");
+    let has_section = |sec: &str| {
+        let depth = sec.matches('.').count();
+        let hashes = "#".repeat(depth + 2);
+        // "## 8. Steady…", "### 4.7 Rod…", or a numbered item "9. **…" of §10.
+        model.lines().any(|l| {
+            l.starts_with(&format!("{hashes} {sec}.")) || l.starts_with(&format!("{hashes} {sec} "))
+        }) || (sec.starts_with("10.")
+            && model.contains(&format!("\n{}. ", sec.trim_start_matches("10."))))
+    };
+    for n in 1..=10 {
+        assert!(has_section(&n.to_string()), "docs/MODEL.md has no §{n}");
+    }
+    let mut files = vec![root.join("README.md")];
+    for dir in ["docs", "crates/samara/src", "crates/samara-cli/src"] {
+        let mut stack = vec![root.join(dir)];
+        while let Some(d) = stack.pop() {
+            for e in std::fs::read_dir(&d).unwrap().flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    stack.push(p);
+                } else if p.extension().is_some_and(|x| x == "rs" || x == "md") {
+                    files.push(p);
+                }
+            }
+        }
+    }
+    let mut cited = 0;
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        assert!(
+            !text.contains("../shared"),
+            "{} points outside the repository",
+            f.display()
+        );
+        for (i, _) in text.match_indices("MODEL.md") {
+            let before = &text[i.saturating_sub(5)..i];
+            assert!(
+                before.ends_with("docs/"),
+                "{}: `MODEL.md` without docs/",
+                f.display()
+            );
+        }
+        for (i, _) in text.match_indices("MODEL §") {
+            let rest = &text[i + "MODEL §".len()..];
+            let sec: String = rest
+                .chars()
+                .take_while(|c| c.is_ascii_digit() || *c == '.')
+                .collect();
+            let sec = sec.trim_end_matches('.');
+            if sec.is_empty() {
+                continue; // "MODEL §N", the notation explained
+            }
+            assert!(
+                has_section(sec),
+                "{}: MODEL §{sec} is not a section",
+                f.display()
+            );
+            cited += 1;
+        }
+    }
+    assert!(cited > 10, "only {cited} citations found");
+    for fact in [
+        "0.0614505",
+        "2.79260",
+        "0.0139158",
+        "−0.0655 ± 3.678i",
+        "1.583157",
+    ] {
+        assert!(model.contains(fact), "docs/MODEL.md lacks {fact}");
+    }
+}

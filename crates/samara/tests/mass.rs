@@ -1,6 +1,6 @@
 //! Mass properties against published and independent values.
 //!
-//! Sources: MODEL.md §4.1–4.3 (nominal exact values, checked there by
+//! Sources: docs/MODEL.md §4.1–4.3 (nominal exact values, checked there by
 //! quadrature and Monte Carlo), thesis Table 2.1 (masses and CG, printed to
 //! 4 decimals), and a test-only slicing quadrature written here from the
 //! definitions (`∫ r rᵀ dm` over each solid), sharing no code with the

@@ -1,5 +1,5 @@
 //! Published values of the 2019 thesis and the reference values of the
-//! specification (MODEL.md), for side-by-side comparison in reports.
+//! physics reference (docs/MODEL.md), for side-by-side comparison in reports.
 //!
 //! These are facts quoted for comparison, never used as results.
 
