@@ -29,6 +29,10 @@ pub trait Problem {
     /// Eigenvalues of the dynamics linearised at the equilibrium `(x, p)`
     /// (trivial modes removed).
     fn eigenvalues(&self, x: &DVector<f64>, p: f64) -> Result<Vec<Complex<f64>>>;
+    /// The parameter's name, as messages give it.
+    fn param_name(&self) -> String {
+        "p".into()
+    }
 }
 
 /// Kind of a point on a branch.
@@ -396,7 +400,14 @@ pub fn continue_branch<P: Problem>(prob: &P, x0: &DVector<f64>, opts: &Options) 
             Err(e) => {
                 h *= 0.5;
                 if h < opts.h_min {
-                    end_reason = format!("continuation failed at p = {:.6}: {e}", y[n] * eng.scale);
+                    // Not a failure of the user's request: the branch cannot
+                    // be followed further (it ends, or turns too sharply).
+                    end_reason = format!(
+                        "the branch ends at {} = {:.6}: no equilibrium beyond it could be \
+                         converged, even at the smallest step ({e})",
+                        prob.param_name(),
+                        y[n] * eng.scale
+                    );
                     break;
                 }
                 continue;
@@ -406,7 +417,11 @@ pub fn continue_branch<P: Problem>(prob: &P, x0: &DVector<f64>, opts: &Options) 
         let mut next = match eng.point(&yn, &tn, s + h, PointKind::Regular) {
             Ok(p) => p,
             Err(e) => {
-                end_reason = format!("stopped at p = {:.6}: {e}", yn[n] * eng.scale);
+                end_reason = format!(
+                    "stopped at {} = {:.6}: {e}",
+                    prob.param_name(),
+                    yn[n] * eng.scale
+                );
                 break;
             }
         };

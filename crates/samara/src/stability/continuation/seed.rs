@@ -91,6 +91,9 @@ impl Problem for SeedProblem {
     fn dim(&self) -> usize {
         6
     }
+    fn param_name(&self) -> String {
+        self.param.name()
+    }
     fn residual(&self, x: &DVector<f64>, p: f64) -> Result<DVector<f64>> {
         let seed = self.seed(p)?;
         let r = steady::residual(&seed, &to_x(x));

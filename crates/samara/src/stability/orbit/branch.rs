@@ -153,7 +153,11 @@ pub fn continue_from_hopf<S: OrbitSystem>(
         if !ok {
             h *= 0.5;
             if h < opts.h_min {
-                end_reason = format!("orbit continuation failed at p = {:.6}", y[m + 1] * ps);
+                end_reason = format!(
+                    "the orbit branch ends at parameter {:.6}: no orbit beyond it could be \
+                     converged, even at the smallest step",
+                    y[m + 1] * ps
+                );
                 break;
             }
             continue;
