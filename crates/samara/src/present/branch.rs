@@ -15,9 +15,9 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     let meta: serde_json::Value = serde_json::from_str(&cj).unwrap_or_default();
     let pname = meta["parameter"].as_str().unwrap_or("p").to_string();
     let xlabel = if pname == "s" {
-        "s: inertia homotopy (0 published, 1 exact)".to_string()
+        "s: inertia homotopy (0 published, 1 exact) [-]".to_string()
     } else {
-        pname.clone()
+        key_label(&pname)
     };
     let n = t.rows.len();
     let pts = |k: &str| -> Vec<(f64, f64, bool, String)> {

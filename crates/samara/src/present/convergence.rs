@@ -142,7 +142,7 @@ pub(crate) fn strips_figure(dir: &Path, d: &SweepData) -> Result<FigureInfo> {
         let mut chart = log_error_chart(
             root,
             "strip count: relative error against the largest N",
-            "strips N",
+            "strips N [-]",
             (x0, x1, y0, y1),
         )?;
         for (n, (k, pts)) in series.iter().enumerate() {

@@ -13,6 +13,7 @@ pub(crate) fn line_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>>
         // A list of words (methods, polars) has no numeric axis to draw on.
         return Ok(out);
     }
+    let key_axis = key_label(key);
     for &(col, label) in SWEEP_QUANTITIES {
         if t.col(col).is_none() {
             continue;
@@ -70,7 +71,7 @@ pub(crate) fn line_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>>
         let panel = LinePanel {
             markers: &markers,
             x_span,
-            ..LinePanel::new(label, key, col, lines)
+            ..LinePanel::new(label, &key_axis, label, lines)
         };
         let mut info = line_figure(dir, &name, &caption, (900, 480), &[panel])?;
         info.masked = masked.clone();

@@ -3,7 +3,7 @@
 //! Every figure is drawn from the files of its folder, so `samara plot DIR`
 //! redraws any run, sweep, branch, frontier or regime folder. [`chart`] is
 //! the toolkit every figure uses (panels with axes and units, legends,
-//! colour maps and iso-bands, log-log panels, the SVG+PNG writer and
+//! colour maps and iso-lines, log-log panels, the SVG+PNG writer and
 //! `figures.json` records); each figure family has its own file; [`report`]
 //! inlines them into one self-contained `report.html`.
 //!
@@ -85,21 +85,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn band_clipping_conserves_area() {
+    fn iso_segments_cross_where_the_linear_field_has_the_level() {
         let tri = [(0.0, 0.0, 0.0), (1.0, 0.0, 1.0), (0.0, 1.0, 2.0)];
-        let area = |p: &[(f64, f64)]| {
-            let mut s = 0.0;
-            for k in 0..p.len() {
-                let (a, b) = (p[k], p[(k + 1) % p.len()]);
-                s += a.0 * b.1 - b.0 * a.1;
-            }
-            s.abs() / 2.0
-        };
-        let total: f64 = [(f64::NEG_INFINITY, 0.5), (0.5, 1.2), (1.2, f64::INFINITY)]
-            .iter()
-            .map(|&(a, b)| area(&clip_band(&tri, a, b)))
-            .sum();
-        assert!((total - 0.5).abs() < 1e-12, "{total}");
         let seg = iso_segment(&tri, 1.0).unwrap();
         // v = x + 2y = 1 crosses the edges at (1, 0) and (0, 0.5).
         let has = |p: (f64, f64)| {

@@ -348,12 +348,14 @@ pub(crate) fn trajectory_3d<DB: DrawingBackend>(
             ("sans-serif", 18),
         )
         .margin(10)
+        .margin_left(60)
+        .margin_bottom(30)
         .build_cartesian_3d(x0..x1, y0..y1, z0..z1)
         .map_err(de)?;
     chart.with_projection(|mut p| {
         p.yaw = 0.6;
         p.pitch = 0.25;
-        p.scale = 0.85;
+        p.scale = 0.8;
         p.into_matrix()
     });
     chart
@@ -363,6 +365,20 @@ pub(crate) fn trajectory_3d<DB: DrawingBackend>(
         .max_light_lines(3)
         .draw()
         .map_err(de)?;
+    // plotters draws no axis names in 3-D: put them beside the axes.
+    let base = area.get_base_pixel();
+    let name = |at: (f64, f64, f64), text: String, (dx, dy): (i32, i32)| {
+        let (px, py) = chart.as_coord_spec().translate(&at);
+        area.draw(&Text::new(
+            text,
+            (px - base.0 + dx, py - base.1 + dy),
+            ("sans-serif", 13).into_font(),
+        ))
+        .map_err(de)
+    };
+    name(((x0 + x1) / 2.0, y0, z1), format!("x_L {unit}"), (-20, 30))?;
+    name((x1, y0, (z0 + z1) / 2.0), format!("y_L {unit}"), (25, 18))?;
+    name((x0, y1, z1), format!("altitude {unit}"), (-55, -22))?;
     let stride = |p: &[(f64, f64, f64)]| -> Vec<(f64, f64, f64)> {
         let step = p.len().div_ceil(6000).max(1);
         p.iter().step_by(step).copied().collect()

@@ -41,8 +41,9 @@ pub fn frontier_curves(dir: &Path, kx: &str, ky: &str) -> Vec<(String, Vec<(f64,
 pub(crate) fn draw_frontier<DB: DrawingBackend>(
     chart: &mut Chart2d<'_, '_, DB>,
     curves: &[(String, Vec<(f64, f64)>)],
-) -> Draw<()> {
+) -> Draw<Vec<(Swatch, String)>> {
     let mut labelled = [false, false];
+    let mut entries = Vec::new();
     for (kind, pts) in curves {
         let (color, k, label) = if kind == "hopf" {
             (ORANGE_, 1, "Hopf frontier")
@@ -63,9 +64,10 @@ pub(crate) fn draw_frontier<DB: DrawingBackend>(
                 PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
             });
             labelled[k] = true;
+            entries.push((Swatch::Stroke(color, 3), label.to_string()));
         }
     }
-    Ok(())
+    Ok(entries)
 }
 
 /// The regime map of a 2-D sweep folder (`regime.csv`): steady, oscillating,
@@ -106,8 +108,8 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
         let mut chart = map_chart(root, "autorotation regime", xr.clone(), yr.clone())?;
         chart
             .configure_mesh()
-            .x_desc(kx.as_str())
-            .y_desc(ky.as_str())
+            .x_desc(key_label(&kx))
+            .y_desc(key_label(&ky))
             .disable_mesh()
             .label_style(("sans-serif", 13))
             .draw()
@@ -152,7 +154,7 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
                 .label("stable state exists, drop from rest tumbled (outside its basin)")
                 .legend(|(x, y)| Cross::new((x + 7, y), 5, BLACK.stroke_width(2)));
         }
-        draw_frontier(&mut chart, &frontier)?;
+        let _ = draw_frontier(&mut chart, &frontier)?;
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         let (pxr, pyr) = chart.plotting_area().get_pixel_range();
         Ok(FigureInfo {
@@ -211,12 +213,12 @@ pub fn frontier_figure(dir: &Path) -> Result<FigureInfo> {
             .map_err(de)?;
         chart
             .configure_mesh()
-            .x_desc(kx.as_str())
-            .y_desc(ky.as_str())
+            .x_desc(key_label(&kx))
+            .y_desc(key_label(&ky))
             .label_style(("sans-serif", 13))
             .draw()
             .map_err(de)?;
-        draw_frontier(&mut chart, &curves)?;
+        let _ = draw_frontier(&mut chart, &curves)?;
         chart
             .draw_series(
                 pts.iter()

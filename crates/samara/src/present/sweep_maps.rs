@@ -64,7 +64,7 @@ impl SweepData {
 pub const SWEEP_QUANTITIES: &[(&str, &str)] = &[
     ("w_d", "descent speed w_d [sqrt(g c)]"),
     ("omega", "spin Omega [sqrt(g/c)]"),
-    ("lambda", "tip speed ratio lambda"),
+    ("lambda", "tip speed ratio lambda [-]"),
     ("r_gyration", "radius of gyration R_g [c]"),
     ("beta_deg", "coning beta [deg]"),
     ("theta_deg", "pitch theta [deg]"),
@@ -73,10 +73,10 @@ pub const SWEEP_QUANTITIES: &[(&str, &str)] = &[
     ("iyy_c", "I_yy about the nut centre (C) [rho_s c^5]"),
     ("izz_c", "I_zz about the nut centre (C) [rho_s c^5]"),
     ("ixy_c", "I_xy about the nut centre (C) [rho_s c^5]"),
-    ("cf_x", "force coefficient CF_x (B)"),
-    ("cf_z", "force coefficient CF_z (B)"),
-    ("cm_x", "moment coefficient CM_x (B)"),
-    ("cm_z", "moment coefficient CM_z (B)"),
+    ("cf_x", "force coefficient CF_x (B) [-]"),
+    ("cf_z", "force coefficient CF_z (B) [-]"),
+    ("cm_x", "moment coefficient CM_x (B) [-]"),
+    ("cm_z", "moment coefficient CM_z (B) [-]"),
     ("cg_x", "CG x in C [c]"),
     ("cg_y", "CG y in C [c]"),
 ];
@@ -175,7 +175,8 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
             });
         let name = format!("contour-{col}");
         let info = render!(dir, name.as_str(), (900, 680), |root| {
-            let (map, bar) = root.split_horizontally(760);
+            let (top, strip) = root.split_vertically(610);
+            let (map, bar) = top.split_horizontally(760);
             let levels = 10usize;
             let span = if hi > lo { hi - lo } else { 1.0 };
             let band =
@@ -185,15 +186,17 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
             let mut chart = map_chart(&map, label, xr.clone(), yr.clone())?;
             chart
                 .configure_mesh()
-                .x_desc(kx.as_str())
-                .y_desc(ky.as_str())
+                .x_desc(key_label(kx))
+                .y_desc(key_label(ky))
                 .label_style(("sans-serif", 13))
                 .axis_desc_style(("sans-serif", 14))
                 .disable_mesh()
                 .draw()
                 .map_err(de)?;
-            // Every node's own cell first, in its band's colour (so a valid
-            // node next to masked ones still shows), then the interpolation.
+            // Every valid node's own cell in its band's colour (the data are
+            // at the nodes: no interpolation invents values between a valid
+            // node and a masked one), with iso-lines through the cells whose
+            // four corners are valid.
             let (hx, hy) = (dx / 2.0, dy / 2.0);
             chart
                 .draw_series((0..t.rows.len()).filter_map(|r| {
@@ -205,9 +208,6 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
                     ))
                 }))
                 .map_err(de)?;
-            // Filled bands: each grid cell as two triangles, each clipped
-            // to every band it spans (piecewise-linear interpolation).
-            let mut polys: Vec<(Vec<(f64, f64)>, RGBColor)> = Vec::new();
             let mut isolines: Vec<[(f64, f64); 2]> = Vec::new();
             for i in 0..nx - 1 {
                 for j in 0..ny - 1 {
@@ -221,20 +221,6 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
                         continue;
                     };
                     for tri in [[p00, p10, p11], [p00, p11, p01]] {
-                        let tmin = tri.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
-                        let tmax = tri.iter().map(|p| p.2).fold(f64::NEG_INFINITY, f64::max);
-                        for k in band(tmin)..=band(tmax) {
-                            let (a, b) = (
-                                lo + span * k as f64 / levels as f64,
-                                lo + span * (k + 1) as f64 / levels as f64,
-                            );
-                            let a = if k == 0 { f64::NEG_INFINITY } else { a };
-                            let b = if k == levels - 1 { f64::INFINITY } else { b };
-                            let poly = clip_band(&tri, a, b);
-                            if poly.len() >= 3 {
-                                polys.push((poly, band_color(k)));
-                            }
-                        }
                         for k in 1..levels {
                             let l = lo + span * k as f64 / levels as f64;
                             if let Some(seg) = iso_segment(&tri, l) {
@@ -244,9 +230,6 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
                     }
                 }
             }
-            chart
-                .draw_series(polys.into_iter().map(|(p, c)| Polygon::new(p, c.filled())))
-                .map_err(de)?;
             chart
                 .draw_series(
                     isolines
@@ -307,7 +290,7 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
                         });
                 }
             }
-            draw_frontier(&mut chart, &frontier)?;
+            let frontier_entries = draw_frontier(&mut chart, &frontier)?;
             if let Some((x, y)) = nominal {
                 chart
                     .draw_series(std::iter::once(Circle::new(
@@ -319,11 +302,45 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
                     .label("base case")
                     .legend(|(x, y)| Circle::new((x + 7, y), 5, BLACK.stroke_width(2)));
             }
-            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+            // The legend and the share that autorotates, below the map.
+            let mut items = vec![(Swatch::Cell(MASK_COLOR), "not autorotating".to_string())];
+            if !invalid.is_empty() {
+                items.push((
+                    Swatch::Cell(INVALID_COLOR),
+                    "invalid (rod off the planform)".into(),
+                ));
+            }
+            if norberg.is_some() {
+                items.push((
+                    Swatch::Stroke(RED, 3),
+                    "Norberg line (x_G + r_n = 0.30 c)".into(),
+                ));
+            }
+            if nominal.is_some() {
+                items.push((Swatch::Ring, "base case".into()));
+            }
+            items.extend(frontier_entries);
+            let next = legend_row(&strip, 14, &items)?;
+            let valid = t.rows.len() - invalid.len();
+            let auto = valid - masked.len();
+            strip
+                .draw(&Text::new(
+                    format!(
+                        "autorotating at {auto} of {valid} valid points ({:.0} %); {} not autorotating, {} invalid",
+                        100.0 * auto as f64 / valid.max(1) as f64,
+                        masked.len(),
+                        invalid.len()
+                    ),
+                    (20, next - 6),
+                    ("sans-serif", 12).into_font(),
+                ))
+                .map_err(de)?;
             let (pxr, pyr) = chart.plotting_area().get_pixel_range();
             // Colour bar.
+            let unit = label.rfind('[').map_or("", |i| &label[i..]);
             let mut cb = ChartBuilder::on(&bar)
-                .margin_top(40)
+                .caption(format!("{col} {unit}"), ("sans-serif", 12))
+                .margin_top(22)
                 .margin_bottom(57)
                 .margin_right(40)
                 .y_label_area_size(0)
