@@ -303,7 +303,10 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
                     .legend(|(x, y)| Circle::new((x + 7, y), 5, BLACK.stroke_width(2)));
             }
             // The legend and the share that autorotates, below the map.
-            let mut items = vec![(Swatch::Cell(MASK_COLOR), "not autorotating".to_string())];
+            let mut items = Vec::new();
+            if !masked.is_empty() {
+                items.push((Swatch::Cell(MASK_COLOR), "not autorotating".to_string()));
+            }
             if !invalid.is_empty() {
                 items.push((
                     Swatch::Cell(INVALID_COLOR),
@@ -321,15 +324,18 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
             }
             items.extend(frontier_entries);
             let next = legend_row(&strip, 14, &items)?;
-            let valid = t.rows.len() - invalid.len();
-            let auto = valid - masked.len();
+            // Counted from the outcomes: a mass property is drawn at every
+            // valid point, autorotating or not.
+            let count = |o: &str| (0..t.rows.len()).filter(|&r| outcome(t, r) == o).count();
+            let (auto, bad) = (count("autorotating"), count("invalid"));
+            let valid = t.rows.len() - bad;
             strip
                 .draw(&Text::new(
                     format!(
                         "autorotating at {auto} of {valid} valid points ({:.0} %); {} not autorotating, {} invalid",
                         100.0 * auto as f64 / valid.max(1) as f64,
-                        masked.len(),
-                        invalid.len()
+                        valid - auto,
+                        bad
                     ),
                     (20, next - 6),
                     ("sans-serif", 12).into_font(),
