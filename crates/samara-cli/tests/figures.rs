@@ -191,9 +191,42 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
         "--out",
         &s(&d("cont")),
     ]);
+    // Sweeps with a key of words: alone (the words on the x axis), and
+    // beside a numeric key (one line per word).
+    let t20 = "integrator.t_end=20";
+    let words = s(&d("words"));
+    ok(&[
+        "sweep",
+        "--quiet",
+        "--list",
+        "integrator.method=ab4,rk4,dp5",
+        "--set",
+        t20,
+        "--out",
+        &words,
+    ]);
+    let lines = s(&d("lines"));
+    let grid = "fluid.density_ratio=200:400:3";
+    let list = "integrator.method=ab4,rk4";
+    ok(&[
+        "sweep", "--quiet", "--grid", grid, "--list", list, "--set", t20, "--out", &lines,
+    ]);
+    for (f, names) in [
+        ("words", &["ab4", "rk4", "dp5"][..]),
+        ("lines", &["ab4", "rk4"]),
+    ] {
+        let svg = std::fs::read_to_string(d(f).join("line-w_d.svg"))
+            .expect("a figure of a sweep over words");
+        let (_, _, boxes) = texts(&svg);
+        for w in names {
+            assert!(boxes.iter().any(|b| b.text == *w), "{f}: no label `{w}`");
+        }
+    }
     let mut problems = Vec::new();
     let mut n = 0;
-    for f in ["run", "timestep", "strips", "rodpos", "cont"] {
+    for f in [
+        "run", "timestep", "strips", "rodpos", "cont", "words", "lines",
+    ] {
         n += check_folder(&d(f), &mut problems);
     }
     assert!(n >= 40, "only {n} figures checked");

@@ -287,6 +287,8 @@ pub(crate) struct LinePanel<'a> {
     pub(crate) marks: Vec<(String, f64)>,
     pub(crate) markers: &'a [(f64, f64)],
     pub(crate) x_span: Option<(f64, f64)>,
+    /// Words to label the x ticks 0, 1, 2, … with (a sweep over words).
+    pub(crate) categories: Option<&'a [String]>,
 }
 
 impl<'a> LinePanel<'a> {
@@ -305,6 +307,7 @@ impl<'a> LinePanel<'a> {
             marks: Vec::new(),
             markers: &[],
             x_span: None,
+            categories: None,
         }
     }
 
@@ -315,16 +318,7 @@ impl<'a> LinePanel<'a> {
     }
 
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Draw<Panel> {
-        line_panel(
-            area,
-            self.title,
-            self.x_desc,
-            self.y_desc,
-            &self.lines,
-            &self.marks,
-            self.markers,
-            self.x_span,
-        )
+        line_panel(area, self)
     }
 }
 
@@ -365,17 +359,21 @@ pub(crate) fn line_figure(
 }
 
 /// A panel of lines against a common x, with optional horizontal marks.
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn line_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    title: &str,
-    x_desc: &str,
-    y_desc: &str,
-    lines: &[Line],
-    marks: &[(String, f64)],
-    markers: &[(f64, f64)],
-    x_span: Option<(f64, f64)>,
+    spec: &LinePanel,
 ) -> Draw<Panel> {
+    let LinePanel {
+        title,
+        x_desc,
+        y_desc,
+        lines,
+        marks,
+        markers,
+        x_span,
+        categories,
+    } = spec;
+    let (title, x_desc, y_desc, markers, x_span) = (*title, *x_desc, *y_desc, *markers, *x_span);
     let (mut x0, mut x1, mut y0, mut y1) = range_of(lines.iter().map(|l| l.points));
     if let Some((a, b)) = x_span {
         x0 = x0.min(a);
@@ -392,25 +390,67 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
         (0.0, 1.0)
     };
     let (y0, y1) = pad(y0, y1);
+    // As many decimals as the tick step plotters will choose needs (a 1, 2
+    // or 5 times a power of ten), so that neighbouring ticks never read the
+    // same, however small the range.
+    let decimals = {
+        use plotters::coord::ranged1d::Ranged;
+        let ticks = plotters::coord::types::RangedCoordf64::from(y0..y1).key_points(10usize);
+        let step = ticks
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(f64::INFINITY, f64::min);
+        if step.is_finite() && step > 0.0 {
+            ((-step.log10() - 1e-9).ceil().max(0.0) as usize).min(12)
+        } else {
+            2
+        }
+    };
+    let y_tick = |v: &f64| format!("{v:.decimals$}");
+    // Room for the widest tick label (about 8 px a character at 13 px) and
+    // the axis name beside it.
+    let widest = {
+        use plotters::coord::ranged1d::Ranged;
+        plotters::coord::types::RangedCoordf64::from(y0..y1)
+            .key_points(10usize)
+            .iter()
+            .map(|v| y_tick(v).len())
+            .max()
+            .unwrap_or(0)
+    };
+    let y_area = (widest as u32 * 8 + 30).max(70);
     let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 18))
         .margin(10)
         // Room for the last x tick label, centred on the right edge.
         .margin_right(25)
         .x_label_area_size(40)
-        .y_label_area_size(70)
+        .y_label_area_size(y_area)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(de)?;
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
+    let word = |v: &f64| {
+        let k = v.round();
+        match categories {
+            Some(words) if (v - k).abs() < 1e-9 && k >= 0.0 => {
+                words.get(k as usize).cloned().unwrap_or_default()
+            }
+            Some(_) => String::new(),
+            None => format!("{v}"),
+        }
+    };
+
+    let mut mesh = chart.configure_mesh();
+    mesh.y_label_formatter(&y_tick);
+    mesh.x_desc(x_desc)
         .y_desc(y_desc)
         .label_style(("sans-serif", 13))
         .axis_desc_style(("sans-serif", 14))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(de)?;
-    for l in lines {
+        .light_line_style(WHITE.mix(0.0));
+    if let Some(words) = categories {
+        mesh.x_labels(words.len() + 1).x_label_formatter(&word);
+    }
+    mesh.draw().map_err(de)?;
+    for l in lines.iter() {
         let color = l.color;
         chart
             .draw_series(LineSeries::new(thin(l.points, 4000), color.stroke_width(2)))

@@ -100,13 +100,14 @@ pub fn sweep_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
             out.push(strips_figure(dir, &d)?);
             out.extend(line_figures(dir, &d)?);
         }
-        _ if d.keys.len() == 2 => {
+        _ if d.keys.len() == 2 && d.values.iter().all(|v| v.iter().all(|x| x.is_finite())) => {
             out.extend(contour_figures(dir, &d)?);
             if dir.join("regime.csv").exists() {
                 out.push(regime_figure(dir)?);
             }
         }
-        _ if d.keys.len() == 1 => out.extend(line_figures(dir, &d)?),
+        // One numeric key, with or without a key of words; or words alone.
+        _ if d.keys.len() <= 2 => out.extend(line_figures(dir, &d)?),
         _ => {}
     }
     write_index(dir, &out)?;
