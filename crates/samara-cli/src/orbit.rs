@@ -105,15 +105,50 @@ pub fn orbits_of_branch(
     param: samara::stability::continuation::Param,
     branch: &Branch,
     range: (f64, f64),
+    quiet: bool,
 ) -> anyhow::Result<(Vec<Vec<String>>, Vec<serde_json::Value>)> {
     let sys = SeedOrbit::new(samara::stability::continuation::SeedProblem::new(param));
     let mut rows = Vec::new();
     let mut summary = Vec::new();
     let pts = &branch.points;
+    let hopfs = pts.iter().filter(|p| p.kind == PointKind::Hopf).count() as u64;
+    // Orbit continuation takes seconds per Hopf point: a ticker keeps the
+    // bar (which appears after a second, on a terminal) moving meanwhile.
+    let bar = Progress::new(
+        hopfs,
+        "{elapsed_precise} orbits from Hopf point {pos}/{len} [{bar:30}]",
+        quiet,
+    );
+    let current = std::sync::atomic::AtomicU64::new(0);
+    let done = std::sync::atomic::AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        scope.spawn(|| {
+            while !done.load(std::sync::atomic::Ordering::Relaxed) {
+                bar.set(current.load(std::sync::atomic::Ordering::Relaxed), hopfs);
+                std::thread::sleep(std::time::Duration::from_millis(200));
+            }
+        });
+        let result = orbit_rows_of_hopfs(&sys, pts, range, &mut rows, &mut summary, &current);
+        done.store(true, std::sync::atomic::Ordering::Relaxed);
+        result
+    })?;
+    bar.finish();
+    Ok((rows, summary))
+}
+
+fn orbit_rows_of_hopfs(
+    sys: &SeedOrbit,
+    pts: &[samara::stability::continuation::BranchPoint],
+    range: (f64, f64),
+    rows: &mut Vec<Vec<String>>,
+    summary: &mut Vec<serde_json::Value>,
+    current: &std::sync::atomic::AtomicU64,
+) -> anyhow::Result<()> {
     for (i, pt) in pts.iter().enumerate() {
         if pt.kind != PointKind::Hopf {
             continue;
         }
+        current.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         // The side where the equilibrium is unstable: along the branch, the
         // side with more unstable eigenvalues.
         let before = pts[..i].iter().rev().find(|q| q.kind == PointKind::Regular);
@@ -131,7 +166,7 @@ pub fn orbits_of_branch(
             p_range: (range.0.min(range.1), range.0.max(range.1)),
             p_scale: (range.1 - range.0).abs(),
         };
-        match orbit::seed_orbits_from_hopf(&sys, pt, side, &opts) {
+        match orbit::seed_orbits_from_hopf(sys, pt, side, &opts) {
             Ok(ob) => {
                 let stable: Vec<f64> = ob
                     .points
@@ -149,12 +184,12 @@ pub fn orbits_of_branch(
                     "special": ob.points.iter().filter(|p| p.kind != "regular").map(|p| serde_json::json!({"type": p.kind, "p": p.orbit.p})).collect::<Vec<_>>(),
                     "end": ob.end_reason,
                 }));
-                rows.extend(orbit::orbit_rows(&sys, summary.len() - 1, &ob));
+                rows.extend(orbit::orbit_rows(sys, summary.len() - 1, &ob));
             }
             Err(e) => summary.push(serde_json::json!({"hopf": pt.p, "error": e.to_string()})),
         }
     }
-    Ok((rows, summary))
+    Ok(())
 }
 
 /// Options of `samara frontier`.

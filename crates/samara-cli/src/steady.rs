@@ -49,6 +49,9 @@ pub struct ContinueArgs {
     /// Also continue the periodic orbits born at every Hopf point (orbits.csv).
     #[arg(long)]
     pub orbits: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// Runs `samara steady`.
@@ -210,7 +213,8 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
     let cmd = std::env::args().collect::<Vec<_>>().join(" ");
     let mut v = continuation::write_outputs(&dir, &prob, &branch, (start, stop), wall, &cmd)?;
     if args.orbits {
-        let (rows, summary) = crate::orbit::orbits_of_branch(orbit_param, &branch, (start, stop))?;
+        let (rows, summary) =
+            crate::orbit::orbits_of_branch(orbit_param, &branch, (start, stop), args.quiet)?;
         samara::table::Table {
             header: samara::stability::orbit::ORBIT_COLUMNS
                 .iter()

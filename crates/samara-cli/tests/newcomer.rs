@@ -149,3 +149,44 @@ fn every_model_reference_points_at_a_section_of_docs_model_md() {
         assert!(model.contains(fact), "docs/MODEL.md lacks {fact}");
     }
 }
+
+/// Every part of a continued branch has a verdict: the stability intervals
+/// meet end to end and cover the branch (the Hopf point at f = 0.219 was
+/// once followed by an unlabelled gap up to the next computed point).
+#[test]
+fn stability_intervals_of_a_branch_meet_end_to_end() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("c");
+    let (code, stdout, err) = samara(&[
+        "continue",
+        "--param",
+        "geometry.rod.mass_fraction=0:0.5",
+        "--preset",
+        "thesis-geometry",
+        "--no-plots",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let segs = v["stability_segments"].as_array().unwrap();
+    assert!(segs.len() >= 3, "{segs:?}");
+    for w in segs.windows(2) {
+        assert_eq!(w[0]["to"], w[1]["from"], "{segs:?}");
+        assert_ne!(w[0]["stable"], w[1]["stable"], "{segs:?}");
+    }
+    let hopf = v["bifurcations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|b| b["type"] == "hopf")
+        .map(|b| b["p"].as_f64().unwrap())
+        .find(|p| (p - 0.219).abs() < 1e-3)
+        .expect("the Hopf point near f = 0.219");
+    assert!(
+        segs.iter()
+            .any(|s| s["stable"] == false && s["from"].as_f64() == Some(hopf)),
+        "the unstable part starts at the Hopf point: {segs:?}"
+    );
+}

@@ -350,18 +350,24 @@ pub fn write_outputs(
             serde_json::Value::Object(m)
         })
         .collect();
-    // Stability along the branch as intervals of the parameter, in branch order.
+    // Stability along the branch as intervals of the parameter, in branch
+    // order. The intervals meet: each begins where the one before ended (at
+    // the fold or Hopf point between them), so every part of the branch has
+    // a verdict, however far apart its computed points are.
     let mut segments = Vec::new();
     let mut start = 0;
+    let mut from = branch.points.first().map_or(f64::NAN, |p| p.p);
     for i in 1..=branch.points.len() {
         let stable = |k: usize| branch.points[k].unstable == 0;
         if i == branch.points.len() || stable(i) != stable(start) {
+            let to = branch.points[i - 1].p;
             segments.push(serde_json::json!({
                 "stable": stable(start),
-                "from": branch.points[start].p,
-                "to": branch.points[i - 1].p,
+                "from": from,
+                "to": to,
             }));
             start = i;
+            from = to;
         }
     }
     let v = serde_json::json!({

@@ -229,11 +229,23 @@ pub fn continue_from_hopf<S: OrbitSystem>(
             h * 0.7
         };
     }
-    // Criticality: the first orbits lie on the side where the equilibrium is
-    // unstable (supercritical) or stable (subcritical).
+    // Criticality: the small orbits lie on the side where the equilibrium
+    // is unstable (supercritical) or stable (subcritical). The very first
+    // orbit sits so close to the Hopf point that the accuracy of the flow
+    // map decides its side; judge by the first orbit whose amplitude is
+    // three times that of the first (the branch's direction by then).
     let criticality = match points.first() {
-        Some(first) if (first.orbit.p - p_h) * eq_unstable_side > 0.0 => "supercritical",
-        Some(_) => "subcritical",
+        Some(first) => {
+            let settled = points
+                .iter()
+                .find(|q| q.amplitude >= 3.0 * first.amplitude)
+                .unwrap_or_else(|| points.last().expect("a first point"));
+            if (settled.orbit.p - p_h) * eq_unstable_side > 0.0 {
+                "supercritical"
+            } else {
+                "subcritical"
+            }
+        }
         None => "undetermined",
     };
     Ok(OrbitBranch {
