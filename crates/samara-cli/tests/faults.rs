@@ -12,17 +12,10 @@ fn a_run_of_hundreds_of_millions_of_steps_is_refused_before_writing() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
     let clock = Instant::now();
-    let (code, _, err) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--out",
+    let (code, _, err) = run_no_plots(
         out.to_str().unwrap(),
-        "--set",
-        "integrator.t_end=0.3",
-        "--set",
-        "integrator.dt=1e-9",
-    ]);
+        &["integrator.t_end=0.3", "integrator.dt=1e-9"],
+    );
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("integrator.dt"), "{err}");
     assert!(err.contains("integrator.max_steps"), "{err}");
@@ -38,15 +31,7 @@ fn a_run_of_hundreds_of_millions_of_steps_is_refused_before_writing() {
 fn a_run_whose_series_would_be_tens_of_gigabytes_is_refused_with_the_estimate() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    let (code, _, err) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--out",
-        out.to_str().unwrap(),
-        "--set",
-        "integrator.dt=1e-6",
-    ]);
+    let (code, _, err) = run_no_plots(out.to_str().unwrap(), &["integrator.dt=1e-6"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("integrator.output_every"), "{err}");
     assert!(err.contains("output.max_bytes"), "{err}");
@@ -61,31 +46,17 @@ fn a_run_whose_series_would_be_tens_of_gigabytes_is_refused_with_the_estimate() 
 fn the_output_budget_is_a_setting() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    let (code, _, err) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--out",
+    let (code, _, err) = run_no_plots(
         out.to_str().unwrap(),
-        "--set",
-        "integrator.t_end=1",
-        "--set",
-        "output.max_bytes=10000",
-    ]);
+        &["integrator.t_end=1", "output.max_bytes=10000"],
+    );
     // 1 / 0.01 = 100 steps: at most 102 samples of 40 cells of 20 bytes.
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("81.6 kB"), "{err}");
-    let (code, _, err) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--out",
+    let (code, _, err) = run_no_plots(
         out.to_str().unwrap(),
-        "--set",
-        "integrator.t_end=1",
-        "--set",
-        "output.max_bytes=100000",
-    ]);
+        &["integrator.t_end=1", "output.max_bytes=100000"],
+    );
     assert_eq!(code, 0, "{err}");
     let size = std::fs::metadata(out.join("timeseries.csv")).unwrap().len();
     assert!(size <= 100_000, "{size}");
@@ -93,6 +64,16 @@ fn the_output_budget_is_a_setting() {
 
 // ---------------------------------------------------------------------------
 // Helpers
+
+/// `samara run --quiet --no-plots --out OUT` with `--set` for each of `sets`.
+fn run_no_plots(out: impl AsRef<std::ffi::OsStr>, sets: &[&str]) -> (i32, String, String) {
+    let out = Path::new(out.as_ref()).to_str().unwrap().to_string();
+    let mut args = vec!["run", "--quiet", "--no-plots", "--out", &out];
+    for set in sets {
+        args.extend(["--set", set]);
+    }
+    samara(&args)
+}
 
 use proptest::prelude::*;
 use std::collections::BTreeMap;
@@ -126,17 +107,26 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
+/// A long run into `dir` in the background (it does not stop when the seed
+/// tumbles), writing every `every`-th sample, with or without figures.
+fn long_run(dir: &Path, t_end: u32, every: u32, plots: bool) -> std::process::Child {
+    let mut cmd = bin();
+    cmd.args(["run", "--quiet", "--out", s(dir)]);
+    if !plots {
+        cmd.arg("--no-plots");
+    }
+    cmd.args(["--set", &format!("integrator.t_end={t_end}")])
+        .args(["--set", &format!("integrator.output_every={every}")])
+        .args(["--set", "analysis.stop_when_tumbling=false"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap()
+}
+
 /// A short complete run in `dir` (no figures): the "old run" of a test.
 fn old_run(dir: &Path) {
-    let (code, _, err) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--out",
-        s(dir),
-        "--set",
-        "integrator.t_end=2",
-    ]);
+    let (code, _, err) = run_no_plots(s(dir), &["integrator.t_end=2"]);
     assert_eq!(code, 0, "{err}");
 }
 
@@ -189,19 +179,7 @@ fn a_rerun_killed_mid_write_leaves_the_old_complete_run() {
     old_run(&d);
     let before = snapshot(&d);
     // About two million steps: seconds of work, killed well before the end.
-    let mut child = bin()
-        .args(["run", "--quiet", "--no-plots", "--out", s(&d)])
-        .args([
-            "--set",
-            "integrator.t_end=20000",
-            "--set",
-            "integrator.output_every=100",
-        ])
-        .args(["--set", "analysis.stop_when_tumbling=false"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = long_run(&d, 20000, 100, false);
     // Wait until it is writing (its staging folder exists), then SIGKILL.
     let t0 = Instant::now();
     while leftovers(&d).is_empty() && t0.elapsed().as_secs() < 20 {
@@ -213,15 +191,7 @@ fn a_rerun_killed_mid_write_leaves_the_old_complete_run() {
     assert!(!child.wait().unwrap().success());
     assert_eq!(snapshot(&d), before, "the old run, untouched");
     // The next run clears what the killed one left and replaces the folder.
-    let (code, _, err) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--out",
-        s(&d),
-        "--set",
-        "integrator.t_end=3",
-    ]);
+    let (code, _, err) = run_no_plots(s(&d), &["integrator.t_end=3"]);
     assert_eq!(code, 0, "{err}");
     assert!(leftovers(&d).is_empty(), "{:?}", leftovers(&d));
     let cfg = std::fs::read_to_string(d.join("config.toml")).unwrap();
@@ -488,19 +458,14 @@ fn divergence_at_a_large_step_is_diverged_with_no_nan_anywhere_in_the_folder() {
 #[test]
 fn a_step_longer_than_the_run_is_refused() {
     for (method, dt) in [("ab4", "100"), ("adaptive", "30")] {
-        let (code, _, err) = samara(&[
-            "run",
-            "--quiet",
-            "--no-plots",
-            "--out",
+        let (code, _, err) = run_no_plots(
             "/nonexistent/never",
-            "--set",
-            &format!("integrator.method=\"{method}\""),
-            "--set",
-            &format!("integrator.dt={dt}"),
-            "--set",
-            "integrator.t_end=20",
-        ]);
+            &[
+                &format!("integrator.method=\"{method}\""),
+                &format!("integrator.dt={dt}"),
+                "integrator.t_end=20",
+            ],
+        );
         assert_eq!(code, 2, "{err}");
         assert!(
             err.contains("integrator.dt") && err.contains("t_end"),
@@ -518,19 +483,7 @@ fn a_long_run_with_figures_stays_under_50_mb() {
     let root = tempfile::tempdir().unwrap();
     let d = root.path().join("run");
     // 600 000 steps, 30 000 rows written (about 22 MB), figures drawn.
-    let child = bin()
-        .args(["run", "--quiet", "--out", s(&d)])
-        .args([
-            "--set",
-            "integrator.t_end=6000",
-            "--set",
-            "integrator.output_every=20",
-        ])
-        .args(["--set", "analysis.stop_when_tumbling=false"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let child = long_run(&d, 6000, 20, true);
     let pid = child.id() as libc::pid_t;
     let mut status = 0;
     // SAFETY: an all-zero rusage is valid; wait4 fills it for our child.
