@@ -114,204 +114,231 @@ impl RunData {
     }
 }
 
-/// Draws every figure of a run folder; returns what was drawn.
+/// Draws every figure of a run folder, in parallel; returns what was drawn
+/// (in a fixed order).
 pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
+    use rayon::prelude::*;
     let data = RunData::load(dir)?;
     let u = Units::of(&data.summary);
-    let mut out = Vec::new();
-    let (tf, tl) = u.time;
+    type Job<'a> = Box<dyn Fn() -> Result<FigureInfo> + Sync + 'a>;
+    let mut jobs: Vec<Job> = Vec::new();
     if data.series.is_some() {
-        // Velocities and spin.
-        let vel = |k: &str| data.xy("t", tf, k, u.velocity.0);
-        let (uu, vv, ww) = (vel("u"), vel("v"), vel("w"));
-        let om = data.xy("t", tf, "omega", u.rate.0);
-        let wmark: Vec<(String, f64)> = data
-            .steady("w_d")
-            .map(|w| vec![("steady w_d".to_string(), w * u.velocity.0)])
-            .unwrap_or_default();
-        let omark: Vec<(String, f64)> = data
-            .steady("omega")
-            .map(|w| vec![("steady Omega".to_string(), w * u.rate.0)])
-            .unwrap_or_default();
-        let vlabel = format!("velocity {}", u.velocity.1);
-        let olabel = format!("Omega {}", u.rate.1);
-        out.push(line_figure(
-            dir,
-            "velocities",
-            "Velocities u_G, v_G, w_G and spin Omega against time, with the steady averages",
-            (1000, 720),
-            &[
-                LinePanel::new(
-                    "CG velocity in the lab frame (z down)",
-                    tl,
-                    &vlabel,
-                    vec![
-                        Line {
-                            label: "u_G",
-                            points: &uu,
-                            color: BLUE_,
-                        },
-                        Line {
-                            label: "v_G",
-                            points: &vv,
-                            color: ORANGE_,
-                        },
-                        Line {
-                            label: "w_G (descent)",
-                            points: &ww,
-                            color: GREEN_,
-                        },
-                    ],
-                )
-                .marks(wmark),
-                LinePanel::new(
-                    "spin about the vertical",
-                    tl,
-                    &olabel,
-                    vec![Line {
-                        label: "Omega",
-                        points: &om,
-                        color: PURPLE_,
-                    }],
-                )
-                .marks(omark),
-            ],
-        )?);
+        jobs.push(Box::new(|| velocities_figure(dir, &data, &u)));
+        jobs.push(Box::new(|| angles_figure(dir, &data, &u)));
+        jobs.push(Box::new(|| gyration_figure(dir, &data, &u)));
+        jobs.push(Box::new(|| trajectory_figure(dir, &data, &u)));
+    }
+    if let Some(span) = &data.span {
+        jobs.push(Box::new(move || span_figure(dir, span)));
+    }
+    let out: Vec<FigureInfo> = jobs.par_iter().map(|job| job()).collect::<Result<_>>()?;
+    write_index(dir, &out)?;
+    Ok(out)
+}
 
-        // Flight angles.
-        let beta = data.xy("t", tf, "beta_deg", 1.0);
-        let theta = data.xy("t", tf, "theta_deg", 1.0);
-        let mut marks = Vec::new();
-        if let Some(b) = data.steady("beta_deg") {
-            marks.push(("steady beta".to_string(), b));
-        }
-        if let Some(t) = data.steady("theta_deg") {
-            marks.push(("steady theta".to_string(), t));
-        }
-        out.push(line_figure(
-            dir,
-            "angles",
-            "Coning beta (tip above root positive) and pitch theta (nose up positive) against time",
-            (1000, 480),
-            &[LinePanel::new(
-                "flight angles",
+/// Velocities of the CG and the spin, with the steady averages.
+fn velocities_figure(dir: &Path, data: &RunData, u: &Units) -> Result<FigureInfo> {
+    let (tf, tl) = u.time;
+    // Velocities and spin.
+    let vel = |k: &str| data.xy("t", tf, k, u.velocity.0);
+    let (uu, vv, ww) = (vel("u"), vel("v"), vel("w"));
+    let om = data.xy("t", tf, "omega", u.rate.0);
+    let wmark: Vec<(String, f64)> = data
+        .steady("w_d")
+        .map(|w| vec![("steady w_d".to_string(), w * u.velocity.0)])
+        .unwrap_or_default();
+    let omark: Vec<(String, f64)> = data
+        .steady("omega")
+        .map(|w| vec![("steady Omega".to_string(), w * u.rate.0)])
+        .unwrap_or_default();
+    let vlabel = format!("velocity {}", u.velocity.1);
+    let olabel = format!("Omega {}", u.rate.1);
+    line_figure(
+        dir,
+        "velocities",
+        "Velocities u_G, v_G, w_G and spin Omega against time, with the steady averages",
+        (1000, 720),
+        &[
+            LinePanel::new(
+                "CG velocity in the lab frame (z down)",
                 tl,
-                "angle [deg]",
+                &vlabel,
                 vec![
                     Line {
-                        label: "coning beta",
-                        points: &beta,
+                        label: "u_G",
+                        points: &uu,
                         color: BLUE_,
                     },
                     Line {
-                        label: "pitch theta",
-                        points: &theta,
+                        label: "v_G",
+                        points: &vv,
                         color: ORANGE_,
+                    },
+                    Line {
+                        label: "w_G (descent)",
+                        points: &ww,
+                        color: GREEN_,
                     },
                 ],
             )
-            .marks(marks)],
-        )?);
-
-        // Radius of gyration.
-        let rg = data.xy("t", tf, "r_gyration", u.length.0);
-        let marks: Vec<(String, f64)> = data
-            .steady("r_gyration")
-            .map(|r| vec![("steady R_g".to_string(), r * u.length.0)])
-            .unwrap_or_default();
-        let rlabel = format!("R_g {}", u.length.1);
-        out.push(line_figure(
-            dir,
-            "gyration",
-            "Distance from the CG to the instantaneous axis of rotation",
-            (1000, 420),
-            &[LinePanel::new(
-                "radius of gyration |x_ICR|",
+            .marks(wmark),
+            LinePanel::new(
+                "spin about the vertical",
                 tl,
-                &rlabel,
+                &olabel,
                 vec![Line {
-                    label: "R_g",
-                    points: &rg,
-                    color: GREEN_,
+                    label: "Omega",
+                    points: &om,
+                    color: PURPLE_,
                 }],
             )
-            .marks(marks)],
-        )?);
+            .marks(omark),
+        ],
+    )
+}
 
-        // Trajectory in 3-D and from above.
-        let lf = u.length.0;
-        let cg = data.altitude_up(["x", "y", "z"], lf);
-        let tip = data.altitude_up(["tip_x", "tip_y", "tip_z"], lf);
-        let top_cg = data.xy("x", lf, "y", lf);
-        let icr: Vec<(f64, f64)> = data
-            .col("x", lf)
-            .into_iter()
-            .zip(data.col("icr_x", lf))
-            .zip(data.col("y", lf).into_iter().zip(data.col("icr_y", lf)))
-            .map(|((x, ix), (y, iy))| (x + ix, y + iy))
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .collect();
-        let ll = u.length.1;
-        let info = render!(dir, "trajectory", (1200, 620), |root| {
-            let parts = root.split_evenly((1, 2));
-            let p1 = trajectory_3d(&parts[0], &cg, &tip, ll)?;
-            let p2 = top_view(&parts[1], &top_cg, &icr, ll)?;
-            Ok(FigureInfo {
-                name: "trajectory".into(),
-                caption: "Left: CG path and wing-tip helix (oblique projection, altitude up). Right: top view of the CG path and the instantaneous centre of rotation".into(),
-                panels: vec![p1, p2],
-                masked: vec![],
-                invalid: vec![],
-            })
-        });
-        out.push(info);
+/// Coning and pitch against time.
+fn angles_figure(dir: &Path, data: &RunData, u: &Units) -> Result<FigureInfo> {
+    let (tf, tl) = u.time;
+    // Flight angles.
+    let beta = data.xy("t", tf, "beta_deg", 1.0);
+    let theta = data.xy("t", tf, "theta_deg", 1.0);
+    let mut marks = Vec::new();
+    if let Some(b) = data.steady("beta_deg") {
+        marks.push(("steady beta".to_string(), b));
     }
-
-    if let Some(span) = &data.span {
-        let col = |k: &str| -> Vec<(f64, f64)> {
-            (0..span.rows.len())
-                .filter_map(|r| Some((span.num(r, "y")?, span.num(r, k)?)))
-                .collect()
-        };
-        let (alpha, cl, cd) = (col("alpha_deg"), col("cl"), col("cd"));
-        out.push(line_figure(
-            dir,
-            "span",
-            "Span distribution at the end of the run: angle of attack, C_L and C_D per strip",
-            (1000, 720),
-            &[
-                LinePanel::new(
-                    "angle of attack along the span (end of run)",
-                    "y [c]",
-                    "alpha [deg]",
-                    vec![Line {
-                        label: "alpha",
-                        points: &alpha,
-                        color: BLUE_,
-                    }],
-                ),
-                LinePanel::new(
-                    "section coefficients along the span",
-                    "y [c]",
-                    "coefficient",
-                    vec![
-                        Line {
-                            label: "C_L",
-                            points: &cl,
-                            color: ORANGE_,
-                        },
-                        Line {
-                            label: "C_D",
-                            points: &cd,
-                            color: GREEN_,
-                        },
-                    ],
-                ),
+    if let Some(t) = data.steady("theta_deg") {
+        marks.push(("steady theta".to_string(), t));
+    }
+    line_figure(
+        dir,
+        "angles",
+        "Coning beta (tip above root positive) and pitch theta (nose up positive) against time",
+        (1000, 480),
+        &[LinePanel::new(
+            "flight angles",
+            tl,
+            "angle [deg]",
+            vec![
+                Line {
+                    label: "coning beta",
+                    points: &beta,
+                    color: BLUE_,
+                },
+                Line {
+                    label: "pitch theta",
+                    points: &theta,
+                    color: ORANGE_,
+                },
             ],
-        )?);
-    }
-    write_index(dir, &out)?;
-    Ok(out)
+        )
+        .marks(marks)],
+    )
+}
+
+/// The radius of gyration against time.
+fn gyration_figure(dir: &Path, data: &RunData, u: &Units) -> Result<FigureInfo> {
+    let (tf, tl) = u.time;
+    // Radius of gyration.
+    let rg = data.xy("t", tf, "r_gyration", u.length.0);
+    let marks: Vec<(String, f64)> = data
+        .steady("r_gyration")
+        .map(|r| vec![("steady R_g".to_string(), r * u.length.0)])
+        .unwrap_or_default();
+    let rlabel = format!("R_g {}", u.length.1);
+    line_figure(
+        dir,
+        "gyration",
+        "Distance from the CG to the instantaneous axis of rotation",
+        (1000, 420),
+        &[LinePanel::new(
+            "radius of gyration |x_ICR|",
+            tl,
+            &rlabel,
+            vec![Line {
+                label: "R_g",
+                points: &rg,
+                color: GREEN_,
+            }],
+        )
+        .marks(marks)],
+    )
+}
+
+/// The 3-D path of the CG and the wing tip, and the view from above.
+fn trajectory_figure(dir: &Path, data: &RunData, u: &Units) -> Result<FigureInfo> {
+    // Trajectory in 3-D and from above.
+    let lf = u.length.0;
+    let cg = data.altitude_up(["x", "y", "z"], lf);
+    let tip = data.altitude_up(["tip_x", "tip_y", "tip_z"], lf);
+    let top_cg = data.xy("x", lf, "y", lf);
+    let icr: Vec<(f64, f64)> = data
+        .col("x", lf)
+        .into_iter()
+        .zip(data.col("icr_x", lf))
+        .zip(data.col("y", lf).into_iter().zip(data.col("icr_y", lf)))
+        .map(|((x, ix), (y, iy))| (x + ix, y + iy))
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .collect();
+    let ll = u.length.1;
+    let info = render!(dir, "trajectory", (1200, 620), |root| {
+        let parts = root.split_evenly((1, 2));
+        let p1 = trajectory_3d(&parts[0], &cg, &tip, ll)?;
+        let p2 = top_view(&parts[1], &top_cg, &icr, ll)?;
+        Ok(FigureInfo {
+            name: "trajectory".into(),
+            caption: "Left: CG path and wing-tip helix (oblique projection, altitude up). Right: top view of the CG path and the instantaneous centre of rotation".into(),
+            panels: vec![p1, p2],
+            masked: vec![],
+            invalid: vec![],
+        })
+    });
+    Ok(info)
+}
+
+/// The span distribution at the end of the run.
+fn span_figure(dir: &Path, span: &Table) -> Result<FigureInfo> {
+    let col = |k: &str| -> Vec<(f64, f64)> {
+        (0..span.rows.len())
+            .filter_map(|r| Some((span.num(r, "y")?, span.num(r, k)?)))
+            .collect()
+    };
+    let (alpha, cl, cd) = (col("alpha_deg"), col("cl"), col("cd"));
+    line_figure(
+        dir,
+        "span",
+        "Span distribution at the end of the run: angle of attack, C_L and C_D per strip",
+        (1000, 720),
+        &[
+            LinePanel::new(
+                "angle of attack along the span (end of run)",
+                "y [c]",
+                "alpha [deg]",
+                vec![Line {
+                    label: "alpha",
+                    points: &alpha,
+                    color: BLUE_,
+                }],
+            ),
+            LinePanel::new(
+                "section coefficients along the span",
+                "y [c]",
+                "coefficient",
+                vec![
+                    Line {
+                        label: "C_L",
+                        points: &cl,
+                        color: ORANGE_,
+                    },
+                    Line {
+                        label: "C_D",
+                        points: &cd,
+                        color: GREEN_,
+                    },
+                ],
+            ),
+        ],
+    )
 }
 
 pub(crate) fn trajectory_3d<DB: DrawingBackend>(
