@@ -133,27 +133,56 @@ impl Columns {
             .map(str::to_string)
             .collect();
         let width = header.len();
-        let mut rec = csv::StringRecord::new();
-        let mut rows = 0usize;
-        while rdr.read_record(&mut rec).map_err(bad)? {
-            if rec.len() == width {
-                rows += 1;
+        // Pass 1 only counts lines (bytes, no parsing): an upper bound on the
+        // rows, off by at most a truncated last line.
+        let rows = {
+            use std::io::Read;
+            let mut f = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+            let mut buf = vec![0u8; 1 << 16];
+            let (mut lines, mut last) = (0usize, b'\n');
+            loop {
+                let n = f.read(&mut buf).map_err(|e| Error::io(path, e))?;
+                if n == 0 {
+                    break;
+                }
+                lines += buf[..n].iter().filter(|&&b| b == b'\n').count();
+                last = buf[n - 1];
             }
-        }
+            (lines + usize::from(last != b'\n')).saturating_sub(1)
+        };
         let stride = rows.div_ceil(max_rows.max(2) - 1).max(1);
         let mut cols = vec![Vec::with_capacity(rows / stride + 2); width];
+        let parse = |v: &[u8]| {
+            std::str::from_utf8(v)
+                .ok()
+                .and_then(|t| t.parse::<f64>().ok())
+                .unwrap_or(f64::NAN)
+        };
         let mut rdr = open()?;
+        // Two records, swapped after each row, so the last row can be added
+        // at the end without copying every row that is skipped.
+        let (mut rec, mut prev) = (csv::ByteRecord::new(), csv::ByteRecord::new());
+        let mut prev_skipped = false;
         let mut i = 0usize;
-        while rdr.read_record(&mut rec).map_err(bad)? {
+        while rdr.read_byte_record(&mut rec).map_err(bad)? {
             if rec.len() != width {
                 continue;
             }
-            if i.is_multiple_of(stride) || i + 1 == rows {
+            let keep = i.is_multiple_of(stride);
+            if keep {
                 for (c, v) in cols.iter_mut().zip(rec.iter()) {
-                    c.push(v.parse::<f64>().unwrap_or(f64::NAN));
+                    c.push(parse(v));
                 }
             }
+            prev_skipped = !keep;
+            std::mem::swap(&mut rec, &mut prev);
             i += 1;
+        }
+        // The last row is always kept.
+        if prev_skipped {
+            for (c, v) in cols.iter_mut().zip(prev.iter()) {
+                c.push(parse(v));
+            }
         }
         Ok(Columns {
             header,

@@ -323,7 +323,7 @@ fn span_figure(dir: &Path, span: &Table) -> Result<FigureInfo> {
             LinePanel::new(
                 "section coefficients along the span",
                 "y [c]",
-                "coefficient",
+                "coefficient [-]",
                 vec![
                     Line {
                         label: "C_L",
