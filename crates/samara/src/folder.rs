@@ -229,18 +229,19 @@ mod tests {
 
     #[test]
     fn a_second_lock_on_a_folder_is_refused_until_the_first_is_dropped() {
-        let d = tempfile_dir();
+        let tmp = tempfile::tempdir().unwrap();
+        let d = tmp.path().to_path_buf();
         let a = FolderLock::take(&d).unwrap();
         let e = FolderLock::take(&d).unwrap_err().to_string();
         assert!(e.contains("another samara"), "{e}");
         drop(a);
         FolderLock::take(&d).unwrap();
-        std::fs::remove_dir_all(&d).unwrap();
     }
 
     #[test]
     fn a_commit_replaces_the_old_run_whole_and_a_drop_leaves_it() {
-        let root = tempfile_dir();
+        let tmp = tempfile::tempdir().unwrap();
+        let root = tmp.path().to_path_buf();
         let target = root.join("run");
         std::fs::create_dir(&target).unwrap();
         std::fs::write(target.join("summary.json"), "old").unwrap();
@@ -267,17 +268,5 @@ mod tests {
         );
         let left: Vec<_> = std::fs::read_dir(&root).unwrap().flatten().collect();
         assert_eq!(left.len(), 1, "no staging folder left: {left:?}");
-        std::fs::remove_dir_all(&root).unwrap();
-    }
-
-    fn tempfile_dir() -> PathBuf {
-        let d = std::env::temp_dir().join(format!(
-            "samara-folder-test-{}-{:?}",
-            std::process::id(),
-            std::thread::current().id()
-        ));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
     }
 }

@@ -204,9 +204,9 @@ mod tests {
 
     #[test]
     fn decimated_columns_keep_the_first_and_last_rows_within_the_cap() {
-        let dir = std::env::temp_dir().join(format!("samara-columns-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("t.csv");
+        // Removed on drop, even when an assertion fails.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t.csv");
         let mut text = String::from("t,x\n");
         for i in 0..1001 {
             text += &format!("{i},{}\n", 2 * i);
@@ -220,6 +220,5 @@ mod tests {
         assert!(t.len() <= 101, "{}", t.len());
         assert_eq!((t[0], *t.last().unwrap()), (0.0, 1000.0));
         assert_eq!(few.col("x").unwrap()[1], 2.0 * few.stride as f64);
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
