@@ -7,8 +7,7 @@ use samara::Seed;
 
 /// Prints the mass properties of the resolved case.
 pub fn run(case: &CaseArgs, json: bool) -> anyhow::Result<()> {
-    let cfg = case.resolve()?;
-    let seed = Seed::from_config(&cfg)?;
+    let (cfg, seed) = case.resolve()?;
     let report = seed.mass.report(seed.geometry.r_n);
     if json {
         println!("{}", serde_json::to_string_pretty(&report)?);

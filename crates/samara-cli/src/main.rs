@@ -75,12 +75,13 @@ pub struct CaseArgs {
 
 impl CaseArgs {
     /// Resolves the configuration and checks all of it, the rules that
-    /// need the geometry included, before a command does anything else.
-    pub fn resolve(&self) -> samara::Result<samara::Config> {
+    /// need the geometry included (by building the seed, which the
+    /// command then uses), before a command does anything else.
+    pub fn resolve(&self) -> samara::Result<(samara::Config, samara::Seed)> {
         let cfg =
             samara::config::resolve(self.preset.as_deref(), self.config.as_deref(), &self.sets)?;
-        samara::Seed::from_config(&cfg)?;
-        Ok(cfg)
+        let seed = samara::Seed::from_config(&cfg)?;
+        Ok((cfg, seed))
     }
 }
 
@@ -107,7 +108,7 @@ fn main() -> ExitCode {
         Command::Plot { dir } => plot(&dir),
         Command::Config { case } => case
             .resolve()
-            .map(|c| print!("{}", c.to_toml_string()))
+            .map(|(c, _)| print!("{}", c.to_toml_string()))
             .map_err(anyhow::Error::from),
     };
     match result {

@@ -5,7 +5,7 @@ use crate::progress::Progress;
 use crate::CaseArgs;
 use samara::stability::continuation::{Branch, PointKind};
 use samara::stability::orbit::{self, OrbitOptions, SeedOrbit};
-use samara::{Error, Seed};
+use samara::Error;
 use std::path::{Path, PathBuf};
 
 /// Options of `samara orbit`.
@@ -20,8 +20,7 @@ pub struct OrbitArgs {
 
 /// Runs `samara orbit`: the periodic orbit the simulated flight settles on.
 pub fn orbit(args: &OrbitArgs) -> anyhow::Result<()> {
-    let cfg = args.case.resolve()?;
-    let seed = Seed::from_config(&cfg)?;
+    let (cfg, seed) = args.case.resolve()?;
     let sim = samara::flight::sim::simulate(&seed, &cfg, &mut samara::flight::sim::NoObserver)?;
     let sys = SeedOrbit::single(&seed);
     let clock = std::time::Instant::now();

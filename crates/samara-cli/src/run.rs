@@ -5,7 +5,6 @@ use crate::CaseArgs;
 use samara::flight::analysis::Outcome;
 use samara::flight::output::{RunReport, RunWriter};
 use samara::flight::sim::{self, Observer};
-use samara::Seed;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -45,12 +44,10 @@ impl Observer for WithProgress<'_> {
 
 /// Runs the case.
 pub fn run(args: &RunArgs) -> anyhow::Result<()> {
-    let mut cfg = args.case.resolve()?;
+    let (mut cfg, seed) = args.case.resolve()?;
     if args.no_plots {
         cfg.output.plots = false;
     }
-    let seed = Seed::from_config(&cfg)?;
-    sim::validate(&cfg.integrator)?;
     let dir = args
         .out
         .clone()

@@ -3,7 +3,7 @@
 use crate::CaseArgs;
 use samara::stability::continuation::{self, Options, Param, SeedProblem};
 use samara::stability::steady::{self, SteadyReport};
-use samara::{Error, Seed};
+use samara::Error;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -56,8 +56,7 @@ pub struct ContinueArgs {
 
 /// Runs `samara steady`.
 pub fn steady(args: &SteadyArgs) -> anyhow::Result<()> {
-    let cfg = args.case.resolve()?;
-    let seed = Seed::from_config(&cfg)?;
+    let (cfg, seed) = args.case.resolve()?;
     if !(args.guess_time.is_finite() && args.guess_time > 0.0) {
         return Err(
             Error::Request(format!("--guess-time {}: must be > 0", args.guess_time)).into(),
@@ -149,7 +148,7 @@ fn table(case: &str, r: &SteadyReport, wall: f64) -> String {
 
 /// Runs `samara continue`.
 pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
-    let cfg = args.case.resolve()?;
+    let (cfg, _) = args.case.resolve()?;
     let (param, start, stop, start_cfg) = match (&args.param, &args.homotopy) {
         (Some(spec), None) => {
             let bad = |why: &str| {

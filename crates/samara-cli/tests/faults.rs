@@ -126,8 +126,7 @@ fn long_run(dir: &Path, t_end: u32, every: u32, plots: bool) -> std::process::Ch
 
 /// A short complete run in `dir` (no figures): the "old run" of a test.
 fn old_run(dir: &Path) {
-    let (code, _, err) = run_no_plots(s(dir), &["integrator.t_end=2"]);
-    assert_eq!(code, 0, "{err}");
+    common::short_run(dir);
 }
 
 /// Files or folders beside `dir` whose names start with `.<dir name>.`
@@ -336,18 +335,15 @@ fn a_second_sweep_into_a_running_sweeps_folder_is_refused() {
     while !d.join("results.csv").exists() && t0.elapsed().as_secs() < 20 {
         std::thread::sleep(std::time::Duration::from_millis(5));
     }
-    let (code, _, err) = samara(&[
-        "sweep",
-        "--quiet",
-        "--no-plots",
-        "--fresh",
-        "--out",
-        s(&d),
-        "--grid",
-        "geometry.rod.dy=0:0.4:400",
-        "--set",
-        "aero.strips=100",
-    ]);
+    let fresh_sweep = |grid: &str, sets: &[&str]| {
+        let mut args = vec!["sweep", "--quiet", "--no-plots", "--fresh", "--out", s(&d)];
+        args.extend(["--grid", grid]);
+        for set in sets {
+            args.extend(["--set", set]);
+        }
+        samara(&args)
+    };
+    let (code, _, err) = fresh_sweep("geometry.rod.dy=0:0.4:400", &["aero.strips=100"]);
     let still_running = first.try_wait().unwrap().is_none();
     first.kill().ok();
     first.wait().unwrap();
@@ -363,16 +359,7 @@ fn a_second_sweep_into_a_running_sweeps_folder_is_refused() {
         "the first sweep's record stays"
     );
     // The killed first sweep released its lock: a resume may go on.
-    let (code, _, err) = samara(&[
-        "sweep",
-        "--quiet",
-        "--no-plots",
-        "--fresh",
-        "--out",
-        s(&d),
-        "--grid",
-        "geometry.rod.dy=0:0.4:3",
-    ]);
+    let (code, _, err) = fresh_sweep("geometry.rod.dy=0:0.4:3", &[]);
     assert_eq!(code, 0, "{err}");
 }
 

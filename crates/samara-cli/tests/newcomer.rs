@@ -16,16 +16,7 @@ fn plot_of_a_folder_of_results_draws_continuations_too_and_counts_in_words() {
     let out = root.path();
     let run = out.join("run-a");
     let cont = out.join("continue-a");
-    let (code, _, err) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--set",
-        "integrator.t_end=2",
-        "--out",
-        run.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    common::short_run(&run);
     let (code, _, err) = samara(&[
         "continue",
         "--param",
@@ -45,16 +36,7 @@ fn plot_of_a_folder_of_results_draws_continuations_too_and_counts_in_words() {
 fn regime_of_a_run_folder_says_it_is_not_a_sweep_folder() {
     let root = tempfile::tempdir().unwrap();
     let run = root.path().join("run");
-    let (code, _, _) = samara(&[
-        "run",
-        "--quiet",
-        "--no-plots",
-        "--set",
-        "integrator.t_end=2",
-        "--out",
-        run.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0);
+    common::short_run(&run);
     let (code, _, err) = samara(&["regime", run.to_str().unwrap()]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("not a sweep folder"), "{err}");
@@ -104,11 +86,14 @@ fn every_model_reference_points_at_a_section_of_docs_model_md() {
             }
         }
     }
+    // The folder beside the repository that a clone does not have (spelled
+    // in parts, so that this file does not point at it itself).
+    let outside = ["..", "shared"].join("/");
     let mut cited = 0;
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();
         assert!(
-            !text.contains("../shared"),
+            !text.contains(&outside),
             "{} points outside the repository",
             f.display()
         );

@@ -94,7 +94,7 @@ fn document() -> impl Strategy<Value = String> {
 
 fn exercise(cfg: &Config) {
     if let Ok(seed) = Seed::from_config(cfg) {
-        let _ = samara::flight::sim::validate(&cfg.integrator);
+        let _ = cfg.integrator.validate();
         assert!(seed.mass.m_total > 0.0);
     }
 }

@@ -8,6 +8,20 @@
 
 use super::*;
 
+/// Number of grid steps of size `dt` from `t0` to `t_end`, rounding to the
+/// nearest step when `t_end − t0` is a multiple of `dt` up to round-off.
+/// In floating point, so that an absurd grid is counted rather than
+/// overflowing; the integrators take it as an integer.
+pub fn grid_step_count(t0: f64, t_end: f64, dt: f64) -> f64 {
+    let x = (t_end - t0) / dt;
+    let r = x.round();
+    if (x - r).abs() <= 1e-9 * r.max(1.0) {
+        r.max(0.0)
+    } else {
+        x.ceil().max(0.0)
+    }
+}
+
 /// Most strips a seed may have (a guard against typos; 100 is the default).
 pub const MAX_STRIPS: usize = 100_000;
 
@@ -77,10 +91,10 @@ impl IntegratorConfig {
         Ok(())
     }
 
-    /// Steps of the time grid `t_end / dt` (for the adaptive method, the
-    /// analysis samples; its own steps adapt).
+    /// Steps of the time grid from 0 to `t_end` (for the adaptive method,
+    /// the analysis samples; its own steps adapt).
     pub fn grid_steps(&self) -> f64 {
-        (self.t_end / self.dt).ceil()
+        grid_step_count(0.0, self.t_end, self.dt)
     }
 
     /// Samples a run streams to its observer: every `output_every`-th grid

@@ -5,7 +5,7 @@
 //! (4), angular velocity `omega_body` (3). The lab `z` axis points down.
 
 use crate::config::InitialConfig;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::flight::integrate::OdeSystem;
 use crate::model::aero::Loads;
 use crate::model::seed::Seed;
@@ -33,41 +33,15 @@ pub struct State {
 impl State {
     /// The nominal initial state (MODEL §6.1) or the configured full state.
     pub fn initial(cfg: &InitialConfig) -> Result<State> {
+        cfg.validate()?;
         if let Some(s) = &cfg.state {
-            let all = s
-                .x_lab
-                .iter()
-                .chain(&s.u_lab)
-                .chain(&s.q)
-                .chain(&s.omega_body);
-            if let Some(bad) = all.clone().find(|v| !v.is_finite()) {
-                return Err(Error::invalid(
-                    "initial.state",
-                    bad,
-                    "every component must be a finite number",
-                ));
-            }
             let n = s.q.iter().map(|v| v * v).sum::<f64>().sqrt();
-            if n < 1e-12 {
-                return Err(Error::invalid(
-                    "initial.state.q",
-                    format!("{:?}", s.q),
-                    "must not be zero",
-                ));
-            }
             return Ok(State {
                 x_lab: Vector3::from(s.x_lab),
                 u_lab: Vector3::from(s.u_lab),
                 q: [s.q[0] / n, s.q[1] / n, s.q[2] / n, s.q[3] / n],
                 omega_body: Vector3::from(s.omega_body),
             });
-        }
-        if !cfg.omega0.is_finite() {
-            return Err(Error::invalid(
-                "initial.omega0",
-                cfg.omega0,
-                "must be a finite number",
-            ));
         }
         // A rotation of π about y_L: x_B = −x_L, y_B = y_L, z_B = −z_L (up).
         Ok(State {

@@ -584,16 +584,10 @@ pub fn run<const N: usize, S: OdeSystem<N>>(
     (End::EndTime, last, integ.stats())
 }
 
-/// Number of grid steps of size `dt` from `t0` to `t_end` (rounding to the
-/// nearest step when `t_end − t0` is a multiple of `dt` up to round-off).
+/// Number of grid steps of size `dt` from `t0` to `t_end` (see
+/// [`crate::config::grid_step_count`], the one rule for it).
 pub fn grid_steps(t0: f64, t_end: f64, dt: f64) -> u64 {
-    let x = (t_end - t0) / dt;
-    let r = x.round();
-    if (x - r).abs() <= 1e-9 * r.max(1.0) {
-        r.max(0.0) as u64
-    } else {
-        x.ceil().max(0.0) as u64
-    }
+    crate::config::grid_step_count(t0, t_end, dt) as u64
 }
 
 #[cfg(test)]

@@ -290,16 +290,15 @@ pub fn estimated_timeseries_bytes(cfg: &Config) -> f64 {
         } else {
             0
         };
-    crate::flight::sim::output_samples(&cfg.integrator) * cols as f64 * BYTES_PER_CELL
+    cfg.integrator.output_samples() * cols as f64 * BYTES_PER_CELL
 }
 
-/// Refuses a run whose time series would exceed `output.max_bytes`, before
-/// anything is written.
-pub fn check_output_budget(cfg: &Config) -> Result<()> {
-    crate::flight::sim::validate(&cfg.integrator)?;
+/// Refuses a run of a valid configuration whose time series would exceed
+/// `output.max_bytes`, before anything is written.
+fn check_output_budget(cfg: &Config) -> Result<()> {
     let bytes = estimated_timeseries_bytes(cfg);
     if bytes > cfg.output.max_bytes as f64 {
-        let samples = crate::flight::sim::output_samples(&cfg.integrator);
+        let samples = cfg.integrator.output_samples();
         return Err(Error::invalid(
             "integrator.output_every",
             cfg.integrator.output_every,

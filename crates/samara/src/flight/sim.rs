@@ -1,7 +1,7 @@
 //! The driver: `geometry → mass → aero` (the [`Seed`]), then
 //! `dynamics → integrate → analysis`, in that fixed order.
 
-use crate::config::{Config, IntegratorConfig, MethodKind};
+use crate::config::{Config, MethodKind};
 use crate::error::{Error, Result};
 use crate::flight::analysis::{Analyzer, Flight, Outcome, Summary};
 use crate::flight::dynamics::{Dynamics, State};
@@ -49,22 +49,6 @@ pub struct RunResult {
     pub method: MethodKind,
     /// Wall time of the integration and analysis [s].
     pub wall_s: f64,
-}
-
-/// Checks the integrator settings, naming the key of a bad value (the
-/// `[integrator]` part of [`Config::validate`]).
-pub fn validate(cfg: &IntegratorConfig) -> Result<()> {
-    cfg.validate()
-}
-
-/// Steps of the time grid (see [`IntegratorConfig::grid_steps`]).
-pub fn grid_steps(cfg: &IntegratorConfig) -> f64 {
-    cfg.grid_steps()
-}
-
-/// Samples a run streams (see [`IntegratorConfig::output_samples`]).
-pub fn output_samples(cfg: &IntegratorConfig) -> f64 {
-    cfg.output_samples()
 }
 
 /// Simulates a seed from the configured initial state, streaming output

@@ -39,6 +39,9 @@ pub struct Seed {
 impl Seed {
     /// Runs `geometry → mass → aero` on a configuration.
     pub fn from_config(cfg: &Config) -> Result<Seed> {
+        // Every key's own range first (a configuration's fields are public,
+        // so it may not have come through `Config::from_table`).
+        cfg.validate()?;
         let mut geometry = Geometry::new(&cfg.geometry)?;
         if let Some(f) = cfg.geometry.rod.mass_fraction {
             geometry = with_rod_mass_fraction(&geometry, f)?;
@@ -46,13 +49,6 @@ impl Seed {
         let mass = MassProperties::exact(&geometry).with_overrides(&cfg.mass)?;
         let aero = Aero::new(&geometry, &mass.cg_c, &cfg.aero)?;
         let rho = cfg.fluid.density_ratio;
-        if !(rho.is_finite() && rho > 0.0) {
-            return Err(Error::invalid(
-                "fluid.density_ratio",
-                rho,
-                "must be a finite number > 0",
-            ));
-        }
         // Each value may be in range and their product still overflow (a
         // density of 1e300): a seed whose mass properties are not finite
         // numbers cannot fly.

@@ -390,34 +390,26 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
         (0.0, 1.0)
     };
     let (y0, y1) = pad(y0, y1);
-    // As many decimals as the tick step plotters will choose needs (a 1, 2
-    // or 5 times a power of ten), so that neighbouring ticks never read the
-    // same, however small the range.
-    let decimals = {
+    // The y ticks plotters will draw (it asks for at most 10): as many
+    // decimals as their step (1, 2 or 5 times a power of ten) needs, so that
+    // neighbouring ticks never read the same however small the range, and
+    // room for the widest label (about 8 px a character at 13 px) beside
+    // the axis name.
+    let ticks = {
         use plotters::coord::ranged1d::Ranged;
-        let ticks = plotters::coord::types::RangedCoordf64::from(y0..y1).key_points(10usize);
-        let step = ticks
-            .windows(2)
-            .map(|w| w[1] - w[0])
-            .fold(f64::INFINITY, f64::min);
-        if step.is_finite() && step > 0.0 {
-            ((-step.log10() - 1e-9).ceil().max(0.0) as usize).min(12)
-        } else {
-            2
-        }
+        plotters::coord::types::RangedCoordf64::from(y0..y1).key_points(10usize)
+    };
+    let step = ticks
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
+    let decimals = if step.is_finite() && step > 0.0 {
+        ((-step.log10() - 1e-9).ceil().max(0.0) as usize).min(12)
+    } else {
+        2
     };
     let y_tick = |v: &f64| format!("{v:.decimals$}");
-    // Room for the widest tick label (about 8 px a character at 13 px) and
-    // the axis name beside it.
-    let widest = {
-        use plotters::coord::ranged1d::Ranged;
-        plotters::coord::types::RangedCoordf64::from(y0..y1)
-            .key_points(10usize)
-            .iter()
-            .map(|v| y_tick(v).len())
-            .max()
-            .unwrap_or(0)
-    };
+    let widest = ticks.iter().map(|v| y_tick(v).len()).max().unwrap_or(0);
     let y_area = (widest as u32 * 8 + 30).max(70);
     let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 18))
