@@ -159,9 +159,9 @@ fn orbit_rows_of_hopfs(
         };
         let opts = OrbitOptions {
             h0: 0.01,
-            h_max: 0.05,
+            h_max: 0.2,
             h_min: 1e-5,
-            max_points: 30,
+            max_points: 150,
             p_range: (range.0.min(range.1), range.0.max(range.1)),
             p_scale: (range.1 - range.0).abs(),
         };

@@ -132,3 +132,99 @@ fn bad_frontier_and_regime_requests_exit_2() {
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// Issue 13 §5: the orbit branch continued from the Hopf point of the
+/// `thesis-geometry` seed (mass fraction near 0.219) must be the branch
+/// on which the time simulation settles. `samara orbit` finds the orbit
+/// at f = 0.28 by flying the seed and shooting; `samara continue
+/// --orbits` reaches f = 0.28 by pseudo-arclength continuation from the
+/// Hopf point, through a fold of cycles. Two independent routes, so the
+/// period, the β peak-to-peak and the verdict must agree.
+#[test]
+fn the_continued_orbit_branch_passes_through_the_simulated_orbit() {
+    let (code, out, err) = samara(&[
+        "orbit",
+        "--json",
+        "--preset",
+        "thesis-geometry",
+        "--set",
+        "geometry.rod.mass_fraction=0.28",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let flown: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let flown_period = flown["period"].as_f64().unwrap();
+    let flown_beta = flown["stats"]["beta_amplitude_deg"].as_f64().unwrap();
+    assert_eq!(flown["verdict"], "stable");
+
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("c");
+    let (code, out, err) = samara(&[
+        "continue",
+        "--param",
+        "geometry.rod.mass_fraction=0:0.5",
+        "--preset",
+        "thesis-geometry",
+        "--orbits",
+        "--quiet",
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("0.219052: subcritical"),
+        "the Hopf point's orbits first go back below it: {out}"
+    );
+    let text = std::fs::read_to_string(out_dir.join("orbits.csv")).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    let (ch, cp, ct, cb, cv) = (
+        col("hopf"),
+        col("p"),
+        col("period"),
+        col("beta_amplitude_deg"),
+        col("verdict"),
+    );
+    let rows: Vec<Vec<String>> = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .filter(|r: &Vec<String>| r[ch] == "1")
+        .collect();
+    let num = |r: &Vec<String>, c: usize| r[c].parse::<f64>().unwrap();
+    // The branch turns (a fold of cycles) below the Hopf point, then rises.
+    let p_min = rows
+        .iter()
+        .map(|r| num(r, cp))
+        .fold(f64::INFINITY, f64::min);
+    assert!(p_min < 0.2155, "no fold below the Hopf point: {p_min}");
+    // The three branch points nearest f = 0.28, for quadratic interpolation.
+    let k = rows
+        .iter()
+        .position(|r| num(r, cp) > 0.28)
+        .expect("the branch reaches f = 0.28");
+    assert!(k >= 2 && num(&rows[k - 1], cp) < 0.28);
+    let pts = [&rows[k - 2], &rows[k - 1], &rows[k]];
+    let lagrange = |c: usize| {
+        let x: Vec<f64> = pts.iter().map(|r| num(r, cp)).collect();
+        (0..3)
+            .map(|i| {
+                let w: f64 = (0..3)
+                    .filter(|&j| j != i)
+                    .map(|j| (0.28 - x[j]) / (x[i] - x[j]))
+                    .product();
+                w * num(pts[i], c)
+            })
+            .sum::<f64>()
+    };
+    let (period, beta) = (lagrange(ct), lagrange(cb));
+    assert!(
+        (period - flown_period).abs() < 0.01 * flown_period,
+        "period {period} vs flown {flown_period}"
+    );
+    assert!(
+        (beta - flown_beta).abs() < 0.01 * flown_beta,
+        "beta peak-to-peak {beta} vs flown {flown_beta}"
+    );
+    for r in [&rows[k - 1], &rows[k]] {
+        assert_eq!(r[cv], "stable", "orbit at f = {}", r[cp]);
+    }
+}

@@ -126,7 +126,7 @@ pub fn continue_from_hopf<S: OrbitSystem>(
         let mut yc = pred.clone();
         let mut ok = false;
         let mut iters = 0;
-        for it in 0..10 {
+        for it in 0..20 {
             iters = it;
             let r = match resid(&yc, &c_ref, &f_ref) {
                 Ok(r) => r,
@@ -223,8 +223,10 @@ pub fn continue_from_hopf<S: OrbitSystem>(
         c_ref = c;
         y = yc;
         tan = tn;
-        h = if iters <= 3 {
+        h = if iters <= 4 {
             (h * 1.4).min(opts.h_max)
+        } else if iters <= 10 {
+            h
         } else {
             h * 0.7
         };
