@@ -62,7 +62,8 @@ enum Command {
 /// How a case is described: preset, then file, then overrides.
 #[derive(Args, Clone, Default)]
 pub struct CaseArgs {
-    /// Built-in preset to start from: thesis (default) or thesis-geometry.
+    /// Built-in preset to start from: thesis (default), thesis-geometry or
+    /// samara-plus (exact inertia with the optional physics of MODEL §11).
     #[arg(long, value_name = "NAME")]
     pub preset: Option<String>,
     /// TOML configuration file laid over the preset.

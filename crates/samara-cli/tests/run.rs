@@ -366,3 +366,41 @@ fn a_closed_pipe_does_not_make_samara_panic() {
     let _ = child.wait();
     assert!(!err.contains("panicked"), "{err}");
 }
+
+#[test]
+fn bad_optional_physics_values_exit_2_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never");
+    for (set, key) in [
+        ("aero.nut_cd=-1", "aero.nut_cd"),
+        ("aero.rod_cd=nan", "aero.rod_cd"),
+        ("aero.spanwise_cf=inf", "aero.spanwise_cf"),
+        ("aero.inflow=\"blade\"", "aero.inflow"),
+        ("aero.tip_loss=true", "aero.tip_loss"),
+        ("aero.polar=\"smooth\"", "aero.polar"),
+    ] {
+        let o = out.to_str().unwrap();
+        for args in [
+            vec!["run", "--set", set, "--out", o],
+            vec!["steady", "--set", set],
+            vec![
+                "continue",
+                "--param",
+                "geometry.rod.dx=0:0.1",
+                "--set",
+                set,
+                "--out",
+                o,
+            ],
+        ] {
+            let cmd = args[0];
+            let (code, _, err) = samara(&args);
+            assert_eq!(code, 2, "{cmd} --set {set}: {err}");
+            assert!(
+                err.starts_with(&format!("error: {key} = ")),
+                "{cmd} --set {set}: {err}"
+            );
+        }
+    }
+    assert!(!out.exists(), "nothing is written for a bad configuration");
+}

@@ -19,7 +19,7 @@ fn bench_loads(c: &mut Criterion) {
         cfg.aero.polar = polar;
         let seed = Seed::from_config(&cfg).unwrap();
         group.bench_function(name, |b| {
-            b.iter(|| seed.aero.loads(black_box(&u), black_box(&w)))
+            b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
         });
     }
     // A 1°-spaced full-circle table (uniform spacing: direct indexing).
@@ -39,7 +39,7 @@ fn bench_loads(c: &mut Criterion) {
     cfg.aero.table = Some(dir);
     let seed = Seed::from_config(&cfg).unwrap();
     group.bench_function("table_1deg", |b| {
-        b.iter(|| seed.aero.loads(black_box(&u), black_box(&w)))
+        b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
     });
     group.finish();
 }

@@ -70,7 +70,14 @@ fn pure_descent_matches_planform_integrals() {
     let my = -q * cd * (i_xc - CG[0] * i_c) + q * cm * i_c2;
     let mut d = Vec::new();
     let a = aero(4000, PolarKind::Sinusoidal);
-    let l = a.loads_detailed(&Vector3::new(0.0, 0.0, -w), &Vector3::zeros(), &mut d);
+    let l = a
+        .loads_detailed(
+            &Vector3::new(0.0, 0.0, -w),
+            &Vector3::zeros(),
+            &Vector3::z(),
+            &mut d,
+        )
+        .0;
     assert!(d.iter().all(|s| (s.alpha - PI / 2.0).abs() < 1e-12));
     assert!(l.force.x.abs() < 1e-12 * fz);
     assert_eq!(l.force.y, 0.0);
@@ -79,8 +86,11 @@ fn pure_descent_matches_planform_integrals() {
     assert_relative_eq!(l.moment.y, my, max_relative = 2e-5);
     assert!(l.moment.z.abs() < 1e-12);
     // And the error shrinks as N grows.
-    let coarse =
-        aero(250, PolarKind::Sinusoidal).loads(&Vector3::new(0.0, 0.0, -w), &Vector3::zeros());
+    let coarse = aero(250, PolarKind::Sinusoidal).loads(
+        &Vector3::new(0.0, 0.0, -w),
+        &Vector3::zeros(),
+        &Vector3::z(),
+    );
     assert!((coarse.force.z - fz).abs() > (l.force.z - fz).abs());
 }
 
@@ -89,11 +99,14 @@ fn pure_spin_has_no_lift_and_resisting_torque() {
     for polar in [PolarKind::Sinusoidal, PolarKind::Dickinson1999] {
         let mut d = Vec::new();
         for omega in [0.5, 3.0, -2.0] {
-            let l = aero(100, polar).loads_detailed(
-                &Vector3::zeros(),
-                &Vector3::new(0.0, 0.0, omega),
-                &mut d,
-            );
+            let l = aero(100, polar)
+                .loads_detailed(
+                    &Vector3::zeros(),
+                    &Vector3::new(0.0, 0.0, omega),
+                    &Vector3::z(),
+                    &mut d,
+                )
+                .0;
             // The wind lies along the chord everywhere (α = 0 or 180°).
             assert!(
                 d.iter().all(|s| s.cl == 0.0 && s.force.z == 0.0),
@@ -126,12 +139,12 @@ fn load_norm(l: &Loads) -> f64 {
 }
 
 fn convergence(u: Vector3<f64>, w: Vector3<f64>) -> f64 {
-    let reference = aero(51_200, PolarKind::Sinusoidal).loads(&u, &w);
+    let reference = aero(51_200, PolarKind::Sinusoidal).loads(&u, &w, &Vector3::z());
     let ns = [50, 100, 200, 400, 800];
     let errs: Vec<f64> = ns
         .iter()
         .map(|&n| {
-            let l = aero(n, PolarKind::Sinusoidal).loads(&u, &w);
+            let l = aero(n, PolarKind::Sinusoidal).loads(&u, &w, &Vector3::z());
             load_norm(&Loads {
                 force: l.force - reference.force,
                 moment: l.moment - reference.moment,
@@ -211,8 +224,8 @@ proptest! {
         let a = aero(37, polar);
         let (u, w) = (Vector3::new(ux, uy, uz), Vector3::new(wx, wy, wz));
         let mut d = Vec::new();
-        let l = a.loads_detailed(&u, &w, &mut d);
-        let plain = a.loads(&u, &w);
+        let l = a.loads_detailed(&u, &w, &Vector3::z(), &mut d).0;
+        let plain = a.loads(&u, &w, &Vector3::z());
         let r = reference_loads(&a, &u, &w);
         let scale = 1.0 + load_norm(&r);
         // The fast lane loop sums in another order than the detailed loop.
@@ -261,7 +274,10 @@ fn table_reproducing_sinusoidal_matches_it() {
         (Vector3::new(1.0, 0.0, -1.0), Vector3::new(0.0, 0.0, 1.0)),
         (Vector3::new(-2.0, 0.5, 0.3), Vector3::new(-1.0, 2.0, -0.5)),
     ] {
-        let (lt, la) = (tab.loads(&u, &w), ana.loads(&u, &w));
+        let (lt, la) = (
+            tab.loads(&u, &w, &Vector3::z()),
+            ana.loads(&u, &w, &Vector3::z()),
+        );
         let rel = load_norm(&Loads {
             force: lt.force - la.force,
             moment: lt.moment - la.moment,

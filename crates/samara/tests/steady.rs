@@ -98,10 +98,49 @@ fn maxima(ts: &[f64], ys: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The thesis case with every optional term of MODEL §11 on and the
+/// smooth polar: the `samara-plus` physics on the published inertia (the
+/// exact-inertia seed has no stable steady state to check).
+fn full_physics() -> (Config, Seed) {
+    let plus = Config::preset("samara-plus").unwrap();
+    let cfg = Config {
+        aero: plus.aero,
+        ..Default::default()
+    };
+    let seed = Seed::from_config(&cfg).unwrap();
+    (cfg, seed)
+}
+
 #[test]
 fn least_damped_mode_matches_a_perturbed_simulation() {
     let (cfg, seed) = thesis();
+    perturbation_decays_at_the_least_damped_eigenvalue(&cfg, &seed);
+}
+
+#[test]
+fn with_the_full_physics_too() {
+    // The equilibrium and a flight from rest agree (MODEL §11 acceptance:
+    // within 0.5 %), and linear theory still predicts the decay.
+    let (cfg, seed) = full_physics();
     let eq = steady::solve_case(&seed, &cfg, 30.0).unwrap();
+    assert!(eq.residual < 1e-10, "residual {}", eq.residual);
+    let q = eq.quantities(&seed);
+    let (_, r) = samara::flight::sim::run(&cfg, &mut NoObserver).unwrap();
+    let st = r
+        .summary
+        .steady
+        .expect("the full-physics thesis seed autorotates");
+    for (a, b) in [(q.w_d, st.w_d), (q.omega, st.omega)] {
+        assert!((a / b - 1.0).abs() < 5e-3, "equilibrium {a} vs run {b}");
+    }
+    // The terms matter: not the thesis equilibrium (w_d 2.79260).
+    assert!(q.w_d > 2.9, "{}", q.w_d);
+    perturbation_decays_at_the_least_damped_eigenvalue(&cfg, &seed);
+}
+
+fn perturbation_decays_at_the_least_damped_eigenvalue(cfg: &Config, seed: &Seed) {
+    let seed = seed.clone();
+    let eq = steady::solve_case(&seed, cfg, 30.0).unwrap();
     let st = steady::stability(&seed, &eq);
     let lead = Complex::new(st.modes[0].re, st.modes[0].im);
     let v = steady::eigenvector(&seed, &eq, lead);

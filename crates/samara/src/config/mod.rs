@@ -51,7 +51,7 @@ pub fn read_input_file(path: &Path, max: u64) -> std::result::Result<String, Str
 }
 
 /// Names of the built-in presets, in the order they are listed to users.
-pub const PRESETS: &[&str] = &["thesis", "thesis-geometry"];
+pub const PRESETS: &[&str] = &["thesis", "thesis-geometry", "samara-plus"];
 
 /// The whole configuration of a case.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -110,6 +110,16 @@ impl Config {
         match name {
             "thesis" => cfg.mass.inertia = InertiaSource::Principal,
             "thesis-geometry" => cfg.mass.inertia = InertiaSource::Geometry,
+            // MODEL §11: the exact-inertia seed with the physics the thesis
+            // leaves out, on the polar without jumps.
+            "samara-plus" => {
+                cfg.mass.inertia = InertiaSource::Geometry;
+                cfg.aero.polar = PolarKind::Dickinson1999Smooth;
+                cfg.aero.nut_drag = true;
+                cfg.aero.rod_drag = true;
+                cfg.aero.spanwise_friction = true;
+                cfg.aero.inflow = InflowKind::Momentum;
+            }
             other => {
                 return Err(Error::Config(format!(
                     "preset = \"{other}\": unknown preset (known: {})",

@@ -226,6 +226,20 @@ pub enum PolarKind {
     Sinusoidal,
     /// A CSV table (`aero.table`).
     Table,
+    /// The Dickinson et al. (1999) fits blended, with a continuous first
+    /// derivative, into the flat-plate normal-force law near 0° and 90°.
+    Dickinson1999Smooth,
+}
+
+/// Induced inflow model in `aero.inflow` (MODEL §11.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum InflowKind {
+    /// No induced velocity (the thesis).
+    #[default]
+    None,
+    /// Quasi-steady momentum theory for the disk the wing tip sweeps.
+    Momentum,
 }
 
 /// `[aero]`: blade-element aerodynamics (MODEL §5).
@@ -237,7 +251,8 @@ pub struct AeroConfig {
     pub enabled: bool,
     /// Number of equal span strips `N`. Default 100.
     pub strips: usize,
-    /// `"dickinson1999"` (default), `"sinusoidal"` or `"table"`.
+    /// `"dickinson1999"` (default), `"dickinson1999-smooth"`, `"sinusoidal"`
+    /// or `"table"`.
     pub polar: PolarKind,
     /// Constant quarter-chord pitching-moment coefficient `C_m`, used unless
     /// the table gives a `cm` column. Default -0.01.
@@ -249,6 +264,24 @@ pub struct AeroConfig {
     /// working directory for `--set`. Default: unset.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub table: Option<PathBuf>,
+    /// Drag on the nut as a spheroid (MODEL §11.1). Default false.
+    pub nut_drag: bool,
+    /// Drag coefficient of the nut on its projected area. Default 0.5.
+    pub nut_cd: f64,
+    /// Cross-flow drag on the leading-edge rod (MODEL §11.2). Default false.
+    pub rod_drag: bool,
+    /// Drag coefficient of the rod on `D_LER` × length. Default 1.2.
+    pub rod_cd: f64,
+    /// Skin friction of the spanwise flow on both wing faces (MODEL §11.3).
+    /// Default false.
+    pub spanwise_friction: bool,
+    /// Skin-friction coefficient. Default 0.02.
+    pub spanwise_cf: f64,
+    /// `"none"` (default) or `"momentum"` (MODEL §11.4).
+    pub inflow: InflowKind,
+    /// Prandtl's tip-loss factor on every strip; needs `inflow =
+    /// "momentum"` (MODEL §11.5). Default false.
+    pub tip_loss: bool,
 }
 
 impl Default for AeroConfig {
@@ -260,6 +293,14 @@ impl Default for AeroConfig {
             cm: -0.01,
             sinusoidal: SinusoidalConfig::default(),
             table: None,
+            nut_drag: false,
+            nut_cd: 0.5,
+            rod_drag: false,
+            rod_cd: 1.2,
+            spanwise_friction: false,
+            spanwise_cf: 0.02,
+            inflow: InflowKind::None,
+            tip_loss: false,
         }
     }
 }

@@ -177,6 +177,20 @@ impl AeroConfig {
                 format!("must be in 1..={MAX_STRIPS}"),
             ));
         }
+        for (k, v) in [
+            ("aero.nut_cd", self.nut_cd),
+            ("aero.rod_cd", self.rod_cd),
+            ("aero.spanwise_cf", self.spanwise_cf),
+        ] {
+            non_negative(k, v)?;
+        }
+        if self.tip_loss && self.inflow != InflowKind::Momentum {
+            return Err(Error::invalid(
+                "aero.tip_loss",
+                true,
+                "needs aero.inflow = \"momentum\" (the tip-loss factor is that of the momentum disk)",
+            ));
+        }
         finite("aero.cm", self.cm)?;
         let s = &self.sinusoidal;
         finite("aero.sinusoidal.a", s.a)?;

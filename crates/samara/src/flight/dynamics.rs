@@ -126,7 +126,9 @@ impl OdeSystem<STATE_DIM> for Dynamics<'_> {
         let u_lab = Vector3::new(y[3], y[4], y[5]);
         let omega = Vector3::new(y[10], y[11], y[12]);
         let u_body = r.transpose() * u_lab;
-        let loads = seed.aero.loads(&u_body, &omega);
+        // Gravity (lab z, down) seen in the body: the third row of r.
+        let down_body = Vector3::new(r[(2, 0)], r[(2, 1)], r[(2, 2)]);
+        let loads = seed.aero.loads(&u_body, &omega, &down_body);
         let mut acc = r * loads.force;
         acc.z += seed.net_weight;
         acc /= seed.dyn_mass;

@@ -427,9 +427,15 @@ pub const SPAN_COLUMNS: &[&str] = &[
 fn write_span(path: &Path, result: &RunResult) -> Result<()> {
     let mut w = BufWriter::new(File::create(path).map_err(|e| Error::io(path, e))?);
     let io = |e| Error::io(path, e);
-    writeln!(w, "{}", SPAN_COLUMNS.join(",")).map_err(io)?;
+    let inflow = result.inflow;
+    let extra = if inflow.is_some() {
+        ",v_i,tip_factor"
+    } else {
+        ""
+    };
+    writeln!(w, "{}{extra}", SPAN_COLUMNS.join(",")).map_err(io)?;
     for (j, s) in result.span.iter().enumerate() {
-        writeln!(
+        write!(
             w,
             "{j},{},{},{},{},{},{},{},{},{},{}",
             num(s.y_c),
@@ -443,6 +449,11 @@ fn write_span(path: &Path, result: &RunResult) -> Result<()> {
             num(s.force.z),
             num(s.pitch_moment)
         )
+        .map_err(io)?;
+        match &inflow {
+            Some(st) => writeln!(w, ",{},{}", num(st.v_i), num(s.tip_factor)),
+            None => writeln!(w),
+        }
         .map_err(io)?;
     }
     w.flush().map_err(io)
@@ -594,6 +605,26 @@ pub struct RunReport {
     pub comparisons: Vec<Comparison>,
     /// SI view, when `[units]` is given.
     pub si: Option<SiReport>,
+    /// The induced inflow at the last state, when `aero.inflow` is on.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inflow: Option<InflowReport>,
+}
+
+/// The momentum disk at the last state of a run (MODEL §11.4).
+#[derive(Debug, Clone, Serialize)]
+pub struct InflowReport {
+    /// Induced speed `v_i` [sqrt(g c)].
+    pub v_i: f64,
+    /// Disk radius `R_d` [c].
+    pub disk_radius: f64,
+    /// Thrust of the wing strips along the spin axis [rho_f g c³].
+    pub thrust: f64,
+    /// `C_T = T / (A_d (Ω R_d)²)`.
+    pub thrust_coefficient: f64,
+    /// Axial speed of the disk relative to the far air `V`.
+    pub axial_speed: f64,
+    /// `v_i / w_d` with the steady `w_d` (or `V` when not autorotating).
+    pub v_i_over_w_d: f64,
 }
 
 /// Whether the case is the thesis's nominal seed in the thesis's fluid.
@@ -633,7 +664,16 @@ impl RunReport {
             }
             None => None,
         };
+        let inflow = r.inflow.map(|st| InflowReport {
+            v_i: st.v_i,
+            disk_radius: st.r_d,
+            thrust: st.thrust,
+            thrust_coefficient: st.thrust_coefficient(),
+            axial_speed: st.axial,
+            v_i_over_w_d: st.v_i / s.steady.as_ref().map_or(st.axial, |x| x.w_d),
+        });
         Ok(RunReport {
+            inflow,
             case: cfg.case_name().to_string(),
             preset: cfg.preset.clone(),
             outcome: s.outcome,

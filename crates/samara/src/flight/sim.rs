@@ -43,6 +43,9 @@ pub struct RunResult {
     pub final_flight: Flight,
     /// What every strip sees at the last state.
     pub span: Vec<StripDetail>,
+    /// The induced inflow at the last state, when `aero.inflow` is on and
+    /// the seed spins.
+    pub inflow: Option<crate::model::terms::InflowState>,
     /// Integrator work.
     pub stats: StepStats,
     /// Integration method used.
@@ -148,15 +151,19 @@ pub fn simulate_from(
         State::from_vec(&last.y)
     };
     let mut span = Vec::with_capacity(seed.aero.strips.n);
-    let u_body = final_state.rotation().transpose() * final_state.u_lab;
-    seed.aero
-        .loads_detailed(&u_body, &final_state.omega_body, &mut span);
+    let r = final_state.rotation();
+    let u_body = r.transpose() * final_state.u_lab;
+    let down_body = r.transpose() * nalgebra::Vector3::z();
+    let (_, inflow) =
+        seed.aero
+            .loads_detailed(&u_body, &final_state.omega_body, &down_body, &mut span);
     debug_assert!(summary.outcome != Outcome::Diverged || is_diverged);
     RunResult {
         summary,
         final_state,
         final_flight,
         span,
+        inflow,
         stats,
         method: ic.method,
         wall_s: clock.elapsed().as_secs_f64(),

@@ -8,6 +8,7 @@ use crate::config::AeroConfig;
 use crate::error::{Error, Result};
 use crate::model::geometry::Geometry;
 use crate::model::polar::{Polar, PolarEval};
+use crate::model::terms::{InflowState, Terms, TipLoss};
 use nalgebra::Vector3;
 
 /// Largest strip count accepted.
@@ -117,9 +118,11 @@ pub struct StripDetail {
     pub force: Vector3<f64>,
     /// Strip pitching moment about its quarter chord (along `y_B`).
     pub pitch_moment: f64,
+    /// Prandtl's tip-loss factor applied (1 without tip loss).
+    pub tip_factor: f64,
 }
 
-/// The aerodynamic model of a seed: strips and polar.
+/// The aerodynamic model of a seed: strips, polar and the optional terms.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Aero {
     /// The strips.
@@ -128,53 +131,158 @@ pub struct Aero {
     pub polar: Polar,
     /// False: no aerodynamic loads (vacuum), for physics checks.
     pub enabled: bool,
+    /// False: the wing strips carry no load while the other terms act (for
+    /// checks of a term alone).
+    pub wing: bool,
+    /// The optional terms of MODEL §11.
+    pub terms: Terms,
+}
+
+/// Dispatches a strip loop on the polar type, so each is monomorphised.
+macro_rules! with_polar {
+    ($polar:expr, $p:ident => $body:expr) => {
+        match $polar {
+            Polar::Dickinson1999($p) => $body,
+            Polar::Dickinson1999Smooth($p) => $body,
+            Polar::Sinusoidal($p) => $body,
+            Polar::Table($p) => $body,
+        }
+    };
 }
 
 impl Aero {
-    /// Builds strips and polar from the configuration.
+    /// Builds strips, polar and terms from the configuration.
     pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, cfg: &AeroConfig) -> Result<Aero> {
+        let strips = Strips::new(geo, cg_c, cfg.strips)?;
+        let terms = Terms::new(geo, cg_c, &strips, cfg);
         Ok(Aero {
-            strips: Strips::new(geo, cg_c, cfg.strips)?,
+            strips,
             polar: Polar::from_config(cfg)?,
             enabled: cfg.enabled,
+            wing: true,
+            terms,
         })
     }
 
-    /// Total loads for the CG velocity `u_b` and angular velocity `omega_b`,
-    /// both in B.
+    /// Total loads for the CG velocity `u_b` relative to the ambient air,
+    /// the angular velocity `omega_b` and the unit gravity direction
+    /// `down_b` (which only the inflow's disk orientation needs), all in B.
     #[inline]
-    pub fn loads(&self, u_b: &Vector3<f64>, omega_b: &Vector3<f64>) -> Loads {
+    pub fn loads(
+        &self,
+        u_b: &Vector3<f64>,
+        omega_b: &Vector3<f64>,
+        down_b: &Vector3<f64>,
+    ) -> Loads {
         if !self.enabled {
             return Loads::default();
         }
-        match &self.polar {
-            Polar::Dickinson1999(p) => accumulate_lanes(&self.strips, p, u_b, omega_b),
-            Polar::Sinusoidal(p) => accumulate_lanes(&self.strips, p, u_b, omega_b),
-            Polar::Table(p) => accumulate_lanes(&self.strips, p, u_b, omega_b),
+        if !self.terms.any() {
+            return if self.wing {
+                self.wing_loads(u_b, omega_b, None)
+            } else {
+                Loads::default()
+            };
         }
+        self.with_terms(u_b, omega_b, down_b, None).0
     }
 
-    /// Total loads plus what every strip sees; `out` is cleared and filled.
+    /// Total loads plus what every strip sees (`out` is cleared and filled)
+    /// and the solved inflow when it is on.
     pub fn loads_detailed(
         &self,
         u_b: &Vector3<f64>,
         omega_b: &Vector3<f64>,
+        down_b: &Vector3<f64>,
         out: &mut Vec<StripDetail>,
-    ) -> Loads {
+    ) -> (Loads, Option<InflowState>) {
         out.clear();
         if !self.enabled {
             out.extend((0..self.strips.n).map(|j| StripDetail {
                 y_c: self.strips.y_c[j],
                 chord: self.strips.chord[j],
+                tip_factor: 1.0,
                 ..Default::default()
             }));
-            return Loads::default();
+            return (Loads::default(), None);
         }
-        match &self.polar {
-            Polar::Dickinson1999(p) => accumulate(&self.strips, p, u_b, omega_b, Some(out)),
-            Polar::Sinusoidal(p) => accumulate(&self.strips, p, u_b, omega_b, Some(out)),
-            Polar::Table(p) => accumulate(&self.strips, p, u_b, omega_b, Some(out)),
+        self.with_terms(u_b, omega_b, down_b, Some(out))
+    }
+
+    /// The wing strips alone at the CG velocity `u` relative to the air the
+    /// wing sees, with an optional tip loss.
+    #[inline]
+    fn wing_loads(&self, u: &Vector3<f64>, w: &Vector3<f64>, tip: Option<&TipLoss>) -> Loads {
+        match tip {
+            None => with_polar!(&self.polar, p => accumulate_lanes(&self.strips, p, u, w)),
+            Some(t) => {
+                with_polar!(&self.polar, p => accumulate(&self.strips, p, u, w, Some(t), None))
+            }
         }
+    }
+
+    fn with_terms(
+        &self,
+        u: &Vector3<f64>,
+        w: &Vector3<f64>,
+        down: &Vector3<f64>,
+        mut detail: Option<&mut Vec<StripDetail>>,
+    ) -> (Loads, Option<InflowState>) {
+        let t = &self.terms;
+        let wing = |ue: &Vector3<f64>, tip: Option<&TipLoss>, d: Option<&mut Vec<StripDetail>>| {
+            if !self.wing {
+                if let Some(d) = d {
+                    d.clear();
+                    d.extend((0..self.strips.n).map(|j| StripDetail {
+                        y_c: self.strips.y_c[j],
+                        chord: self.strips.chord[j],
+                        tip_factor: 1.0,
+                        ..Default::default()
+                    }));
+                }
+                return Loads::default();
+            }
+            match d {
+                Some(d) => {
+                    d.clear();
+                    with_polar!(&self.polar, p => accumulate(&self.strips, p, ue, w, tip, Some(d)))
+                }
+                None => self.wing_loads(ue, w, tip),
+            }
+        };
+        let (mut loads, inflow, u_wing) = match &t.inflow {
+            None => (wing(u, None, detail.as_deref_mut()), None, *u),
+            Some(m) => {
+                let tip_loss = m.tip_loss;
+                let (l, st) = m.solve(u, w, down, |ue, disk| {
+                    wing(ue, (tip_loss && disk.r_d.is_finite()).then_some(disk), None)
+                });
+                let u_wing = u + st.v_i * st.n_hat;
+                let l = match detail {
+                    // One more pass at the solved inflow for the details.
+                    Some(d) => {
+                        let disk = TipLoss {
+                            n_hat: st.n_hat,
+                            r_d: st.r_d,
+                        };
+                        let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
+                        wing(&u_wing, tip, Some(d))
+                    }
+                    None => l,
+                };
+                (l, (st.omega > 0.0).then_some(st), u_wing)
+            }
+        };
+        if let Some(f) = &t.friction {
+            f.add(&u_wing, w, &mut loads);
+        }
+        if let Some(n) = &t.nut {
+            n.add(u, w, &mut loads);
+        }
+        if let Some(r) = &t.rod {
+            r.add(u, w, &mut loads);
+        }
+        (loads, inflow)
     }
 }
 
@@ -245,6 +353,7 @@ fn accumulate<P: PolarEval>(
     polar: &P,
     u: &Vector3<f64>,
     w: &Vector3<f64>,
+    tip: Option<&TipLoss>,
     mut detail: Option<&mut Vec<StripDetail>>,
 ) -> Loads {
     let (ux, uz) = (u.x, u.z);
@@ -260,6 +369,7 @@ fn accumulate<P: PolarEval>(
                 d.push(StripDetail {
                     y_c: s.y_c[j],
                     chord: s.chord[j],
+                    tip_factor: 1.0,
                     ..Default::default()
                 });
             }
@@ -267,6 +377,11 @@ fn accumulate<P: PolarEval>(
         }
         let wmag = w2.sqrt();
         let [cl, cd, cm] = polar.eval(wind_x, wind_z, w2);
+        let tip_factor = match tip {
+            Some(t) => t.factor(&s.r(j), &Vector3::new(wind_x, 0.0, wind_z)),
+            None => 1.0,
+        };
+        let (cl, cd) = (tip_factor * cl, tip_factor * cd);
         let k = s.kf[j] * wmag;
         let fx = k * (cd * wind_x - cl * wind_z);
         let fz = k * (cl * wind_x + cd * wind_z);
@@ -287,6 +402,7 @@ fn accumulate<P: PolarEval>(
                 q: 0.5 * w2,
                 force: Vector3::new(fx, 0.0, fz),
                 pitch_moment: my,
+                tip_factor,
             });
         }
     }
@@ -310,10 +426,12 @@ mod tests {
             &AeroConfig::default(),
         )
         .unwrap();
-        let l = aero.loads(&Vector3::zeros(), &Vector3::zeros());
+        let l = aero.loads(&Vector3::zeros(), &Vector3::zeros(), &Vector3::z());
         assert_eq!(l, Loads::default());
         let mut d = Vec::new();
-        let l = aero.loads_detailed(&Vector3::zeros(), &Vector3::zeros(), &mut d);
+        let l = aero
+            .loads_detailed(&Vector3::zeros(), &Vector3::zeros(), &Vector3::z(), &mut d)
+            .0;
         assert_eq!(l, Loads::default());
         assert_eq!(d.len(), 100);
         assert!(d.iter().all(|s| s.alpha == 0.0 && s.q == 0.0));
@@ -328,7 +446,14 @@ mod tests {
         };
         let aero = Aero::new(&geo, &Vector3::new(-0.0186, 0.19, 0.0), &cfg).unwrap();
         let mut d = Vec::new();
-        let l = aero.loads_detailed(&Vector3::zeros(), &Vector3::new(0.0, 0.0, 2.0), &mut d);
+        let l = aero
+            .loads_detailed(
+                &Vector3::zeros(),
+                &Vector3::new(0.0, 0.0, 2.0),
+                &Vector3::z(),
+                &mut d,
+            )
+            .0;
         assert!(d.iter().all(|s| s.cl.abs() < 1e-12));
         assert!(l.moment.z < 0.0);
         assert!(l.force.z.abs() < 1e-12);

@@ -1,9 +1,10 @@
 //! Layer 1, the model: the immutable seed and what it is made of.
 //!
 //! [`geometry`] (the parametric planform, validated) → [`mass`] (exact mass
-//! properties) → [`aero`] (blade-element strips over a [`polar`]) are built
-//! once, in that order, into a [`seed::Seed`]. [`thesis`] holds the
-//! published values the reports compare against.
+//! properties) → [`aero`] (blade-element strips over a [`polar`], plus the
+//! optional [`terms`] of MODEL §11) are built once, in that order, into a
+//! [`seed::Seed`]. [`smooth_polar`] is the full-circle polar without jumps;
+//! [`thesis`] holds the published values the reports compare against.
 //!
 //! May use: [`crate::config`], [`crate::error`], [`crate::table`]. Nothing
 //! here knows about time, flights, sweeps or files of results.
@@ -13,4 +14,6 @@ pub mod geometry;
 pub mod mass;
 pub mod polar;
 pub mod seed;
+pub mod smooth_polar;
+pub mod terms;
 pub mod thesis;

@@ -47,6 +47,8 @@ pub enum Polar {
     Sinusoidal(Sinusoidal),
     /// Linear interpolation in a user table.
     Table(TablePolar),
+    /// The Dickinson fits made smooth on the whole circle.
+    Dickinson1999Smooth(crate::model::smooth_polar::Dickinson1999Smooth),
 }
 
 impl Polar {
@@ -58,6 +60,9 @@ impl Polar {
         }
         Ok(match cfg.polar {
             PolarKind::Dickinson1999 => Polar::Dickinson1999(Dickinson1999 { cm: cfg.cm }),
+            PolarKind::Dickinson1999Smooth => Polar::Dickinson1999Smooth(
+                crate::model::smooth_polar::Dickinson1999Smooth::new(cfg.cm),
+            ),
             PolarKind::Sinusoidal => {
                 let s = cfg.sinusoidal;
                 for (k, v) in [("a", s.a), ("b", s.b), ("c", s.c)] {
@@ -97,6 +102,7 @@ impl Polar {
         };
         match self {
             Polar::Dickinson1999(p) => p.eval(c, s, 1.0),
+            Polar::Dickinson1999Smooth(p) => p.eval(c, s, 1.0),
             Polar::Sinusoidal(p) => p.eval(c, s, 1.0),
             Polar::Table(p) => p.eval(c, s, 1.0),
         }
@@ -106,6 +112,7 @@ impl Polar {
     pub fn name(&self) -> &'static str {
         match self {
             Polar::Dickinson1999(_) => "dickinson1999",
+            Polar::Dickinson1999Smooth(_) => "dickinson1999-smooth",
             Polar::Sinusoidal(_) => "sinusoidal",
             Polar::Table(_) => "table",
         }
@@ -190,7 +197,7 @@ const DK_COS_CD: f64 = 0.990_219_427_835_137_4;
 /// small angles (|·| ≤ 0.103) whose sine and cosine short Taylor series
 /// give to rounding. Agrees with [`Dickinson1999::fit`] to ~1e-15 (tested).
 #[inline(always)]
-fn dickinson_core(wx: f64, wz: f64, w2: f64, cm: f64) -> [f64; 3] {
+pub(crate) fn dickinson_core(wx: f64, wz: f64, w2: f64, cm: f64) -> [f64; 3] {
     use std::f64::consts::FRAC_PI_4;
     let (u, v) = (wx.abs(), wz.abs());
     let a = atan2_first_quadrant(v, u);

@@ -44,7 +44,7 @@ impl OdeSystem<9> for Reduced<'_> {
         let u = Vector3::new(z[0], z[1], z[2]);
         let w = Vector3::new(z[3], z[4], z[5]);
         let g = Vector3::new(z[6], z[7], z[8]);
-        let loads = s.aero.loads(&u, &w);
+        let loads = s.aero.loads(&u, &w, &g);
         let du = (loads.force + s.net_weight * g) / s.dyn_mass - w.cross(&u);
         let dw = s.inertia_dyn_inv * (loads.moment - w.cross(&(s.inertia_dyn * w)));
         let dg = -w.cross(&g);

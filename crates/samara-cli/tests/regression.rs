@@ -1,0 +1,53 @@
+//! With every optional term of MODEL §11 off, the thesis presets give
+//! exactly the numbers samara gave before those terms existed (stored in
+//! `tests/data/regression/`, recorded at commit d798bf3): the new physics
+//! must cost the thesis cases nothing, not even a last bit.
+
+mod common;
+use common::samara;
+use serde_json::Value;
+
+fn data(name: &str) -> String {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/regression")
+        .join(name);
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+#[test]
+fn thesis_runs_are_bit_for_bit_what_they_were() {
+    for preset in ["thesis", "thesis-geometry"] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("r");
+        let (code, text, err) = samara(&[
+            "run",
+            "--json",
+            "--no-plots",
+            "--preset",
+            preset,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let mut now: Value = serde_json::from_str(&text).unwrap();
+        now.as_object_mut().unwrap().remove("timing");
+        let then: Value = serde_json::from_str(&data(&format!("run-{preset}.json"))).unwrap();
+        assert_eq!(now, then, "{preset}: run --json changed");
+        let series = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+        assert_eq!(
+            series.lines().last().unwrap(),
+            data(&format!("timeseries-last-{preset}.csv")).trim_end(),
+            "{preset}: the last sample changed"
+        );
+    }
+}
+
+#[test]
+fn thesis_equilibrium_is_bit_for_bit_what_it_was() {
+    let (code, text, err) = samara(&["steady", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let mut now: Value = serde_json::from_str(&text).unwrap();
+    now.as_object_mut().unwrap().remove("iterations");
+    let then: Value = serde_json::from_str(&data("steady-thesis.json")).unwrap();
+    assert_eq!(now, then);
+}

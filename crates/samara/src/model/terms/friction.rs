@@ -1,0 +1,49 @@
+//! Skin friction of the spanwise flow (MODEL §11.3): blade-element theory
+//! drops the velocity along the span; here it drags both wetted faces of
+//! each strip, `f_y = −½ |v_y| v_y C_f (2 c_j Δy)`, at the strip's
+//! mid-chord point. It is what resists a span-first slide.
+
+use crate::model::aero::{Loads, Strips};
+use crate::model::geometry::Geometry;
+use nalgebra::Vector3;
+
+/// The wing's wetted strips.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpanwiseFriction {
+    /// Mid-chord points relative to G, in B [c].
+    pub points: Vec<Vector3<f64>>,
+    /// `½ C_f · 2 c_j Δy` per strip [c²].
+    pub k: Vec<f64>,
+}
+
+impl SpanwiseFriction {
+    /// The strips of `geo` seen from `cg_c`.
+    pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, strips: &Strips, cf: f64) -> Self {
+        let mut points = Vec::with_capacity(strips.n);
+        let mut k = Vec::with_capacity(strips.n);
+        for j in 0..strips.n {
+            let c = strips.chord[j];
+            points.push(Vector3::new(geo.x_le() + 0.5 * c, strips.y_c[j], 0.0) - cg_c);
+            k.push(cf * c * strips.dy);
+        }
+        SpanwiseFriction { points, k }
+    }
+
+    /// Adds the friction for the CG velocity `u` (relative to the air the
+    /// wing sees) and spin `omega`, both in B.
+    #[inline]
+    pub fn add(&self, u: &Vector3<f64>, omega: &Vector3<f64>, loads: &mut Loads) {
+        let (mut fy, mut mx, mut mz) = (0.0, 0.0, 0.0);
+        for (r, k) in self.points.iter().zip(&self.k) {
+            let vy = u.y + omega.z * r.x - omega.x * r.z;
+            let f = -k * vy.abs() * vy;
+            fy += f;
+            // r × (0, f, 0) = (−r_z f, 0, r_x f)
+            mx -= r.z * f;
+            mz += r.x * f;
+        }
+        loads.force.y += fy;
+        loads.moment.x += mx;
+        loads.moment.z += mz;
+    }
+}
