@@ -3,7 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector3;
-use samara::config::{Config, PolarKind};
+use samara::config::{Config, InflowKind, PolarKind};
 use samara::Seed;
 use std::hint::black_box;
 
@@ -41,6 +41,29 @@ fn bench_loads(c: &mut Criterion) {
     group.bench_function("table_1deg", |b| {
         b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
     });
+    // The optional terms of MODEL §11, each alone and all together, with
+    // gravity along the spin axis as in autorotation.
+    let down = -w.normalize();
+    let terms: [(&str, fn(&mut Config)); 7] = [
+        ("smooth_polar", |c| c.aero.polar = PolarKind::Dickinson1999Smooth),
+        ("nut_drag", |c| c.aero.nut_drag = true),
+        ("rod_drag", |c| c.aero.rod_drag = true),
+        ("spanwise_friction", |c| c.aero.spanwise_friction = true),
+        ("inflow", |c| c.aero.inflow = InflowKind::Momentum),
+        ("samara_plus_terms", |c| c.aero = Config::preset("samara-plus").unwrap().aero),
+        ("samara_plus_with_tip_loss", |c| {
+            c.aero = Config::preset("samara-plus").unwrap().aero;
+            c.aero.tip_loss = true;
+        }),
+    ];
+    for (name, set) in terms {
+        let mut cfg = Config::default();
+        set(&mut cfg);
+        let seed = Seed::from_config(&cfg).unwrap();
+        group.bench_function(name, |b| {
+            b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &down))
+        });
+    }
     group.finish();
 }
 

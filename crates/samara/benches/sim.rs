@@ -51,6 +51,20 @@ fn bench(c: &mut Criterion) {
     group.bench_function("thesis_ab4_6000_steps", |b| {
         b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
     });
+    group.bench_function("thesis_full_physics_ab4_6000_steps", |b| {
+        let plus = Config::preset("samara-plus").unwrap();
+        let cfg = Config {
+            aero: plus.aero,
+            ..Config::default()
+        };
+        let seed = Seed::from_config(&cfg).unwrap();
+        b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
+    });
+    group.bench_function("samara_plus_until_tumbling", |b| {
+        let cfg = Config::preset("samara-plus").unwrap();
+        let seed = Seed::from_config(&cfg).unwrap();
+        b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
+    });
     group.bench_function("thesis_geometry_until_tumbling", |b| {
         let cfg = Config::preset("thesis-geometry").unwrap();
         let seed = Seed::from_config(&cfg).unwrap();

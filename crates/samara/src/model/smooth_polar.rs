@@ -19,7 +19,7 @@
 //! vanish at both ends (so the plate's symmetries carry over) and the
 //! fits are used unchanged in [10°, 80°].
 
-use crate::model::polar::{dickinson_core, Dickinson1999, PolarEval};
+use crate::model::polar::{atan2_first_quadrant, dickinson_core, Dickinson1999, PolarEval, LANES};
 
 /// Width of each blend zone [deg].
 pub const BLEND_DEG: f64 = 10.0;
@@ -64,25 +64,49 @@ impl Dickinson1999Smooth {
     }
 }
 
+/// The blend, branch-free so that the lane loop vectorises.
+#[inline(always)]
+fn smooth_core(p: &Dickinson1999Smooth, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
+    use std::f64::consts::FRAC_PI_2;
+    let [cl_fit, cd_fit, _] = dickinson_core(wx, wz, w2, p.cm);
+    let (u, v) = (wx.abs(), wz.abs());
+    let a = atan2_first_quadrant(v, u);
+    let inv = 1.0 / w2;
+    let sin2a = 2.0 * u * v * inv;
+    let cos2a = (u * u - v * v) * inv;
+    let sgn = f64::from(u8::from(wz > 0.0)) - f64::from(u8::from(wz < 0.0));
+    let sgn = if wx < 0.0 { -sgn } else { sgn };
+    let s = (a.min(FRAC_PI_2 - a) * (1.0 / BLEND_DEG.to_radians())).clamp(0.0, 1.0);
+    let w = s * s * (3.0 - 2.0 * s);
+    let cl_plate = sgn * p.half_cn * sin2a;
+    let cd_plate = p.cd0 + p.half_cn * (1.0 - cos2a);
+    [
+        w * cl_fit + (1.0 - w) * cl_plate,
+        w * cd_fit + (1.0 - w) * cd_plate,
+        p.cm,
+    ]
+}
+
 impl PolarEval for Dickinson1999Smooth {
     #[inline]
     fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
-        let [cl_fit, cd_fit, _] = dickinson_core(wx, wz, w2, self.cm);
-        let (u, v) = (wx.abs(), wz.abs());
-        let a_deg = v.atan2(u).to_degrees();
-        let inv = 1.0 / w2;
-        let sin2a = 2.0 * u * v * inv;
-        let cos2a = (u * u - v * v) * inv;
-        let sgn = f64::from(u8::from(wz > 0.0)) - f64::from(u8::from(wz < 0.0));
-        let sgn = if wx < 0.0 { -sgn } else { sgn };
-        let w = Self::weight(a_deg);
-        let cl_plate = sgn * self.half_cn * sin2a;
-        let cd_plate = self.cd0 + self.half_cn * (1.0 - cos2a);
-        [
-            w * cl_fit + (1.0 - w) * cl_plate,
-            w * cd_fit + (1.0 - w) * cd_plate,
-            self.cm,
-        ]
+        smooth_core(self, wx, wz, w2)
+    }
+
+    #[inline(always)]
+    fn eval_lanes(
+        &self,
+        wx: &[f64; LANES],
+        wz: &[f64; LANES],
+        w2: &[f64; LANES],
+        out: &mut [[f64; LANES]; 3],
+    ) {
+        for l in 0..LANES {
+            let [cl, cd, cm] = smooth_core(self, wx[l], wz[l], w2[l]);
+            out[0][l] = cl;
+            out[1][l] = cd;
+            out[2][l] = cm;
+        }
     }
 }
 

@@ -7,7 +7,7 @@
 //! `v_i` is solved quasi-steadily inside each load evaluation: the thrust
 //! `T = F_w · n̂` of the wing strips depends on `v_i`, and `v_i` on `T`
 //! through [`induced_velocity`]; a safeguarded secant iteration on that
-//! scalar equation converges in a few strip passes.
+//! scalar equation converges in about four strip passes.
 
 use crate::model::aero::Loads;
 use crate::model::geometry::Geometry;
@@ -48,6 +48,21 @@ pub fn induced_velocity(thrust: f64, area: f64, axial: f64) -> f64 {
         0.5 * x + (0.25 * x * x + 1.0).sqrt()
     };
     vh * ratio
+}
+
+/// The induced speed on the windmill-brake branch when the thrust is the
+/// line `T = a + s v`: momentum theory `a + s v = 2 A v (V − v)` is then a
+/// quadratic, whose smaller root is the physical one. `None` when that
+/// root is not on the branch (`V < 2 v_h`) or does not exist.
+fn windmill_on_line(a: f64, s: f64, area: f64, axial: f64) -> Option<f64> {
+    let b = 2.0 * area * axial - s;
+    let disc = b * b - 8.0 * area * a;
+    if !(disc >= 0.0 && b > 0.0) {
+        return None;
+    }
+    let v = 2.0 * a / (b + disc.sqrt());
+    let t = a + s * v;
+    (v >= 0.0 && t > 0.0 && axial * axial >= 2.0 * t / area).then_some(v)
 }
 
 /// The disk a spinning wing sweeps.
@@ -189,53 +204,116 @@ impl Momentum {
         if g0 >= 0.0 || !g0.is_finite() {
             return (l0, state(0.0, t0));
         }
-        // g(0) < 0; find g(hi) > 0 (more inflow, less thrust, so g rises).
-        let (mut lo, mut glo) = (0.0, g0);
-        let mut hi = -g0;
-        let (mut ghi, mut lhi, mut thi) = eval(hi);
-        let mut expand = 0;
-        while ghi < 0.0 && expand < 60 {
-            lo = hi;
-            glo = ghi;
-            hi *= 2.0;
-            (ghi, lhi, thi) = eval(hi);
-            expand += 1;
-        }
-        if ghi < 0.0 || !ghi.is_finite() {
-            return (lhi, state(hi, thi));
-        }
-        let tol = 1e-14 * hi.max(axial.abs()).max(1e-300);
-        let (mut best, mut gbest, mut lbest, mut tbest) = (hi, ghi, lhi, thi);
-        // Illinois-style regula falsi: the secant inside the bracket, with
-        // the stale end's value halved so both ends move.
-        let mut side = 0i8;
-        for _ in 0..100 {
-            if gbest == 0.0 || hi - lo <= tol {
-                break;
+        // g(0) < 0. The thrust is a smooth, nearly linear function of v_i,
+        // while v(T) is not (a square root): so each step fits a line
+        // T(v) through the last two evaluations and solves v = v(T(v)) on
+        // that line exactly (a scalar fixed point, no strip pass), kept
+        // inside a bracket [lo, hi] with g(lo) < 0 < g(hi) (more inflow,
+        // less thrust: g rises) by falling back to bisection. The error
+        // falls superlinearly (each about a constant times the product of
+        // the last two); once small, the last two evaluations interpolate
+        // the loads at the final v_i without another pass.
+        let on_line = |vc: f64, tc: f64, slope: f64| {
+            if let Some(v) = windmill_on_line(tc - slope * vc, slope, area, axial) {
+                return v;
             }
-            let v = (lo * ghi - hi * glo) / (ghi - glo);
-            let v = if v > lo && v < hi { v } else { 0.5 * (lo + hi) };
-            let (g, l, t) = eval(v);
-            (best, gbest, lbest, tbest) = (v, g, l, t);
-            if g > 0.0 {
-                hi = v;
-                ghi = g;
-                if side == 1 {
-                    glo *= 0.5;
+            let mut v = vc;
+            for _ in 0..60 {
+                let next = induced_velocity(tc + slope * (v - vc), area, axial);
+                if (next - v).abs() <= 1e-15 * next.abs() {
+                    return next;
                 }
-                side = 1;
+                v = next;
+            }
+            v
+        };
+        // First guess: a blade whose thrust falls with the axial speed it
+        // sees, between a lift ∝ speed, T(0)(1 − v/V), and a drag ∝ speed²,
+        // T(0)(1 − v/V)²; both solve in closed form, and their mean brackets
+        // the strips closely.
+        let mut v1 = -g0;
+        if axial > 0.0 {
+            let linear = windmill_on_line(t0, -t0 / axial, area, axial);
+            let square = t0 * axial / (2.0 * area * axial * axial + t0);
+            if let Some(l) = linear {
+                v1 = 0.5 * (l + square);
+            }
+        }
+        let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
+        let mut prev = (0.0, g0, l0, t0);
+        let (g1, l1, t1) = eval(v1);
+        let mut cur = (v1, g1, l1, t1);
+        for _ in 0..60 {
+            let (vp, _, lp, tp) = prev;
+            let (vc, gc, lc, tc) = cur;
+            if gc < 0.0 {
+                lo = lo.max(vc);
             } else {
-                lo = v;
-                glo = g;
-                if side == -1 {
-                    ghi *= 0.5;
-                }
-                side = -1;
+                hi = hi.min(vc);
             }
-            if g.abs() <= tol {
+            if gc == 0.0 {
                 break;
             }
+            let mut v = if vc != vp {
+                on_line(vc, tc, (tc - tp) / (vc - vp))
+            } else {
+                f64::NAN
+            };
+            if !(v > lo && v < hi) {
+                v = if hi.is_finite() { 0.5 * (lo + hi) } else { 2.0 * vc.max(lo) };
+            }
+            // The interpolated loads are off by about ½ L'' (v − v_c)(v − v_p)
+            // and the next step would move v by about as much relative to
+            // the line's curvature: stop once that product is below 1e-11 v².
+            if (v - vc).abs() * (v - vp).abs() <= 1e-11 * v * v {
+                let k = (v - vc) / (vc - vp);
+                let loads = Loads {
+                    force: lc.force + k * (lc.force - lp.force),
+                    moment: lc.moment + k * (lc.moment - lp.moment),
+                };
+                return (loads, state(v, loads.force.dot(&n)));
+            }
+            let (g, l, t) = eval(v);
+            prev = cur;
+            cur = (v, g, l, t);
         }
-        (lbest, state(best, tbest))
+        let (v, _, l, _) = cur;
+        (l, state(v, l.force.dot(&n)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_secant_solve_converges_in_a_few_passes() {
+        // A wing whose thrust falls linearly and then quadratically with
+        // the inflow, as the strips' does: T(v) = T0 (1 − k v − m v²).
+        let m = Momentum {
+            tip: Vector3::new(0.0, 2.0, 0.0),
+            tip_loss: false,
+        };
+        let (t0, k, q) = (20.0, 0.2, 0.01);
+        let mut passes = 0;
+        let (l, st) = m.solve(
+            &Vector3::new(0.0, 0.0, -3.0),
+            &Vector3::new(0.0, 0.0, 3.5),
+            &Vector3::new(0.0, 0.0, -1.0),
+            |ue, _| {
+                passes += 1;
+                let v = ue.z + 3.0;
+                Loads {
+                    force: Vector3::new(0.0, 0.0, t0 * (1.0 - k * v - q * v * v)),
+                    moment: Vector3::zeros(),
+                }
+            },
+        );
+        assert!(passes <= 5, "{passes} passes");
+        let momentum = 2.0 * st.area * st.v_i * (st.axial - st.v_i);
+        assert!((momentum / st.thrust - 1.0).abs() < 1e-12);
+        assert!((l.force.z / st.thrust - 1.0).abs() < 1e-15);
+        let v = st.v_i;
+        assert!((st.thrust / (t0 * (1.0 - k * v - q * v * v)) - 1.0).abs() < 1e-13);
     }
 }
