@@ -8,6 +8,7 @@ mod progress;
 mod run;
 mod steady;
 mod sweep;
+mod validate;
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -39,6 +40,8 @@ enum Command {
     Frontier(orbit::FrontierArgs),
     /// Classify every point of a 2-D sweep as steady, oscillating, unresolved or none.
     Regime(orbit::RegimeArgs),
+    /// Judge the physics variants against measured samaras (docs/MODEL.md §11.7).
+    Validate(validate::ValidateArgs),
     /// Draw the figures and report.html of an existing run or sweep folder.
     Plot {
         /// The folder (written by samara run, sweep or study).
@@ -103,6 +106,7 @@ fn main() -> ExitCode {
         Command::Orbit(args) => orbit::orbit(&args),
         Command::Frontier(args) => orbit::frontier(&args),
         Command::Regime(args) => orbit::regime(&args),
+        Command::Validate(args) => validate::validate(&args),
         Command::Continue(args) => steady::continue_(&args),
         Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),

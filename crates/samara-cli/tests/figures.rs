@@ -191,6 +191,7 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
         "--out",
         &s(&d("cont")),
     ]);
+    ok(&["validate", "--quiet", "--out", &s(&d("validate"))]);
     // Sweeps with a key of words: alone (the words on the x axis), and
     // beside a numeric key (one line per word).
     let t20 = "integrator.t_end=20";
@@ -225,7 +226,7 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
     let mut problems = Vec::new();
     let mut n = 0;
     for f in [
-        "run", "timestep", "strips", "rodpos", "cont", "words", "lines",
+        "run", "timestep", "strips", "rodpos", "cont", "words", "lines", "validate",
     ] {
         n += check_folder(&d(f), &mut problems);
     }

@@ -44,13 +44,18 @@ fn bench_loads(c: &mut Criterion) {
     // The optional terms of MODEL §11, each alone and all together, with
     // gravity along the spin axis as in autorotation.
     let down = -w.normalize();
-    let terms: [(&str, fn(&mut Config)); 7] = [
-        ("smooth_polar", |c| c.aero.polar = PolarKind::Dickinson1999Smooth),
+    type Set = fn(&mut Config);
+    let terms: [(&str, Set); 7] = [
+        ("smooth_polar", |c| {
+            c.aero.polar = PolarKind::Dickinson1999Smooth
+        }),
         ("nut_drag", |c| c.aero.nut_drag = true),
         ("rod_drag", |c| c.aero.rod_drag = true),
         ("spanwise_friction", |c| c.aero.spanwise_friction = true),
         ("inflow", |c| c.aero.inflow = InflowKind::Momentum),
-        ("samara_plus_terms", |c| c.aero = Config::preset("samara-plus").unwrap().aero),
+        ("samara_plus_terms", |c| {
+            c.aero = Config::preset("samara-plus").unwrap().aero
+        }),
         ("samara_plus_with_tip_loss", |c| {
             c.aero = Config::preset("samara-plus").unwrap().aero;
             c.aero.tip_loss = true;

@@ -4,7 +4,8 @@
 //! properties) → [`aero`] (blade-element strips over a [`polar`], plus the
 //! optional [`terms`] of MODEL §11) are built once, in that order, into a
 //! [`seed::Seed`]. [`smooth_polar`] is the full-circle polar without jumps;
-//! [`thesis`] holds the published values the reports compare against.
+//! [`thesis`] and [`measured`] hold the published values the reports
+//! compare against.
 //!
 //! May use: [`crate::config`], [`crate::error`], [`crate::table`]. Nothing
 //! here knows about time, flights, sweeps or files of results.
@@ -12,6 +13,7 @@
 pub mod aero;
 pub mod geometry;
 pub mod mass;
+pub mod measured;
 pub mod polar;
 pub mod seed;
 pub mod smooth_polar;

@@ -568,6 +568,12 @@ pub(crate) enum Swatch {
     Stroke(RGBColor, u32),
     /// An open circle (a marked point).
     Ring,
+    /// A filled circle of a colour.
+    Dot(RGBColor),
+    /// A triangle marker of a colour.
+    Triangle(RGBColor),
+    /// A cross marker of a colour.
+    Cross(RGBColor),
 }
 
 /// A legend drawn in rows in its own strip of the figure, so that it never
@@ -600,6 +606,15 @@ pub(crate) fn legend_row<DB: DrawingBackend>(
                 .map_err(de)?,
             Swatch::Ring => area
                 .draw(&Circle::new((x + 7, y), 5, BLACK.stroke_width(2)))
+                .map_err(de)?,
+            Swatch::Dot(c) => area
+                .draw(&Circle::new((x + 7, y), 5, c.filled()))
+                .map_err(de)?,
+            Swatch::Triangle(c) => area
+                .draw(&TriangleMarker::new((x + 7, y), 6, c.filled()))
+                .map_err(de)?,
+            Swatch::Cross(c) => area
+                .draw(&Cross::new((x + 7, y), 5, c.stroke_width(2)))
                 .map_err(de)?,
         }
         area.draw(&Text::new(text.clone(), (x + 24, y - 6), font.clone()))

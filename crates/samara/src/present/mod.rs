@@ -35,6 +35,8 @@ mod stability_maps;
 pub use stability_maps::*;
 mod branch;
 pub use branch::*;
+mod validation;
+pub use validation::*;
 
 /// Draws whatever the folder holds (a run or a sweep). A failure inside
 /// the drawing library (it panics on some degenerate inputs) becomes an
@@ -65,9 +67,15 @@ pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
         guarded(branch_figures)
     } else if dir.join("frontier.json").exists() {
         guarded(|d| Ok(vec![frontier_figure(d)?]))
+    } else if dir.join("validation.json").exists() {
+        guarded(|d| {
+            let figs = vec![validation_figure(d)?];
+            write_index(d, &figs)?;
+            Ok(figs)
+        })
     } else {
         Err(Error::Request(format!(
-            "{}: neither a run folder (summary.json), a sweep folder (sweep.json) nor a continuation folder (branch.csv)",
+            "{}: neither a run folder (summary.json), a sweep folder (sweep.json), a continuation folder (branch.csv), a frontier (frontier.json) nor a validation (validation.json)",
             dir.display()
         )))
     }

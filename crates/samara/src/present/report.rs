@@ -330,6 +330,80 @@ pub fn frontier_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     write(dir, &page("samara frontier", &b))
 }
 
+/// Writes `report.html` for a validation folder (`samara validate`).
+pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let v = read_record(&dir.join("validation.json"))?;
+    let mut b = String::new();
+    let _ = writeln!(
+        b,
+        "<h1>samara validate: the model beside measured samaras</h1><p><code>{}</code></p>\
+         <p>Steady flight from rest of each physics variant (docs/MODEL.md §11), and the \
+         maple envelope of the thesis's Table 3.1 (§11.7). A miss is the distance outside \
+         the envelope (0 inside). Data: <a href=\"validation.csv\">validation.csv</a>.</p>",
+        esc(v["command"].as_str().unwrap_or(""))
+    );
+    let q = ["w_d", "Ω", "λ", "β [deg]", "|θ| [deg]"];
+    let _ = write!(b, "<table><tr><th>variant</th><th>outcome</th>");
+    for h in q {
+        let _ = write!(b, "<th>{h}</th>");
+    }
+    let _ = writeln!(b, "<th>equilibrium</th><th>inside</th></tr>");
+    for j in v["variants"].as_array().cloned().unwrap_or_default() {
+        let _ = write!(
+            b,
+            "<tr><td>{}</td><td>{}</td>",
+            esc(j["name"].as_str().unwrap_or("")),
+            esc(j["outcome"].as_str().unwrap_or(""))
+        );
+        for k in 0..5 {
+            let val = &j["values"][k];
+            let miss = j["misses"][k].as_f64().unwrap_or(0.0);
+            let cell = if val.is_null() {
+                "–".to_string()
+            } else if miss != 0.0 {
+                format!("{} <small>({:+.3})</small>", num(val), miss)
+            } else {
+                num(val)
+            };
+            let _ = write!(b, "<td>{cell}</td>");
+        }
+        let _ = writeln!(
+            b,
+            "<td>{}</td><td>{}</td></tr>",
+            esc(j["equilibrium"]["stability"].as_str().unwrap_or("none")),
+            if j["in_envelope"].as_bool() == Some(true) {
+                "yes"
+            } else {
+                "no"
+            }
+        );
+    }
+    let _ = writeln!(
+        b,
+        "</table><h2>Measured</h2><table><tr><th>source</th><th>species</th><th>Re</th>"
+    );
+    for h in q {
+        let _ = write!(b, "<th>{h}</th>");
+    }
+    let _ = writeln!(b, "</tr>");
+    for m in v["measured"].as_array().cloned().unwrap_or_default() {
+        let _ = write!(
+            b,
+            "<tr><td>{}</td><td><i>{}</i></td><td>{}</td>",
+            esc(m["source"].as_str().unwrap_or("")),
+            esc(m["species"].as_str().unwrap_or("")),
+            num(&m["re"])
+        );
+        for k in ["w_d", "omega", "lambda", "beta_deg", "theta_abs_deg"] {
+            let _ = write!(b, "<td>{}</td>", num(&m[k]));
+        }
+        let _ = writeln!(b, "</tr>");
+    }
+    let _ = writeln!(b, "</table><h2>Figure</h2>");
+    b += &figures_html(dir, figs)?;
+    write(dir, &page("samara validate", &b))
+}
+
 /// Draws the figures of a run, sweep or continuation folder and writes its
 /// report.
 pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
@@ -340,6 +414,8 @@ pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
         sweep_report(dir, &figs)?
     } else if dir.join("branch.csv").exists() {
         branch_report(dir, &figs)?
+    } else if dir.join("validation.json").exists() {
+        validation_report(dir, &figs)?
     } else {
         frontier_report(dir, &figs)?
     };

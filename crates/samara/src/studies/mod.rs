@@ -4,7 +4,8 @@
 //! a sweep folder; [`evaluate`] says what one grid point computes (a time
 //! simulation, optionally with the steady solver); [`builtin`] defines the
 //! thesis's studies over the engine; [`regime`] classifies the points of a
-//! 2-D sweep as steady, oscillating or none.
+//! 2-D sweep as steady, oscillating or none; [`validation`] judges physics
+//! variants against measured samaras.
 //!
 //! May use: [`crate::stability`], [`crate::flight`], [`crate::model`] and
 //! the foundation.
@@ -13,3 +14,4 @@ pub mod builtin;
 pub mod engine;
 pub mod evaluate;
 pub mod regime;
+pub mod validation;

@@ -260,7 +260,11 @@ impl Momentum {
                 f64::NAN
             };
             if !(v > lo && v < hi) {
-                v = if hi.is_finite() { 0.5 * (lo + hi) } else { 2.0 * vc.max(lo) };
+                v = if hi.is_finite() {
+                    0.5 * (lo + hi)
+                } else {
+                    2.0 * vc.max(lo)
+                };
             }
             // The interpolated loads are off by about ½ L'' (v − v_c)(v − v_p)
             // and the next step would move v by about as much relative to

@@ -29,6 +29,9 @@ pub enum Study {
     FixedCg,
     /// The principal-axis angle varied with moments and CG held.
     Gamma,
+    /// Every on/off combination of the optional terms of MODEL §11 on
+    /// both thesis presets, judged against the measured envelope.
+    Physics,
 }
 
 /// Names, in the order they are listed.
@@ -39,6 +42,7 @@ pub const STUDIES: &[&str] = &[
     "rod-mass",
     "fixed-cg",
     "gamma",
+    "physics",
 ];
 
 impl Study {
@@ -51,6 +55,7 @@ impl Study {
             "rod-mass" => Study::RodMass,
             "fixed-cg" => Study::FixedCg,
             "gamma" => Study::Gamma,
+            "physics" => Study::Physics,
             other => {
                 return Err(Error::Request(format!(
                     "unknown study `{other}` (known: {})",
@@ -69,6 +74,7 @@ impl Study {
             Study::RodMass => "rod-mass",
             Study::FixedCg => "fixed-cg",
             Study::Gamma => "gamma",
+            Study::Physics => "physics",
         }
     }
 
@@ -77,7 +83,7 @@ impl Study {
     /// geometry, so they start from `thesis-geometry`.
     pub fn default_preset(self) -> &'static str {
         match self {
-            Study::Timestep | Study::Strips => "thesis",
+            Study::Timestep | Study::Strips | Study::Physics => "thesis",
             _ => "thesis-geometry",
         }
     }
@@ -253,6 +259,26 @@ fn run_inner(
                 sweeps: vec![o],
             })
         }
+        Study::Physics => {
+            // Stability needs the equilibrium: the steady columns are on.
+            let sim = Simulate { steady: true };
+            let s1 = sweep("physics", base.clone(), physics_axes());
+            let o1 = s1.run(&sim, dir, opts, progress)?;
+            // Tip loss applies only with inflow: its combinations apart.
+            let tip = base.with_overrides(&["aero.inflow=\"momentum\"", "aero.tip_loss=true"])?;
+            let mut axes = physics_axes();
+            axes.pop();
+            let s2 = sweep("physics/tip-loss", tip, axes);
+            let o2 = s2.run(&sim, &dir.join("tip-loss"), opts, progress)?;
+            let mut text = "the four terms on and off (inflow without tip loss):\n".to_string();
+            text += &summarize_physics(&o1.table);
+            text += "\nwith momentum inflow and tip loss:\n";
+            text += &summarize_physics(&o2.table);
+            Ok(StudyReport {
+                text,
+                sweeps: vec![o1, o2],
+            })
+        }
         Study::Timestep => {
             let ev = TimestepEval::new(base)?;
             let axes = vec![
@@ -275,6 +301,22 @@ pub fn rod_position_axes() -> Vec<Axis> {
     vec![
         Axis::numbers("geometry.rod.dx", (0..21).map(|i| 0.015 * i as f64)),
         Axis::numbers("geometry.rod.dy", (0..18).map(|j| 0.025 * j as f64)),
+    ]
+}
+
+/// Both thesis presets × each of the four switchable terms of MODEL §11
+/// on or off (the inflow as `none` or `momentum`).
+pub fn physics_axes() -> Vec<Axis> {
+    let on_off = |key: &str| Axis {
+        key: key.to_string(),
+        values: vec![toml::Value::Boolean(false), toml::Value::Boolean(true)],
+    };
+    vec![
+        Axis::words("preset", &["thesis", "thesis-geometry"]),
+        on_off("aero.nut_drag"),
+        on_off("aero.rod_drag"),
+        on_off("aero.spanwise_friction"),
+        Axis::words("aero.inflow", &["none", "momentum"]),
     ]
 }
 

@@ -245,3 +245,90 @@ pub(crate) fn summarize_strips(t: &Table) -> String {
     }
     s
 }
+
+/// Summary of the physics study: one line per valid combination, with the
+/// flight's steady values marked against the maple envelope (`+` above,
+/// `-` below) and the equilibrium's stability.
+pub fn summarize_physics(t: &Table) -> String {
+    use crate::model::measured::Envelope;
+    let env = Envelope::maples();
+    let mut s = counts(t) + "\n";
+    let _ = writeln!(
+        s,
+        "  {:<16} {:>4} {:>4} {:>4} {:>9} {:>4}  {:<17} {:>6} {:>6} {:>6} {:>6} {:>7}  equilibrium",
+        "preset",
+        "nut",
+        "rod",
+        "fric",
+        "inflow",
+        "tip",
+        "outcome",
+        "w_d",
+        "Omega",
+        "lambda",
+        "beta",
+        "|theta|"
+    );
+    let mut inside = 0;
+    for r in 0..t.rows.len() {
+        let text = |k: &str| t.text(r, k).unwrap_or("").to_string();
+        if text("outcome") == "invalid" {
+            continue;
+        }
+        let yes = |k: &str| if text(k) == "true" { "on" } else { "-" };
+        let vals = [
+            t.num(r, "w_d"),
+            t.num(r, "omega"),
+            t.num(r, "lambda"),
+            t.num(r, "beta_deg"),
+            t.num(r, "theta_deg").map(f64::abs),
+        ];
+        let auto = is_auto(t, r);
+        let miss = env.misses(&vals);
+        if auto && miss.iter().all(|m| m == &Some(0.0)) {
+            inside += 1;
+        }
+        let cells: Vec<String> = (0..5)
+            .map(|k| match (auto, vals[k], miss[k]) {
+                (true, Some(v), Some(m)) if m > 0.0 => format!("{v:.2}+"),
+                (true, Some(v), Some(m)) if m < 0.0 => format!("{v:.2}-"),
+                (true, Some(v), _) => format!("{v:.2} "),
+                _ => "- ".into(),
+            })
+            .collect();
+        let eq = match text("eq_status").as_str() {
+            "converged" if text("eq_stable") == "true" => "stable",
+            "converged" => "unstable",
+            _ => "none",
+        };
+        let _ = writeln!(
+            s,
+            "  {:<16} {:>4} {:>4} {:>4} {:>9} {:>4}  {:<17} {:>6} {:>6} {:>6} {:>6} {:>7}  {eq}",
+            text("preset"),
+            yes("aero.nut_drag"),
+            yes("aero.rod_drag"),
+            yes("aero.spanwise_friction"),
+            if text("aero.inflow").is_empty() {
+                "momentum".to_string()
+            } else {
+                text("aero.inflow")
+            },
+            if text("aero.inflow").is_empty() {
+                "on"
+            } else {
+                "-"
+            },
+            text("outcome"),
+            cells[0],
+            cells[1],
+            cells[2],
+            cells[3],
+            cells[4]
+        );
+    }
+    let _ = writeln!(
+        s,
+        "  (+ above, - below the maple envelope) {inside} combination(s) inside on all five"
+    );
+    s
+}

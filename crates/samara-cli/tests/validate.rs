@@ -1,0 +1,110 @@
+//! `samara validate` and `samara study physics`: the model's variants set
+//! beside the thesis's Table 3.1 of measured samaras (docs/MODEL.md §11.7,
+//! copied here: Green 1980; Azuma & Yasuda 1989; Yasuda & Azuma 1997;
+//! Salcedo & Vargas 2013; Arranz et al. 2018).
+
+mod common;
+use common::samara;
+
+#[test]
+fn validate_sets_the_variants_beside_the_measured_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("v");
+    let (code, text, err) = samara(&[
+        "validate",
+        "--json",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // The measured rows, as the thesis's Table 3.1 prints them.
+    let m = v["measured"].as_array().unwrap();
+    assert_eq!(m.len(), 11);
+    let rubrum = m.iter().find(|r| r["species"] == "Acer rubrum").unwrap();
+    assert_eq!(rubrum["w_d"], 1.49);
+    assert_eq!(rubrum["beta_deg"], 36.3);
+    let env = &v["envelope"];
+    assert_eq!(env[0], serde_json::json!([1.49, 2.46]));
+    assert_eq!(env[1], serde_json::json!([4.47, 8.54]));
+    assert_eq!(env[4], serde_json::json!([0.9, 12.6]));
+    // The thesis variant is the thesis run: w_d 2.79260 (MODEL §8), too
+    // fast by w_d − 2.46, too slow in spin by Ω − 4.47.
+    let vs = v["variants"].as_array().unwrap();
+    let thesis = vs.iter().find(|j| j["name"] == "thesis").unwrap();
+    assert_eq!(thesis["outcome"], "autorotating");
+    let w = thesis["values"][0].as_f64().unwrap();
+    assert!((w - 2.79260).abs() < 1e-3, "{w}");
+    let miss = thesis["misses"][0].as_f64().unwrap();
+    assert!((miss - (w - 2.46)).abs() < 1e-12);
+    let om = thesis["values"][1].as_f64().unwrap();
+    assert!((thesis["misses"][1].as_f64().unwrap() - (om - 4.47)).abs() < 1e-12);
+    assert_eq!(thesis["misses"][3], 0.0, "β 17° is inside 9–36.3°");
+    assert_eq!(thesis["in_envelope"], false);
+    // The exact-inertia seed tumbles, and every variant is there.
+    let tg = vs.iter().find(|j| j["name"] == "thesis-geometry").unwrap();
+    assert_eq!(tg["outcome"], "not_autorotating");
+    assert!(tg["values"].is_null());
+    for name in [
+        "+nut drag",
+        "+rod drag",
+        "+spanwise friction",
+        "+inflow",
+        "samara-plus",
+    ] {
+        assert!(vs.iter().any(|j| j["name"] == name), "{name}");
+    }
+    // The files, the figure and the report.
+    for f in [
+        "validation.csv",
+        "validation.json",
+        "validation.svg",
+        "validation.png",
+        "report.html",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let csv = std::fs::read_to_string(out.join("validation.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 11 + vs.len());
+    assert!(csv.contains("\"Arranz et al. (2018), DNS\""));
+}
+
+#[test]
+fn validate_refuses_to_write_into_a_run_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    common::short_run(dir.path());
+    let before = std::fs::read_dir(dir.path()).unwrap().count();
+    let (code, _, err) = samara(&["validate", "--quiet", "--out", dir.path().to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("holds a run"), "{err}");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), before);
+}
+
+#[test]
+fn study_physics_runs_every_combination_on_both_presets() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p");
+    let (code, text, err) = samara(&[
+        "study",
+        "physics",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("32 points: 16 autorotating"), "{text}");
+    assert!(text.contains("16 points: 8 autorotating"), "{text}");
+    let t = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let tip = std::fs::read_to_string(out.join("tip-loss/results.csv")).unwrap();
+    assert_eq!(t.lines().count(), 33);
+    assert_eq!(tip.lines().count(), 17);
+    // The all-off thesis row is the thesis seed (MODEL §8 w_d 2.79260,
+    // here from a run stopped once steady).
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("thesis ") && l.contains(" -    -    -      none"))
+        .expect("the all-off thesis row");
+    assert!(line.contains("2.79+") && line.contains("stable"), "{line}");
+    assert!(text.contains("0 combination(s) inside on all five"));
+}
