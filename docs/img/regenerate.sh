@@ -13,4 +13,6 @@ cp out/readme-homotopy/branch.png docs/img/homotopy-branch.png
 cargo run --release -q -- frontier --quiet --sweep out/readme-rod-position --out out/readme-frontier >/dev/null
 cargo run --release -q -- regime out/readme-rod-position --quiet >/dev/null
 cp out/readme-rod-position/regime.png docs/img/rod-position-regime.png
+cargo run --release -q -- validate --quiet --out out/readme-validate >/dev/null
+cp out/readme-validate/validation.png docs/img/validation.png
 echo "docs/img updated"
