@@ -404,3 +404,69 @@ fn bad_optional_physics_values_exit_2_naming_the_key() {
     }
     assert!(!out.exists(), "nothing is written for a bad configuration");
 }
+
+#[test]
+fn a_run_with_inflow_reports_its_disk_and_the_strips_induced_velocity() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |name: &str, tip: bool| {
+        let out = dir.path().join(name);
+        let tip = format!("aero.tip_loss={tip}");
+        let (code, _, err) = samara(&[
+            "run",
+            "--quiet",
+            "--no-plots",
+            "--set",
+            "aero.inflow=\"momentum\"",
+            "--set",
+            &tip,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    // A steady run: the disk of its last state is the steady one.
+    let out = run("steady", false);
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["regime"], "steady");
+    let i = &s["inflow"];
+    let (v_i, r_d, t, ct) = (
+        i["v_i"].as_f64().unwrap(),
+        i["disk_radius"].as_f64().unwrap(),
+        i["thrust"].as_f64().unwrap(),
+        i["thrust_coefficient"].as_f64().unwrap(),
+    );
+    let w_d = s["steady"]["w_d"].as_f64().unwrap();
+    let omega = s["steady"]["omega_abs"].as_f64().unwrap();
+    assert!((i["v_i_over_w_d"].as_f64().unwrap() - v_i / w_d).abs() < 1e-12);
+    // The disk is about the span from G (2.17 c tip, CG near the root).
+    assert!(r_d > 1.5 && r_d < 2.2, "{r_d}");
+    // C_T = T / (π R_d² (|ω| R_d)²).
+    let ct_steady = t / (std::f64::consts::PI * r_d.powi(2) * (omega * r_d).powi(2));
+    assert!((ct / ct_steady - 1.0).abs() < 5e-3, "{ct} vs {ct_steady}");
+    // In steady descent the thrust carries the net weight, nearly all of it
+    // (the rest is the strips' drag off the axis).
+    // Net weight rho m_s − V_s with rho = 300 (MODEL §6).
+    let weight = 300.0 * s["mass"]["mass"]["total"].as_f64().unwrap()
+        - s["mass"]["volume"].as_f64().unwrap();
+    assert!(
+        (t / weight - 1.0).abs() < 0.01,
+        "thrust {t} vs net weight {weight}"
+    );
+    let span = std::fs::read_to_string(run("tip", true).join("span.csv")).unwrap();
+    let mut lines = span.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(&head[head.len() - 2..], &["v_i", "tip_factor"]);
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 100);
+    let n = head.len();
+    assert!(rows
+        .iter()
+        .all(|r| (r[n - 2] - rows[0][n - 2]).abs() < 1e-15 && r[n - 2] > 0.0));
+    // Prandtl's factor falls toward the tip, from nearly 1 at the root.
+    assert!(rows[0][n - 1] > 0.99 && rows[99][n - 1] < 0.2);
+    assert!(rows.windows(2).skip(10).all(|w| w[1][n - 1] <= w[0][n - 1]));
+}

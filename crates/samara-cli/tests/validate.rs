@@ -108,3 +108,91 @@ fn study_physics_runs_every_combination_on_both_presets() {
     assert!(line.contains("2.79+") && line.contains("stable"), "{line}");
     assert!(text.contains("0 combination(s) inside on all five"));
 }
+
+/// The optional terms enter the equilibrium solvers as they enter the
+/// flight: with the `samara-plus` physics, every rod-mass fraction at which
+/// a drop from rest autorotates (simulation) has a stable equilibrium on
+/// the continued branch with the same descent speed (continuation), two
+/// routes through the same load function.
+#[test]
+fn with_the_full_physics_the_continued_branch_holds_every_simulated_autorotation() {
+    let dir = tempfile::tempdir().unwrap();
+    let (s, c) = (dir.path().join("s"), dir.path().join("c"));
+    let (code, _, err) = samara(&[
+        "study",
+        "rod-mass",
+        "--preset",
+        "samara-plus",
+        "--quiet",
+        "--out",
+        s.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = samara(&[
+        "continue",
+        "--param",
+        "geometry.rod.mass_fraction=0:0.5",
+        "--preset",
+        "samara-plus",
+        "--quiet",
+        "--out",
+        c.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let read = |p: std::path::PathBuf| {
+        let text = std::fs::read_to_string(p).unwrap();
+        let mut l = text.lines();
+        let head: Vec<String> = l.next().unwrap().split(',').map(str::to_string).collect();
+        let rows: Vec<Vec<String>> = l
+            .map(|r| r.split(',').map(str::to_string).collect())
+            .collect();
+        (head, rows)
+    };
+    let (sh, sr) = read(s.join("results.csv"));
+    let (bh, br) = read(c.join("branch.csv"));
+    let col = |h: &[String], n: &str| h.iter().position(|x| x == n).unwrap();
+    let (sf, so, sw) = (
+        col(&sh, "geometry.rod.mass_fraction"),
+        col(&sh, "outcome"),
+        col(&sh, "w_d"),
+    );
+    let (bp, bs, bw, bb) = (
+        col(&bh, "p"),
+        col(&bh, "stable"),
+        col(&bh, "w_d"),
+        col(&bh, "beta_deg"),
+    );
+    let mut checked = 0;
+    for r in sr.iter().filter(|r| r[so] == "autorotating") {
+        let f: f64 = r[sf].parse().unwrap();
+        let w: f64 = r[sw].parse().unwrap();
+        // The branch points within 0.01 of f, on the autorotation sheet
+        // (not the span-first states near β = 85°).
+        let near: Vec<&Vec<String>> = br
+            .iter()
+            .filter(|b| {
+                let p: f64 = b[bp].parse().unwrap();
+                let beta: f64 = b[bb].parse().unwrap();
+                (p - f).abs() < 0.01 && beta < 60.0
+            })
+            .collect();
+        assert!(!near.is_empty(), "no branch point near f = {f}");
+        for b in &near {
+            assert_eq!(b[bs], "true", "unstable branch point near f = {f}");
+        }
+        let wb: f64 = near
+            .iter()
+            .min_by(|a, b| {
+                let d = |x: &Vec<String>| (x[bp].parse::<f64>().unwrap() - f).abs();
+                d(a).total_cmp(&d(b))
+            })
+            .map(|b| b[bw].parse().unwrap())
+            .unwrap();
+        assert!(
+            (wb / w - 1.0).abs() < 0.01,
+            "f = {f}: branch w_d {wb} vs flight {w}"
+        );
+        checked += 1;
+    }
+    assert!(checked >= 15, "{checked} autorotating fractions");
+}
