@@ -69,7 +69,7 @@ pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
         guarded(|d| Ok(vec![frontier_figure(d)?]))
     } else if dir.join("validation.json").exists() {
         guarded(|d| {
-            let figs = vec![validation_figure(d)?];
+            let figs = vec![validation_figure(d)?, polar_figure(d)?];
             write_index(d, &figs)?;
             Ok(figs)
         })

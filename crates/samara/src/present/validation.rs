@@ -243,3 +243,85 @@ pub fn validation_figure(dir: &Path) -> Result<FigureInfo> {
     });
     Ok(info)
 }
+
+/// Draws `polars.svg`/`.png`: `dickinson1999` and `dickinson1999-smooth`
+/// over the whole circle, `C_L` and `C_D` (docs/MODEL.md §5.1, §11.6).
+pub fn polar_figure(dir: &Path) -> Result<FigureInfo> {
+    use crate::model::polar::{Dickinson1999, Polar};
+    use crate::model::smooth_polar::Dickinson1999Smooth;
+    let plain = Polar::Dickinson1999(Dickinson1999 { cm: -0.01 });
+    let smooth = Polar::Dickinson1999Smooth(Dickinson1999Smooth::new(-0.01));
+    // Sampled finely, and split where the plain fits jump so that the
+    // jumps are drawn as jumps.
+    let curve = |p: &Polar, k: usize| -> Vec<Vec<(f64, f64)>> {
+        let mut parts = vec![Vec::new()];
+        let mut prev: Option<f64> = None;
+        for i in 0..=1440 {
+            let a = -180.0 + 0.25 * i as f64;
+            let v = p.at_alpha(a.to_radians())[k];
+            if prev.is_some_and(|q| (v - q).abs() > 0.05) {
+                parts.push(Vec::new());
+            }
+            parts.last_mut().expect("a part").push((a, v));
+            prev = Some(v);
+        }
+        parts
+    };
+    let name = "polars";
+    let info = render!(dir, name, (1200, 520), |root| {
+        let (top, bottom) = root.split_vertically(470);
+        let halves = top.split_evenly((1, 2));
+        let mut panels = Vec::new();
+        for (k, area) in halves.iter().enumerate() {
+            let (title, yd, (y0, y1)) = if k == 0 {
+                ("lift coefficient", "C_L [-]", (-2.2, 2.2))
+            } else {
+                ("drag coefficient", "C_D [-]", (0.0, 3.8))
+            };
+            let mut chart = ChartBuilder::on(area)
+                .caption(title, ("sans-serif", 18))
+                .margin(14)
+                .x_label_area_size(45)
+                .y_label_area_size(60)
+                .build_cartesian_2d(-180.0..180.0, y0..y1)
+                .map_err(de)?;
+            chart
+                .configure_mesh()
+                .light_line_style(TRANSPARENT)
+                .x_labels(9)
+                .x_label_formatter(&|v| tick_label(*v))
+                .y_label_formatter(&|v| tick_label(*v))
+                .x_desc("angle of attack alpha [deg]")
+                .y_desc(yd)
+                .label_style(("sans-serif", 13))
+                .draw()
+                .map_err(de)?;
+            for part in curve(&plain, k) {
+                chart
+                    .draw_series(LineSeries::new(part, GREY_.stroke_width(4)))
+                    .map_err(de)?;
+            }
+            for part in curve(&smooth, k) {
+                chart
+                    .draw_series(LineSeries::new(part, ORANGE_.stroke_width(2)))
+                    .map_err(de)?;
+            }
+            let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+            panels.push(Panel::at(title, (pxr, pyr), [-180.0, 180.0], [y0, y1], false, [y0, y1]));
+        }
+        legend_row(
+            &bottom,
+            20,
+            &[
+                (Swatch::Stroke(GREY_, 4), "dickinson1999 (the fits folded to the circle; jumps at 0, ±90, ±180 deg)".to_string()),
+                (Swatch::Stroke(ORANGE_, 2), "dickinson1999-smooth (blended into a flat plate within 10 deg of them)".to_string()),
+            ],
+        )?;
+        Ok(FigureInfo::new(
+            name,
+            "The default polar and its smooth version over the whole circle",
+            panels,
+        ))
+    });
+    Ok(info)
+}
