@@ -113,6 +113,30 @@ pub fn table(r: &RunReport) -> String {
     if let Some(e) = &r.early_stop {
         let _ = writeln!(s, "stopped early: {e}");
     }
+    if let Some(l) = &r.landing {
+        match (l.x, l.y, l.distance, l.time) {
+            (Some(x), Some(y), Some(d), Some(t)) => {
+                let _ = writeln!(
+                    s,
+                    "landing: {d:.3} c from the release point at (x, y) = ({x:.3}, {y:.3}), after t = {t:.3} (released {:.1} c up, mean descent {:.4}){}",
+                    l.release_height,
+                    l.mean_descent.unwrap_or(f64::NAN),
+                    l.si.as_ref().map_or(String::new(), |v| format!(
+                        "; {:.3} m after {:.3} s",
+                        v["distance_m"].as_f64().unwrap_or(f64::NAN),
+                        v["time_s"].as_f64().unwrap_or(f64::NAN)
+                    ))
+                );
+            }
+            _ => {
+                let _ = writeln!(
+                    s,
+                    "landing: none: the seed had not reached the ground {:.1} c below by t = {:.2} (raise integrator.t_end)",
+                    l.release_height, r.t_final
+                );
+            }
+        }
+    }
     let _ = writeln!(
         s,
         "flight:  t = {:.2}, {:.2} revolutions, {} steps of {} ({} right-hand sides), {:.1} ms wall with output",

@@ -80,6 +80,10 @@ pub struct Config {
     pub analysis: AnalysisConfig,
     /// What a run writes (`[output]`).
     pub output: OutputConfig,
+    /// The ambient air (`[wind]`).
+    pub wind: WindConfig,
+    /// Release height and attitude (`[release]`).
+    pub release: ReleaseConfig,
     /// Optional dimensional scales for SI output (`[units]`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub units: Option<UnitsConfig>,
@@ -105,6 +109,8 @@ impl Config {
             integrator: IntegratorConfig::default(),
             analysis: AnalysisConfig::default(),
             output: OutputConfig::default(),
+            wind: WindConfig::default(),
+            release: ReleaseConfig::default(),
             units: None,
         };
         match name {
@@ -128,6 +134,16 @@ impl Config {
             }
         }
         Ok(cfg)
+    }
+
+    /// The release height in `c` (from `release.height`, or
+    /// `release.height_m` over `units.chord_m`), if the flight has a ground.
+    pub fn release_height(&self) -> Option<f64> {
+        match (self.release.height, self.release.height_m, &self.units) {
+            (Some(h), _, _) => Some(h),
+            (None, Some(m), Some(u)) => Some(m / u.chord_m),
+            _ => None,
+        }
     }
 
     /// Case name: `name` if set, else the preset.

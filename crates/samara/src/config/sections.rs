@@ -523,3 +523,106 @@ impl Default for UnitsConfig {
         }
     }
 }
+
+/// Mean wind profile in `wind.model` (MODEL §12.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum WindModel {
+    /// Still air (the thesis).
+    #[default]
+    None,
+    /// The same wind everywhere: `wind.speed` toward `wind.direction_deg`.
+    Uniform,
+    /// Neutral surface layer, `U(Z) = (u*/κ) ln((Z − d)/z_0)`.
+    Log,
+    /// Power law, `U(Z) = U_ref (Z/Z_ref)^p`.
+    Power,
+}
+
+/// Turbulence model in `wind.turbulence` (MODEL §12.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum TurbulenceKind {
+    /// No fluctuations.
+    #[default]
+    None,
+    /// Independent Ornstein–Uhlenbeck velocity fluctuations along the path.
+    Ou,
+}
+
+/// `[wind]`: the ambient air (MODEL §12). Heights above the ground `Z` and
+/// lengths in `c`, speeds in `sqrt(g c)`, times in `sqrt(c/g)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WindConfig {
+    /// `"none"` (default), `"uniform"`, `"log"` or `"power"`.
+    pub model: WindModel,
+    /// Uniform speed, or `U_ref` at `z_ref` for `"power"`. Default 0.
+    pub speed: f64,
+    /// Direction the air moves toward, from `x_L` toward `y_L` [deg].
+    /// Default 0.
+    pub direction_deg: f64,
+    /// Friction velocity `u*` of `"log"` (and the default σ's). Default 0.
+    pub u_star: f64,
+    /// Roughness length `z_0` of `"log"`. Default 1.
+    pub roughness: f64,
+    /// Displacement height `d` of `"log"`. Default 0.
+    pub displacement: f64,
+    /// Exponent `p` of `"power"`. Default 0.14.
+    pub exponent: f64,
+    /// Reference height `Z_ref` of `"power"`. Default 300.
+    pub z_ref: f64,
+    /// `"none"` (default) or `"ou"`.
+    pub turbulence: TurbulenceKind,
+    /// Standard deviations of the fluctuations along, across the mean wind
+    /// and vertically; default `2.4 u*`, `1.9 u*`, `1.25 u*` (neutral
+    /// surface layer).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sigma_u: Option<f64>,
+    /// See `sigma_u`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sigma_v: Option<f64>,
+    /// See `sigma_u`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sigma_w: Option<f64>,
+    /// Lagrangian time scale `T_L` of the fluctuations. Default 10.
+    pub lagrangian_time: f64,
+    /// Seed of the turbulence generator. Default 0.
+    pub seed: u64,
+}
+
+impl Default for WindConfig {
+    fn default() -> Self {
+        WindConfig {
+            model: WindModel::None,
+            speed: 0.0,
+            direction_deg: 0.0,
+            u_star: 0.0,
+            roughness: 1.0,
+            displacement: 0.0,
+            exponent: 0.14,
+            z_ref: 300.0,
+            turbulence: TurbulenceKind::None,
+            sigma_u: None,
+            sigma_v: None,
+            sigma_w: None,
+            lagrangian_time: 10.0,
+            seed: 0,
+        }
+    }
+}
+
+/// `[release]`: where the seed starts above the ground (MODEL §12.3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct ReleaseConfig {
+    /// Release height of G above the ground [c]; unset: no ground.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+    /// The same in metres (needs `[units]`); give one or the other.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height_m: Option<f64>,
+    /// Draw the release attitude at random (uniform over rotations) per
+    /// ensemble member, from `wind.seed`. Default false.
+    pub random_attitude: bool,
+}

@@ -226,7 +226,7 @@ impl Config {
         if let Some(u) = &self.units {
             u.validate()?;
         }
-        Ok(())
+        self.validate_air()
     }
 }
 
@@ -248,5 +248,94 @@ pub fn check_case_name(name: &str) -> Result<()> {
             format!("{name:?}"),
             "must be 1 to 100 letters, digits, '-', '_', '.' or '+' (it names one output folder)",
         ))
+    }
+}
+
+impl Config {
+    /// `[wind]` and `[release]`, and how they fit together.
+    fn validate_air(&self) -> Result<()> {
+        let w = &self.wind;
+        let r = &self.release;
+        for (k, v) in [
+            ("wind.speed", w.speed),
+            ("wind.direction_deg", w.direction_deg),
+            ("wind.displacement", w.displacement),
+            ("wind.exponent", w.exponent),
+        ] {
+            finite(k, v)?;
+        }
+        non_negative("wind.u_star", w.u_star)?;
+        positive("wind.roughness", w.roughness)?;
+        positive("wind.z_ref", w.z_ref)?;
+        positive("wind.lagrangian_time", w.lagrangian_time)?;
+        non_negative("wind.displacement", w.displacement)?;
+        for (k, v) in [
+            ("wind.sigma_u", w.sigma_u),
+            ("wind.sigma_v", w.sigma_v),
+            ("wind.sigma_w", w.sigma_w),
+        ] {
+            if let Some(v) = v {
+                non_negative(k, v)?;
+            }
+        }
+        if let Some(h) = r.height {
+            positive("release.height", h)?;
+        }
+        if let Some(h) = r.height_m {
+            positive("release.height_m", h)?;
+            if r.height.is_some() {
+                return Err(Error::invalid(
+                    "release.height_m",
+                    h,
+                    "give release.height (in c) or release.height_m, not both",
+                ));
+            }
+            if self.units.is_none() {
+                return Err(Error::invalid(
+                    "release.height_m",
+                    h,
+                    "needs [units] (units.chord_m) to be converted to chords",
+                ));
+            }
+        }
+        let height = self.release_height();
+        // u_star is finite and >= 0 here.
+        if w.model == WindModel::Log && w.u_star == 0.0 {
+            return Err(Error::invalid(
+                "wind.u_star",
+                w.u_star,
+                "must be > 0 for wind.model = \"log\"",
+            ));
+        }
+        if matches!(w.model, WindModel::Log | WindModel::Power) {
+            let Some(h) = height else {
+                return Err(Error::invalid(
+                    "wind.model",
+                    format!("{:?}", w.model).to_lowercase(),
+                    "a wind that changes with height needs release.height (the height above the ground)",
+                ));
+            };
+            if w.model == WindModel::Log && h <= w.displacement + w.roughness {
+                return Err(Error::invalid(
+                    "release.height",
+                    h,
+                    format!(
+                        "must be above wind.displacement + wind.roughness = {} (the log profile starts there)",
+                        w.displacement + w.roughness
+                    ),
+                ));
+            }
+        }
+        if w.turbulence == TurbulenceKind::Ou {
+            let sig = [w.sigma_u, w.sigma_v, w.sigma_w];
+            if sig.iter().any(Option::is_none) && w.u_star == 0.0 {
+                return Err(Error::invalid(
+                    "wind.turbulence",
+                    "ou",
+                    "needs wind.u_star > 0 or all of wind.sigma_u, sigma_v, sigma_w",
+                ));
+            }
+        }
+        Ok(())
     }
 }

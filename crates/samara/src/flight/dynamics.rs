@@ -9,6 +9,7 @@ use crate::error::Result;
 use crate::flight::integrate::OdeSystem;
 use crate::model::aero::Loads;
 use crate::model::seed::Seed;
+use crate::model::wind::Wind;
 use nalgebra::{Matrix3, SVector, Vector3};
 
 /// Number of state components.
@@ -99,17 +100,77 @@ pub fn rotation(q: &[f64; 4]) -> Matrix3<f64> {
     )
 }
 
+/// The air one flight meets: the mean wind over the height above the
+/// ground, plus the turbulent fluctuations sampled along this flight.
+#[derive(Debug, Clone)]
+pub struct Air {
+    /// The mean profile and the turbulence statistics.
+    pub wind: Wind,
+    /// Release height `H` of G above the ground [c] (heights are
+    /// `Z = H − z_lab`); without a ground, the mean wind must not depend
+    /// on height.
+    pub ground: Option<f64>,
+    /// Fluctuations at `t = k gust_dt` (lab), linearly interpolated.
+    pub gusts: Vec<Vector3<f64>>,
+    /// Spacing of `gusts`.
+    pub gust_dt: f64,
+}
+
+impl Air {
+    /// The air of flight number `stream` for times up to `t_end`,
+    /// fluctuations sampled every `dt`.
+    pub fn new(wind: Wind, ground: Option<f64>, stream: u64, dt: f64, t_end: f64) -> Air {
+        let gusts = match &wind.turbulence {
+            Some(t) => {
+                let n = (t_end / dt).ceil() as usize + 2;
+                crate::model::wind::ou_path(t, &wind.dir, stream, dt, n)
+            }
+            None => Vec::new(),
+        };
+        Air {
+            wind,
+            ground,
+            gusts,
+            gust_dt: dt,
+        }
+    }
+
+    /// Air velocity (lab) at time `t` where G is at `z_lab`.
+    #[inline]
+    pub fn velocity(&self, t: f64, z_lab: f64) -> Vector3<f64> {
+        let z = self.ground.map_or(0.0, |h| h - z_lab);
+        let mut v = self.wind.mean(z);
+        if !self.gusts.is_empty() {
+            let s = (t / self.gust_dt).max(0.0);
+            let k = (s.floor() as usize).min(self.gusts.len() - 2);
+            let f = (s - k as f64).min(1.0);
+            v += self.gusts[k] * (1.0 - f) + self.gusts[k + 1] * f;
+        }
+        v
+    }
+}
+
 /// The equations of motion of one seed.
 #[derive(Debug, Clone, Copy)]
 pub struct Dynamics<'a> {
     /// The seed.
     pub seed: &'a Seed,
+    /// The ambient air, when it moves.
+    pub air: Option<&'a Air>,
 }
 
 impl<'a> Dynamics<'a> {
-    /// Equations of motion of `seed`.
+    /// Equations of motion of `seed` in still air.
     pub fn new(seed: &'a Seed) -> Self {
-        Dynamics { seed }
+        Dynamics { seed, air: None }
+    }
+
+    /// Equations of motion of `seed` in the air `air`.
+    pub fn in_air(seed: &'a Seed, air: &'a Air) -> Self {
+        Dynamics {
+            seed,
+            air: Some(air),
+        }
     }
 }
 
@@ -119,13 +180,18 @@ impl OdeSystem<STATE_DIM> for Dynamics<'_> {
     /// `dx/dt = u`; `rho m du/dt = Q F + (rho m − V) ẑ_L`;
     /// `dq/dt = ½ q ⊗ (0, ω)`; `rho I dω/dt = M − ω × (rho I ω)`.
     #[inline]
-    fn eval(&self, _t: f64, y: &StateVec) -> (StateVec, Loads) {
+    fn eval(&self, t: f64, y: &StateVec) -> (StateVec, Loads) {
         let seed = self.seed;
         let q = [y[6], y[7], y[8], y[9]];
         let r = rotation(&q);
         let u_lab = Vector3::new(y[3], y[4], y[5]);
         let omega = Vector3::new(y[10], y[11], y[12]);
-        let u_body = r.transpose() * u_lab;
+        // Every aerodynamic term sees the velocity relative to the air.
+        let u_rel = match self.air {
+            Some(a) => u_lab - a.velocity(t, y[2]),
+            None => u_lab,
+        };
+        let u_body = r.transpose() * u_rel;
         // Gravity (lab z, down) seen in the body: the third row of r.
         let down_body = Vector3::new(r[(2, 0)], r[(2, 1)], r[(2, 2)]);
         let loads = seed.aero.loads(&u_body, &omega, &down_body);

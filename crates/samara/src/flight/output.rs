@@ -608,6 +608,32 @@ pub struct RunReport {
     /// The induced inflow at the last state, when `aero.inflow` is on.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub inflow: Option<InflowReport>,
+    /// The ground contact, when the case has a release height.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub landing: Option<LandingReport>,
+}
+
+/// Where the seed landed (MODEL §12.3).
+#[derive(Debug, Clone, Serialize)]
+pub struct LandingReport {
+    /// Release height [c].
+    pub release_height: f64,
+    /// Whether G reached the ground before `t_end`.
+    pub landed: bool,
+    /// Lab `x`, `y` of the contact [c].
+    pub x: Option<f64>,
+    /// See `x`.
+    pub y: Option<f64>,
+    /// Distance from the release point [c].
+    pub distance: Option<f64>,
+    /// Flight time [sqrt(c/g)].
+    pub time: Option<f64>,
+    /// Mean descent speed, height over flight time [sqrt(g c)].
+    pub mean_descent: Option<f64>,
+    /// The same in SI, with `[units]`: `x_m`, `y_m`, `distance_m`,
+    /// `time_s`, `mean_descent_m_s`, `release_height_m`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<serde_json::Value>,
 }
 
 /// The momentum disk at the last state of a run (MODEL §11.4).
@@ -672,8 +698,36 @@ impl RunReport {
             axial_speed: st.axial,
             v_i_over_w_d: st.v_i / s.steady.as_ref().map_or(st.axial, |x| x.w_d),
         });
+        let landing = cfg.release_height().map(|h| {
+            let l = r.landing;
+            let si = cfg
+                .units
+                .as_ref()
+                .and_then(|u| Scales::new(u, cfg.fluid.density_ratio).ok())
+                .map(|sc| {
+                    serde_json::json!({
+                        "release_height_m": h * sc.length_m,
+                        "x_m": l.map(|l| l.x * sc.length_m),
+                        "y_m": l.map(|l| l.y * sc.length_m),
+                        "distance_m": l.map(|l| l.distance * sc.length_m),
+                        "time_s": l.map(|l| l.time * sc.time_s),
+                        "mean_descent_m_s": l.map(|l| l.mean_descent * sc.velocity_m_s),
+                    })
+                });
+            LandingReport {
+                release_height: h,
+                landed: l.is_some(),
+                x: l.map(|l| l.x),
+                y: l.map(|l| l.y),
+                distance: l.map(|l| l.distance),
+                time: l.map(|l| l.time),
+                mean_descent: l.map(|l| l.mean_descent),
+                si,
+            }
+        });
         Ok(RunReport {
             inflow,
+            landing,
             case: cfg.case_name().to_string(),
             preset: cfg.preset.clone(),
             outcome: s.outcome,

@@ -46,6 +46,9 @@ pub struct RunResult {
     /// The induced inflow at the last state, when `aero.inflow` is on and
     /// the seed spins.
     pub inflow: Option<crate::model::terms::InflowState>,
+    /// The ground contact, when the flight has a release height and
+    /// reached the ground before `t_end`.
+    pub landing: Option<Landing>,
     /// Integrator work.
     pub stats: StepStats,
     /// Integration method used.
@@ -54,12 +57,83 @@ pub struct RunResult {
     pub wall_s: f64,
 }
 
+/// Where and when a flight reached the ground (MODEL §12.3), located
+/// inside the last step by cubic Hermite interpolation of the position
+/// with the velocities as slopes.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Landing {
+    /// Lab `x` of G at contact [c].
+    pub x: f64,
+    /// Lab `y` of G at contact [c].
+    pub y: f64,
+    /// Distance from the release point, `sqrt(x² + y²)` [c].
+    pub distance: f64,
+    /// Flight time [sqrt(c/g)].
+    pub time: f64,
+    /// Mean descent speed `H / time` [sqrt(g c)].
+    pub mean_descent: f64,
+}
+
+/// Cubic Hermite interpolation on `[0, 1]` of a value going from `a` to `b`
+/// with slopes `da`, `db` per unit of `s` (times already scaled by h).
+fn hermite(a: f64, b: f64, da: f64, db: f64, s: f64) -> f64 {
+    let (s2, s3) = (s * s, s * s * s);
+    (2.0 * s3 - 3.0 * s2 + 1.0) * a
+        + (s3 - 2.0 * s2 + s) * da
+        + (-2.0 * s3 + 3.0 * s2) * b
+        + (s3 - s2) * db
+}
+
+/// The ground contact between two states `h` apart in time, the first at
+/// `t0`; `ground` is `z_lab` of the ground.
+pub fn locate_landing(t0: f64, h: f64, a: &State, b: &State, ground: f64, height: f64) -> Landing {
+    let z = |s: f64| hermite(a.x_lab.z, b.x_lab.z, h * a.u_lab.z, h * b.u_lab.z, s) - ground;
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if z(mid) >= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+        if hi - lo < 1e-15 {
+            break;
+        }
+    }
+    let s = hi;
+    let x = hermite(a.x_lab.x, b.x_lab.x, h * a.u_lab.x, h * b.u_lab.x, s);
+    let y = hermite(a.x_lab.y, b.x_lab.y, h * a.u_lab.y, h * b.u_lab.y, s);
+    let time = t0 + s * h;
+    Landing {
+        x,
+        y,
+        distance: x.hypot(y),
+        time,
+        mean_descent: height / time,
+    }
+}
+
 /// Simulates a seed from the configured initial state, streaming output
 /// samples to `obs`.
 pub fn simulate(seed: &Seed, cfg: &Config, obs: &mut dyn Observer) -> Result<RunResult> {
+    simulate_member(seed, cfg, 0, obs)
+}
+
+/// [`simulate`] as flight number `member` of an ensemble: the member
+/// selects the turbulence stream and, with `release.random_attitude`, the
+/// release attitude.
+pub fn simulate_member(
+    seed: &Seed,
+    cfg: &Config,
+    member: u64,
+    obs: &mut dyn Observer,
+) -> Result<RunResult> {
     cfg.integrator.validate()?;
     cfg.analysis.validate()?;
-    let state0 = State::initial(&cfg.initial)?;
+    let mut state0 = State::initial(&cfg.initial)?;
+    if cfg.release.random_attitude {
+        state0.q = crate::model::wind::random_attitude(cfg.wind.seed, member);
+    }
     if let Some(why) = unbounded(&state0, 0.0) {
         return Err(Error::invalid(
             "initial.state",
@@ -69,7 +143,7 @@ pub fn simulate(seed: &Seed, cfg: &Config, obs: &mut dyn Observer) -> Result<Run
             ),
         ));
     }
-    Ok(simulate_from(seed, cfg, state0, obs))
+    Ok(fly(seed, cfg, state0, member, obs))
 }
 
 /// Simulates from a given initial state (settings assumed valid).
@@ -79,9 +153,36 @@ pub fn simulate_from(
     state0: State,
     obs: &mut dyn Observer,
 ) -> RunResult {
+    fly(seed, cfg, state0, 0, obs)
+}
+
+fn fly(
+    seed: &Seed,
+    cfg: &Config,
+    mut state0: State,
+    member: u64,
+    obs: &mut dyn Observer,
+) -> RunResult {
     let clock = Instant::now();
     let ic = &cfg.integrator;
-    let sys = Dynamics::new(seed);
+    let height = cfg.release_height();
+    let wind = crate::model::wind::Wind::from_config(&cfg.wind);
+    let air = (!wind.is_still())
+        .then(|| crate::flight::dynamics::Air::new(wind, height, member, ic.dt, ic.t_end));
+    // The initial velocity is relative to the air at the release point: a
+    // seed let go moves with the air, so that in a uniform wind its flight
+    // is the still-air flight carried along (MODEL §12.4).
+    if let Some(a) = &air {
+        state0.u_lab += a.velocity(0.0, state0.x_lab.z);
+    }
+    let sys = match &air {
+        Some(a) => Dynamics::in_air(seed, a),
+        None => Dynamics::new(seed),
+    };
+    // The ground is at z_lab = H below the release point.
+    let ground = height.map(|h| state0.x_lab.z + h);
+    let mut landing: Option<Landing> = None;
+    let mut prev: Option<(f64, State)> = None;
     let mut analyzer = Analyzer::new(seed, &cfg.analysis);
     let every = ic.output_every as u64;
     let progress_every = 1000u64;
@@ -109,7 +210,24 @@ pub fn simulate_from(
                 runaway = Some((p.t, why));
                 return Control::Stop;
             }
+            if let (Some(g), Some((t0, s0))) = (ground, prev) {
+                if state.x_lab.z >= g {
+                    let l = locate_landing(t0, p.t - t0, &s0, &state, g, height.unwrap_or(0.0));
+                    landing = Some(l);
+                    let (flight, _) = analyzer.push(p.t, &state, &p.aux);
+                    if k.is_multiple_of(every) {
+                        obs.sample(&flight);
+                        last_written = k;
+                    }
+                    last_flight = Some(flight);
+                    k += 1;
+                    return Control::Stop;
+                }
+            }
+            prev = Some((p.t, state));
             let (flight, stop) = analyzer.push(p.t, &state, &p.aux);
+            // With a ground, a tumbling seed still falls to it.
+            let stop = stop && ground.is_none();
             if k.is_multiple_of(every) {
                 obs.sample(&flight);
                 last_written = k;
@@ -164,6 +282,7 @@ pub fn simulate_from(
         final_flight,
         span,
         inflow,
+        landing,
         stats,
         method: ic.method,
         wall_s: clock.elapsed().as_secs_f64(),

@@ -19,3 +19,4 @@ pub mod seed;
 pub mod smooth_polar;
 pub mod terms;
 pub mod thesis;
+pub mod wind;

@@ -307,14 +307,29 @@ pub fn polar_figure(dir: &Path) -> Result<FigureInfo> {
                     .map_err(de)?;
             }
             let (pxr, pyr) = chart.plotting_area().get_pixel_range();
-            panels.push(Panel::at(title, (pxr, pyr), [-180.0, 180.0], [y0, y1], false, [y0, y1]));
+            panels.push(Panel::at(
+                title,
+                (pxr, pyr),
+                [-180.0, 180.0],
+                [y0, y1],
+                false,
+                [y0, y1],
+            ));
         }
         legend_row(
             &bottom,
             20,
             &[
-                (Swatch::Stroke(GREY_, 4), "dickinson1999 (the fits folded to the circle; jumps at 0, ±90, ±180 deg)".to_string()),
-                (Swatch::Stroke(ORANGE_, 2), "dickinson1999-smooth (blended into a flat plate within 10 deg of them)".to_string()),
+                (
+                    Swatch::Stroke(GREY_, 4),
+                    "dickinson1999 (the fits folded to the circle; jumps at 0, ±90, ±180 deg)"
+                        .to_string(),
+                ),
+                (
+                    Swatch::Stroke(ORANGE_, 2),
+                    "dickinson1999-smooth (blended into a flat plate within 10 deg of them)"
+                        .to_string(),
+                ),
             ],
         )?;
         Ok(FigureInfo::new(

@@ -1,0 +1,107 @@
+//! Wind, release height and landing (MODEL §12) against exact results.
+//!
+//! Sources: Galilean invariance (in a uniform wind, a seed let go moving
+//! with the air flies the still-air flight carried along at the wind
+//! speed, MODEL §12.4); free fall in vacuum with buoyancy,
+//! `z = ½ (1 − V_s/(ρ m_s)) t²`; the neutral log profile, whose speed
+//! rises with height and with `u*`.
+
+use samara::config::Config;
+use samara::flight::sim::{simulate, NoObserver};
+use samara::Seed;
+
+fn land(cfg: &Config) -> samara::flight::sim::Landing {
+    let seed = Seed::from_config(cfg).unwrap();
+    let r = simulate(&seed, cfg, &mut NoObserver).unwrap();
+    r.landing.expect("the seed lands")
+}
+
+fn with(base: &Config, sets: &[&str]) -> Config {
+    base.with_overrides(sets).unwrap()
+}
+
+#[test]
+fn a_uniform_wind_carries_the_still_air_flight_along() {
+    let thesis = Config::default();
+    // An oscillating seed: thesis-geometry at f = 0.28 wobbles (README).
+    let wobbly = Config::preset("thesis-geometry")
+        .unwrap()
+        .with_overrides(&["geometry.rod.mass_fraction=0.28"])
+        .unwrap();
+    for base in [thesis, wobbly] {
+        let still = with(&base, &["release.height=120", "integrator.t_end=200"]);
+        let windy = with(
+            &still,
+            &[
+                "wind.model=\"uniform\"",
+                "wind.speed=1.3",
+                "wind.direction_deg=30",
+            ],
+        );
+        let (a, b) = (land(&still), land(&windy));
+        assert!(
+            (a.time / b.time - 1.0).abs() < 1e-9,
+            "{} vs {}",
+            a.time,
+            b.time
+        );
+        let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+        let shift = 1.3 * a.time;
+        let (dx, dy) = (b.x - a.x - shift * c, b.y - a.y - shift * s);
+        assert!(
+            dx.hypot(dy) < 1e-6 * shift,
+            "landing moved by ({}, {}) instead of U t = {shift}",
+            b.x - a.x,
+            b.y - a.y
+        );
+    }
+}
+
+#[test]
+fn the_ground_contact_of_a_free_fall_is_located_inside_the_step() {
+    // No aerodynamics: z = ½ a t² with a = 1 − V_s/(ρ m_s); the step does
+    // not divide the fall time, so the contact is inside a step.
+    let cfg = with(
+        &Config::default(),
+        &[
+            "aero.enabled=false",
+            "release.height=10",
+            "integrator.dt=0.013",
+            "integrator.t_end=20",
+        ],
+    );
+    let seed = Seed::from_config(&cfg).unwrap();
+    let a = seed.net_weight / seed.dyn_mass;
+    let exact = (2.0 * 10.0 / a).sqrt();
+    assert!((exact / 0.013).fract() > 0.1, "contact on a grid point");
+    let l = land(&cfg);
+    // Height error of the located contact: ½ a t² − H at the located time.
+    let dz = 0.5 * a * l.time * l.time - 10.0;
+    assert!(dz.abs() < 1e-6, "height error {dz:e}");
+    assert!((l.time - exact).abs() < 1e-9, "{} vs {exact}", l.time);
+    assert!(l.distance < 1e-12);
+}
+
+#[test]
+fn in_a_log_wind_higher_releases_and_stronger_winds_carry_farther() {
+    let base = with(
+        &Config::default(),
+        &[
+            "wind.model=\"log\"",
+            "wind.u_star=0.05",
+            "wind.roughness=1",
+            "release.height=100",
+            "integrator.t_end=400",
+        ],
+    );
+    let mut prev = 0.0;
+    for k in 1..=10 {
+        let u = format!("wind.u_star={}", 0.05 * k as f64);
+        let d = land(&with(&base, &[&u, "release.height=100"])).distance;
+        assert!(d > prev, "u* = {}: {d} after {prev}", 0.05 * k as f64);
+        prev = d;
+    }
+    let at = |h: &str| land(&with(&base, &["wind.u_star=0.3", h])).distance;
+    let (low, high) = (at("release.height=60"), at("release.height=200"));
+    assert!(high > 2.0 * low, "{low} then {high}");
+}
