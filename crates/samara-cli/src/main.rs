@@ -2,6 +2,7 @@
 //! library, prints. Exit status 0 on success, 2 on bad input (the message
 //! names the key or flag), 1 on other failures.
 
+mod disperse;
 mod inertia;
 mod orbit;
 mod progress;
@@ -40,6 +41,8 @@ enum Command {
     Frontier(orbit::FrontierArgs),
     /// Classify every point of a 2-D sweep as steady, oscillating, unresolved or none.
     Regime(orbit::RegimeArgs),
+    /// Fly an ensemble from a release height through wind and report where the seeds land.
+    Disperse(disperse::DisperseArgs),
     /// Judge the physics variants against measured samaras (docs/MODEL.md §11.7).
     Validate(validate::ValidateArgs),
     /// Draw the figures and report.html of an existing run or sweep folder.
@@ -107,6 +110,7 @@ fn main() -> ExitCode {
         Command::Frontier(args) => orbit::frontier(&args),
         Command::Regime(args) => orbit::regime(&args),
         Command::Validate(args) => validate::validate(&args),
+        Command::Disperse(args) => disperse::disperse(&args),
         Command::Continue(args) => steady::continue_(&args),
         Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),

@@ -105,3 +105,47 @@ fn in_a_log_wind_higher_releases_and_stronger_winds_carry_farther() {
     let (low, high) = (at("release.height=60"), at("release.height=200"));
     assert!(high > 2.0 * low, "{low} then {high}");
 }
+
+/// MODEL §12.4: a point settling at `F` through homogeneous turbulence
+/// with `σ_u = σ_v = 0` in a uniform wind `U` lands at an inverse Gaussian
+/// distance, mean `H U/F`, shape `U H²/(2K)`, `K = σ_w² T_L` (the WALD
+/// kernel; Katul et al. 2005), when `T_L` is small against the fall time.
+#[test]
+fn settling_particles_land_on_the_wald_kernel() {
+    use samara::studies::disperse::particle_landing;
+    use samara::studies::kernels::{inverse_gaussian_cdf, ks_statistic};
+    let (h, f, u, sw, tl) = (200.0, 2.0, 1.0, 0.3, 0.2);
+    let mut cfg = with(
+        &Config::default(),
+        &[
+            "wind.model=\"uniform\"",
+            "wind.speed=1",
+            "wind.turbulence=\"ou\"",
+            "wind.sigma_u=0",
+            "wind.sigma_v=0",
+            "wind.sigma_w=0.3",
+            "wind.lagrangian_time=0.2",
+            "integrator.dt=0.02",
+            "integrator.t_end=150",
+        ],
+    );
+    let n = 20_000;
+    let mut r: Vec<f64> = (0..n)
+        .map(|i| {
+            cfg.wind.seed = i;
+            let (x, y, _) = particle_landing(&cfg, f, h).expect("lands");
+            assert!(y.abs() < 1e-12, "no crosswind: {y}");
+            x.hypot(y)
+        })
+        .collect();
+    r.sort_by(f64::total_cmp);
+    let k = sw * sw * tl;
+    let (mu, lambda) = (h * u / f, u * h * h / (2.0 * k));
+    let mean = r.iter().sum::<f64>() / n as f64;
+    let d = ks_statistic(&r, |x| inverse_gaussian_cdf(x, mu, lambda));
+    // Critical value of the one-sample KS test at the 1 % level.
+    let crit = 1.628 / (n as f64).sqrt();
+    eprintln!("mean {mean:.4} (H U/F = {mu}), KS D = {d:.5} (1 % critical {crit:.5})");
+    assert!((mean / mu - 1.0).abs() < 0.01, "mean {mean} vs {mu}");
+    assert!(d < crit, "KS statistic {d} >= {crit}");
+}

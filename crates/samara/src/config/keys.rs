@@ -14,6 +14,7 @@ pub fn is_integer_key(key: &str) -> bool {
             | "output.max_bytes"
             | "analysis.average_revolutions"
             | "analysis.judge_revolutions"
+            | "wind.seed"
     )
 }
 

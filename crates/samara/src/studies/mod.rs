@@ -11,7 +11,9 @@
 //! the foundation.
 
 pub mod builtin;
+pub mod disperse;
 pub mod engine;
 pub mod evaluate;
+pub mod kernels;
 pub mod regime;
 pub mod validation;

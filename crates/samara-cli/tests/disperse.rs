@@ -1,0 +1,138 @@
+//! `samara disperse`: reproducible ensembles (any thread count, after an
+//! interruption) and clear refusals of bad input.
+
+mod common;
+use common::samara;
+
+const CASE: [&str; 8] = [
+    "--set",
+    "release.height=60",
+    "--set",
+    "wind.model=\"log\"",
+    "--set",
+    "wind.u_star=0.3",
+    "--set",
+    "wind.turbulence=\"ou\"",
+];
+
+fn ensemble(dir: &std::path::Path, jobs: &str, n: &str) -> (i32, String, String) {
+    let mut args = vec![
+        "disperse",
+        "--quiet",
+        "--n",
+        n,
+        "--jobs",
+        jobs,
+        "--vary",
+        "geometry.rod.mass_fraction=normal(0.1,0.002)",
+        "--set",
+        "release.random_attitude=true",
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    args.extend(CASE);
+    samara(&args)
+}
+
+#[test]
+fn an_ensemble_is_the_same_with_any_thread_count_and_after_an_interruption() {
+    let root = tempfile::tempdir().unwrap();
+    let (a, b) = (root.path().join("a"), root.path().join("b"));
+    let (code, out, err) = ensemble(&a, "1", "24");
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("24 flights"), "{out}");
+    let (code, _, err) = ensemble(&b, "2", "24");
+    assert_eq!(code, 0, "{err}");
+    let read = |d: &std::path::Path| std::fs::read(d.join("landings.csv")).unwrap();
+    assert_eq!(
+        read(&a),
+        read(&b),
+        "landings.csv differs between --jobs 1 and 2"
+    );
+    // As if killed after 9 flights: keep the header and 9 rows, rerun.
+    let results = b.join("results.csv");
+    let text = std::fs::read_to_string(&results).unwrap();
+    let cut: Vec<&str> = text.lines().take(10).collect();
+    std::fs::write(&results, cut.join("\n") + "\n").unwrap();
+    let (code, out, err) = ensemble(&b, "2", "24");
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("computed 15 now"), "{out}");
+    assert_eq!(read(&a), read(&b), "landings.csv differs after the resume");
+    // Every flight drew its own rod mass fraction, landed and was judged.
+    let land = String::from_utf8(read(&a)).unwrap();
+    let rows: Vec<&str> = land.lines().skip(1).collect();
+    assert_eq!(rows.len(), 24);
+    let fracs: std::collections::BTreeSet<&str> =
+        rows.iter().map(|r| r.split(',').nth(2).unwrap()).collect();
+    assert_eq!(fracs.len(), 24, "draws repeat");
+    assert!(rows.iter().all(|r| r.contains(",true,")));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(a.join("dispersal.json")).unwrap()).unwrap();
+    assert_eq!(v["flights"], 24);
+    assert!(v["median"].as_f64().unwrap() > 0.0);
+    assert!(a.join("kernel.csv").exists());
+}
+
+#[test]
+fn bad_dispersal_input_exits_2_naming_the_key() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("never");
+    let o = out.to_str().unwrap();
+    for (sets, key) in [
+        (vec!["release.height=-5"], "release.height"),
+        (
+            vec![
+                "release.height=50",
+                "wind.model=\"log\"",
+                "wind.u_star=0.3",
+                "wind.roughness=0",
+            ],
+            "wind.roughness",
+        ),
+        (
+            vec![
+                "release.height=2",
+                "wind.model=\"log\"",
+                "wind.u_star=0.3",
+                "wind.displacement=1.5",
+            ],
+            "release.height",
+        ),
+        (vec!["wind.model=\"log\"", "wind.u_star=0.3"], "wind.model"),
+        (vec![], "release.height"),
+    ] {
+        let mut args = vec!["disperse", "--quiet", "--n", "3", "--out", o];
+        for s in &sets {
+            args.push("--set");
+            args.push(s);
+        }
+        let (code, _, err) = samara(&args);
+        assert_eq!(code, 2, "{sets:?}: {err}");
+        assert!(err.starts_with(&format!("error: {key}")), "{sets:?}: {err}");
+    }
+    for bad in [
+        "geometry.rod.dx=gauss(0,1)",
+        "geometry.rod.dx=normal(0)",
+        "geometry.rod.dx=uniform(2,1)",
+        "nope.key=normal(0,1)",
+    ] {
+        let (code, _, err) = samara(&[
+            "disperse",
+            "--quiet",
+            "--n",
+            "3",
+            "--set",
+            "release.height=20",
+            "--vary",
+            bad,
+            "--out",
+            o,
+        ]);
+        assert_eq!(code, 2, "{bad}: {err}");
+        assert!(
+            err.contains("--vary") || err.contains("nope"),
+            "{bad}: {err}"
+        );
+    }
+    assert!(!out.exists(), "nothing written for bad input");
+}

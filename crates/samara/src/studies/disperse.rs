@@ -1,0 +1,387 @@
+//! Dispersal ensembles (MODEL §12): many flights from one release point
+//! through turbulent wind, each with its own gusts, release attitude and
+//! drawn configuration values; the landing distances and the kernels fitted
+//! to them.
+//!
+//! Flight `i` is the sweep point `wind.seed = seed + i`: its gusts, its
+//! attitude and its drawn values all come from generators seeded by that
+//! number alone, so an ensemble is the same with any number of threads and
+//! after any interruption (the sweep engine resumes it).
+
+use crate::config::Config;
+use crate::error::{Error, Result};
+use crate::flight::analysis::Outcome;
+use crate::flight::dynamics::Air;
+use crate::flight::sim::{simulate_member, NoObserver};
+use crate::model::seed::Seed;
+use crate::model::wind::Wind;
+use crate::stability::steady;
+use crate::studies::engine::Evaluator;
+use crate::table::{fmt_f64, Table};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, LogNormal, Normal, Uniform};
+
+/// A distribution a configuration key is drawn from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Draw {
+    /// `normal(mean, sd)`.
+    Normal(f64, f64),
+    /// `uniform(a, b)`.
+    Uniform(f64, f64),
+    /// `lognormal(mu, sigma)` of the logarithm.
+    LogNormal(f64, f64),
+}
+
+/// One `--vary KEY=DIST(a,b)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vary {
+    /// The key.
+    pub key: String,
+    /// Its distribution.
+    pub draw: Draw,
+}
+
+impl Vary {
+    /// Parses `KEY=normal(m,s)`, `KEY=uniform(a,b)` or
+    /// `KEY=lognormal(mu,sigma)`.
+    pub fn parse(spec: &str) -> Result<Vary> {
+        let bad = |why: &str| {
+            Error::Request(format!(
+                "--vary {spec}: {why} (expected KEY=normal(mean,sd), KEY=uniform(a,b) or KEY=lognormal(mu,sigma))"
+            ))
+        };
+        let (key, dist) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
+        let dist = dist.trim();
+        let (name, rest) = dist.split_once('(').ok_or_else(|| bad("no `(`"))?;
+        let args = rest
+            .strip_suffix(')')
+            .ok_or_else(|| bad("no closing `)`"))?;
+        let nums: Vec<f64> = args
+            .split(',')
+            .map(|a| a.trim().parse::<f64>())
+            .collect::<std::result::Result<_, _>>()
+            .map_err(|_| bad("the parameters must be numbers"))?;
+        let [a, b] = nums[..] else {
+            return Err(bad("a distribution takes two parameters"));
+        };
+        if !(a.is_finite() && b.is_finite()) {
+            return Err(bad("the parameters must be finite"));
+        }
+        let draw = match name.trim() {
+            "normal" if b >= 0.0 => Draw::Normal(a, b),
+            "uniform" if a < b => Draw::Uniform(a, b),
+            "lognormal" if b >= 0.0 => Draw::LogNormal(a, b),
+            "normal" | "lognormal" => return Err(bad("the spread must be >= 0")),
+            "uniform" => return Err(bad("uniform(a,b) needs a < b")),
+            other => return Err(bad(&format!("unknown distribution `{other}`"))),
+        };
+        let key = key.trim();
+        if key.is_empty() {
+            return Err(bad("empty key"));
+        }
+        Ok(Vary {
+            key: key.to_string(),
+            draw,
+        })
+    }
+
+    fn sample(&self, rng: &mut ChaCha8Rng) -> f64 {
+        match self.draw {
+            Draw::Normal(m, s) => Normal::new(m, s).expect("checked").sample(rng),
+            Draw::Uniform(a, b) => Uniform::new(a, b).expect("checked").sample(rng),
+            Draw::LogNormal(m, s) => LogNormal::new(m, s).expect("checked").sample(rng),
+        }
+    }
+}
+
+/// What one flight of an ensemble computes.
+#[derive(Debug, Clone)]
+pub struct Disperse {
+    /// The drawn keys.
+    pub varies: Vec<Vary>,
+    /// Seed of flight 0 (`wind.seed` of the base).
+    pub seed0: u64,
+    /// Point-particle mode: settle at this constant speed instead of flying.
+    pub particle: Option<f64>,
+}
+
+/// Columns of an ensemble's rows (after the drawn keys).
+pub const LANDING_COLUMNS: &[&str] = &[
+    "outcome",
+    "landed",
+    "x",
+    "y",
+    "distance",
+    "time",
+    "mean_descent",
+];
+
+impl Disperse {
+    /// The configuration of flight `cfg.wind.seed` with its drawn values.
+    pub fn drawn(&self, cfg: &Config) -> Result<(Config, Vec<f64>)> {
+        let mut rng = ChaCha8Rng::seed_from_u64(cfg.wind.seed);
+        rng.set_stream(1 << 40);
+        let vals: Vec<f64> = self.varies.iter().map(|v| v.sample(&mut rng)).collect();
+        let sets: Vec<String> = self
+            .varies
+            .iter()
+            .zip(&vals)
+            .map(|(v, x)| format!("{}={}", v.key, fmt_f64(*x)))
+            .collect();
+        Ok((cfg.with_overrides(&sets)?, vals))
+    }
+
+    fn flight(&self, cfg: &Config) -> Result<Vec<String>> {
+        let (cfg, vals) = self.drawn(cfg)?;
+        let mut row: Vec<String> = vals.iter().map(|v| fmt_f64(*v)).collect();
+        let h = cfg.release_height().ok_or_else(|| {
+            Error::invalid(
+                "release.height",
+                "unset",
+                "an ensemble needs a release height",
+            )
+        })?;
+        let (outcome, landing) = match self.particle {
+            Some(f) => ("particle", particle_landing(&cfg, f, h)),
+            None => {
+                let seed = Seed::from_config(&cfg)?;
+                let r = simulate_member(&seed, &cfg, 0, &mut NoObserver)?;
+                let o = match r.summary.outcome {
+                    Outcome::Autorotating => "autorotating",
+                    Outcome::NotAutorotating => "not_autorotating",
+                    Outcome::Diverged => "diverged",
+                };
+                (o, r.landing.map(|l| (l.x, l.y, l.time)))
+            }
+        };
+        row.push(outcome.into());
+        match landing {
+            Some((x, y, t)) => {
+                row.push("true".into());
+                row.extend([x, y, x.hypot(y), t, h / t].iter().map(|v| fmt_f64(*v)));
+            }
+            None => {
+                row.push("false".into());
+                row.extend((0..5).map(|_| String::new()));
+            }
+        }
+        Ok(row)
+    }
+}
+
+impl Evaluator for Disperse {
+    fn name(&self) -> String {
+        if self.particle.is_some() {
+            "disperse-particle".into()
+        } else {
+            "disperse".into()
+        }
+    }
+    fn columns(&self) -> Vec<String> {
+        let mut c: Vec<String> = self.varies.iter().map(|v| v.key.clone()).collect();
+        c.extend(LANDING_COLUMNS.iter().map(|s| s.to_string()));
+        c
+    }
+    fn evaluate(&self, cfg: Result<Config>) -> Vec<String> {
+        match cfg.and_then(|c| self.flight(&c)) {
+            Ok(r) => r,
+            Err(e) => {
+                let mut r: Vec<String> = self.varies.iter().map(|_| String::new()).collect();
+                r.push("invalid".into());
+                r.push(e.to_string().replace(['\n', ','], " "));
+                r.extend((0..5).map(|_| String::new()));
+                r
+            }
+        }
+    }
+}
+
+/// The steady descent speed `w_d` of a case, from its equilibrium (the
+/// point particle's settling speed).
+pub fn settling_speed(cfg: &Config) -> Result<f64> {
+    let seed = Seed::from_config(cfg)?;
+    let still = Config {
+        wind: Default::default(),
+        release: Default::default(),
+        ..cfg.clone()
+    };
+    let eq = steady::solve_case(&seed, &still, 30.0)?;
+    Ok(eq.quantities(&seed).w_d)
+}
+
+/// A point falling at `f` through the air of flight `cfg.wind.seed`, from
+/// height `h`: `dx/dt = U_a(Z, t) + f ẑ_L`, by the midpoint rule on the
+/// gusts' grid; the contact interpolated linearly in the last step.
+pub fn particle_landing(cfg: &Config, f: f64, h: f64) -> Option<(f64, f64, f64)> {
+    let dt = cfg.integrator.dt;
+    let t_end = cfg.integrator.t_end;
+    let air = Air::new(Wind::from_config(&cfg.wind), Some(h), 0, dt, t_end);
+    let v = |t: f64, z: f64| air.velocity(t, z) + nalgebra::Vector3::new(0.0, 0.0, f);
+    let mut x = nalgebra::Vector3::zeros();
+    let mut t = 0.0;
+    while t < t_end {
+        let mid = x + 0.5 * dt * v(t, x.z);
+        let next = x + dt * v(t + 0.5 * dt, mid.z);
+        if next.z >= h {
+            let s = (h - x.z) / (next.z - x.z);
+            let p = x + s * (next - x);
+            return Some((p.x, p.y, t + s * dt));
+        }
+        x = next;
+        t += dt;
+    }
+    None
+}
+
+/// The landing distances of an ensemble's table (flights that landed).
+pub fn distances(t: &Table) -> Vec<f64> {
+    (0..t.rows.len())
+        .filter(|&r| t.text(r, "landed") == Some("true"))
+        .filter_map(|r| t.num(r, "distance"))
+        .collect()
+}
+
+/// Everything `samara disperse` reports about an ensemble.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct DispersalSummary {
+    /// Flights.
+    pub flights: usize,
+    /// Flights that reached the ground by `t_end`.
+    pub landed: usize,
+    /// Fraction of the flights that did not autorotate (seed mode).
+    pub not_autorotating: f64,
+    /// Release height [c].
+    pub release_height: f64,
+    /// Mean, median, 90th and 99th percentile distance [c].
+    pub mean: f64,
+    /// See `mean`.
+    pub median: f64,
+    /// See `mean`.
+    pub p90: f64,
+    /// See `mean`.
+    pub p99: f64,
+    /// `(distance, fraction of the flights landing beyond it)`, when asked.
+    pub beyond: Option<(f64, f64)>,
+    /// Maximum-likelihood WALD `(μ, λ)`.
+    pub wald: crate::studies::kernels::Fit,
+    /// Maximum-likelihood lognormal `(m, s)`.
+    pub lognormal: crate::studies::kernels::Fit,
+    /// Maximum-likelihood 2Dt `(p, u)`.
+    pub two_dt: crate::studies::kernels::Fit,
+    /// The WALD kernel predicted, without fitting, from the steady descent
+    /// speed `F` and the wind: `μ = H U/F`, `λ = U H²/(2 σ_w² T_L)`, with `U`
+    /// the mean wind speed below the release height; its log-likelihood on
+    /// the distances. `None` without turbulence or a steady state.
+    pub predicted_wald: Option<crate::studies::kernels::Fit>,
+    /// The settling speed `F` used for the prediction (and by particles).
+    pub settling_speed: Option<f64>,
+}
+
+/// The summary of an ensemble's table.
+pub fn summarize(
+    t: &Table,
+    cfg: &Config,
+    settling: Option<f64>,
+    beyond: Option<f64>,
+) -> Result<DispersalSummary> {
+    use crate::studies::kernels::*;
+    let mut r = distances(t);
+    if r.len() < 2 {
+        return Err(Error::Request(format!(
+            "only {} of {} flights landed: raise integrator.t_end, or check release.height",
+            r.len(),
+            t.rows.len()
+        )));
+    }
+    r.sort_by(f64::total_cmp);
+    let n = t.rows.len();
+    let h = cfg.release_height().unwrap_or(f64::NAN);
+    let not_auto = (0..n)
+        .filter(|&i| {
+            matches!(
+                t.text(i, "outcome"),
+                Some("not_autorotating") | Some("diverged")
+            )
+        })
+        .count();
+    let positive: Vec<f64> = r.iter().copied().filter(|x| *x > 0.0).collect();
+    let wind = Wind::from_config(&cfg.wind);
+    let predicted = match (settling, &wind.turbulence) {
+        (Some(f), Some(tb)) if tb.sigma[2] > 0.0 && f > 0.0 => {
+            let u = wind.mean_speed_below(h);
+            let k = tb.sigma[2] * tb.sigma[2] * tb.t_l;
+            let (mu, lambda) = (h * u / f, u * h * h / (2.0 * k));
+            (mu > 0.0).then(|| Fit {
+                a: mu,
+                b: lambda,
+                log_likelihood: positive.iter().map(|&x| wald_ln_pdf(x, mu, lambda)).sum(),
+            })
+        }
+        _ => None,
+    };
+    Ok(DispersalSummary {
+        flights: n,
+        landed: r.len(),
+        not_autorotating: not_auto as f64 / n as f64,
+        release_height: h,
+        mean: r.iter().sum::<f64>() / r.len() as f64,
+        median: quantile(&r, 0.5),
+        p90: quantile(&r, 0.9),
+        p99: quantile(&r, 0.99),
+        beyond: beyond.map(|d| (d, r.iter().filter(|&&x| x > d).count() as f64 / n as f64)),
+        wald: fit_wald(&positive),
+        lognormal: fit_lognormal(&positive),
+        two_dt: fit_two_dt(&positive),
+        predicted_wald: predicted,
+        settling_speed: settling,
+    })
+}
+
+/// Writes `landings.csv` (the table without its timing column),
+/// `kernel.csv` and `dispersal.json` into `dir`.
+pub fn write(dir: &std::path::Path, t: &Table, s: &DispersalSummary, command: &str) -> Result<()> {
+    let keep: Vec<usize> = (0..t.header.len())
+        .filter(|&i| t.header[i] != "wall_s")
+        .collect();
+    let pick = |row: &Vec<String>| keep.iter().map(|&i| row[i].clone()).collect::<Vec<_>>();
+    Table {
+        header: pick(&t.header),
+        rows: t.rows.iter().map(pick).collect(),
+    }
+    .write(&dir.join("landings.csv"))?;
+    let bins = crate::studies::kernels::kernel_bins(&distances(t), t.rows.len(), 40);
+    Table {
+        header: [
+            "r_lo",
+            "r_hi",
+            "count",
+            "density_per_distance",
+            "density_per_area",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect(),
+        rows: bins
+            .iter()
+            .map(|b| {
+                vec![
+                    fmt_f64(b.0),
+                    fmt_f64(b.1),
+                    b.2.to_string(),
+                    fmt_f64(b.3),
+                    fmt_f64(b.4),
+                ]
+            })
+            .collect(),
+    }
+    .write(&dir.join("kernel.csv"))?;
+    let mut v = serde_json::to_value(s).expect("summary serialises");
+    v["command"] = serde_json::json!(command);
+    let path = dir.join("dispersal.json");
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&v).expect("json") + "\n",
+    )
+    .map_err(|e| Error::io(&path, e))
+}

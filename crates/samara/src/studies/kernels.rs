@@ -1,0 +1,276 @@
+//! Dispersal kernels: summary statistics of landing distances, the
+//! histogram as densities per unit distance and per unit area, and
+//! maximum-likelihood fits of the kernels seed-dispersal ecology uses:
+//! WALD (inverse Gaussian; Katul et al. 2005), lognormal, and 2Dt (Clark et
+//! al. 1999).
+
+use serde::Serialize;
+
+/// The standard normal CDF, by the complementary error function.
+pub fn phi(x: f64) -> f64 {
+    0.5 * erfc(-x / std::f64::consts::SQRT_2)
+}
+
+/// `ln Φ(−y)` for `y ≥ 0`, accurate where `Φ(−y)` underflows.
+fn ln_phi_neg(y: f64) -> f64 {
+    if y < 37.0 {
+        phi(-y).ln()
+    } else {
+        let y2 = y * y;
+        let series = 1.0 - 1.0 / y2 + 3.0 / (y2 * y2) - 15.0 / (y2 * y2 * y2);
+        -0.5 * y2 - (y * (2.0 * std::f64::consts::PI).sqrt()).ln() + series.ln()
+    }
+}
+
+/// `erfc(x)` to about 1e-12 relative: the Maclaurin series of `erf` below
+/// 1, Laplace's continued fraction (evaluated by Lentz's method) above.
+pub fn erfc(x: f64) -> f64 {
+    if x < 0.0 {
+        return 2.0 - erfc(-x);
+    }
+    if x < 1.0 {
+        // Maclaurin series of erf.
+        let mut term = x;
+        let mut sum = x;
+        let x2 = x * x;
+        for n in 1..40 {
+            term *= -x2 / n as f64;
+            let add = term / (2 * n + 1) as f64;
+            sum += add;
+            if add.abs() < 1e-17 * sum.abs() {
+                break;
+            }
+        }
+        return 1.0 - 2.0 / std::f64::consts::PI.sqrt() * sum;
+    }
+    // Continued fraction (Lentz) for erfc, converging for x ≥ 1.
+    let tiny = 1e-300;
+    let mut f = tiny;
+    let mut c = f;
+    let mut d = 0.0;
+    // erfc(x) = exp(−x²)/√π · 1/(x + 1/2/(x + 1/(x + 3/2/(x + 2/(x + …)))))
+    for i in 0..5000 {
+        let (a, b) = if i == 0 {
+            (1.0, x)
+        } else {
+            (i as f64 / 2.0, x)
+        };
+        d = b + a * d;
+        d = if d.abs() < tiny { tiny } else { d };
+        c = b + a / c;
+        c = if c.abs() < tiny { tiny } else { c };
+        d = 1.0 / d;
+        let delta = c * d;
+        f *= delta;
+        if (delta - 1.0).abs() < 1e-16 {
+            break;
+        }
+    }
+    (-x * x).exp() / std::f64::consts::PI.sqrt() * f
+}
+
+/// The inverse Gaussian CDF with mean `mu` and shape `lambda`.
+pub fn inverse_gaussian_cdf(x: f64, mu: f64, lambda: f64) -> f64 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    let s = (lambda / x).sqrt();
+    let a = phi(s * (x / mu - 1.0));
+    let b = (2.0 * lambda / mu + ln_phi_neg(s * (x / mu + 1.0))).exp();
+    (a + b).min(1.0)
+}
+
+/// One fitted kernel.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct Fit {
+    /// First parameter (WALD `μ`, lognormal `m`, 2Dt `p`).
+    pub a: f64,
+    /// Second parameter (WALD `λ`, lognormal `s`, 2Dt `u`).
+    pub b: f64,
+    /// Log-likelihood of the distances.
+    pub log_likelihood: f64,
+}
+
+/// Log-density of the WALD kernel of distance.
+pub fn wald_ln_pdf(r: f64, mu: f64, lambda: f64) -> f64 {
+    0.5 * (lambda / (2.0 * std::f64::consts::PI * r.powi(3))).ln()
+        - lambda * (r - mu).powi(2) / (2.0 * mu * mu * r)
+}
+
+/// Log-density of the lognormal kernel.
+pub fn lognormal_ln_pdf(r: f64, m: f64, s: f64) -> f64 {
+    -(r * s * (2.0 * std::f64::consts::PI).sqrt()).ln() - (r.ln() - m).powi(2) / (2.0 * s * s)
+}
+
+/// Log-density of distance of the 2Dt kernel, `2p r/u (1 + r²/u)^−(p+1)`.
+pub fn two_dt_ln_pdf(r: f64, p: f64, u: f64) -> f64 {
+    (2.0 * p * r / u).ln() - (p + 1.0) * (r * r / u).ln_1p()
+}
+
+/// WALD by maximum likelihood (closed form).
+pub fn fit_wald(r: &[f64]) -> Fit {
+    let n = r.len() as f64;
+    let mu = r.iter().sum::<f64>() / n;
+    let lambda = n / r.iter().map(|x| 1.0 / x - 1.0 / mu).sum::<f64>();
+    Fit {
+        a: mu,
+        b: lambda,
+        log_likelihood: r.iter().map(|&x| wald_ln_pdf(x, mu, lambda)).sum(),
+    }
+}
+
+/// Lognormal by maximum likelihood (closed form).
+pub fn fit_lognormal(r: &[f64]) -> Fit {
+    let n = r.len() as f64;
+    let m = r.iter().map(|x| x.ln()).sum::<f64>() / n;
+    let s = (r.iter().map(|x| (x.ln() - m).powi(2)).sum::<f64>() / n).sqrt();
+    Fit {
+        a: m,
+        b: s,
+        log_likelihood: r.iter().map(|&x| lognormal_ln_pdf(x, m, s)).sum(),
+    }
+}
+
+/// 2Dt by maximum likelihood: for a given `u` the best `p` is
+/// `n / Σ ln(1 + r²/u)`; the profile likelihood over `ln u` is maximised by
+/// golden-section search.
+pub fn fit_two_dt(r: &[f64]) -> Fit {
+    let n = r.len() as f64;
+    let profile = |lu: f64| {
+        let u = lu.exp();
+        let p = n / r.iter().map(|x| (x * x / u).ln_1p()).sum::<f64>();
+        (r.iter().map(|&x| two_dt_ln_pdf(x, p, u)).sum::<f64>(), p, u)
+    };
+    let m2 = r.iter().map(|x| x * x).sum::<f64>() / n;
+    let (mut lo, mut hi) = ((m2 * 1e-6).ln(), (m2 * 1e6).ln());
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..200 {
+        let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if profile(x1).0 > profile(x2).0 {
+            hi = x2;
+        } else {
+            lo = x1;
+        }
+        if hi - lo < 1e-10 {
+            break;
+        }
+    }
+    let (ll, p, u) = profile(0.5 * (lo + hi));
+    Fit {
+        a: p,
+        b: u,
+        log_likelihood: ll,
+    }
+}
+
+/// The `q`-quantile of sorted values (linear interpolation).
+pub fn quantile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let x = q * (sorted.len() - 1) as f64;
+    let k = x.floor() as usize;
+    let f = x - k as f64;
+    if k + 1 < sorted.len() {
+        sorted[k] * (1.0 - f) + sorted[k + 1] * f
+    } else {
+        sorted[k]
+    }
+}
+
+/// The Kolmogorov–Smirnov statistic of sorted values against a CDF.
+pub fn ks_statistic(sorted: &[f64], cdf: impl Fn(f64) -> f64) -> f64 {
+    let n = sorted.len() as f64;
+    sorted
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            let f = cdf(x);
+            (f - i as f64 / n).abs().max(((i + 1) as f64 / n - f).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Histogram bins `(r_lo, r_hi, count, density per unit distance,
+/// density per unit area)`, `n_bins` of equal width over `[0, max]`, as
+/// fractions of `total` flights (flights that did not land count in the
+/// total).
+pub fn kernel_bins(r: &[f64], total: usize, n_bins: usize) -> Vec<(f64, f64, usize, f64, f64)> {
+    let max = r.iter().copied().fold(0.0, f64::max);
+    if max <= 0.0 || n_bins == 0 {
+        return Vec::new();
+    }
+    let w = max / n_bins as f64;
+    let mut counts = vec![0usize; n_bins];
+    for &x in r {
+        counts[((x / w) as usize).min(n_bins - 1)] += 1;
+    }
+    counts
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| {
+            let (a, b) = (k as f64 * w, (k + 1) as f64 * w);
+            let frac = c as f64 / total as f64;
+            (
+                a,
+                b,
+                c,
+                frac / w,
+                frac / (std::f64::consts::PI * (b * b - a * a)),
+            )
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn erfc_and_the_normal_cdf_match_known_values() {
+        // Abramowitz & Stegun, Table 7.1.
+        for (x, v) in [
+            (0.0, 1.0),
+            (0.5, 0.479_500_122_186_953_5),
+            (1.0, 0.157_299_207_050_285_1),
+            (2.0, 0.004_677_734_981_047_266),
+            (4.0, 1.541_725_790_028_002e-8),
+        ] {
+            assert!(
+                (erfc(x) / v - 1.0).abs() < 1e-12,
+                "erfc({x}) = {} not {v}",
+                erfc(x)
+            );
+        }
+        assert!((phi(1.959_963_984_540_054) - 0.975).abs() < 1e-14);
+        // The asymptotic tail continues the direct one.
+        let (a, b) = (ln_phi_neg(36.999_999), ln_phi_neg(37.000_001));
+        // d/dy ln Φ(−y) ≈ −(y + 1/y): over 2e-6 it falls by 7.4054e-5.
+        assert!((a - b - (37.0 + 1.0 / 37.0) * 2e-6).abs() < 2e-9, "{a} {b}");
+    }
+
+    #[test]
+    fn fits_recover_their_parameters_and_wald_cdf_integrates_its_pdf() {
+        // Trapezoid of the pdf against the closed-form CDF.
+        let (mu, lambda) = (3.0, 7.0);
+        let mut acc = 0.0;
+        let h = 1e-4;
+        let mut x = h;
+        while x < 5.0 {
+            acc +=
+                0.5 * h * (wald_ln_pdf(x, mu, lambda).exp() + wald_ln_pdf(x + h, mu, lambda).exp());
+            x += h;
+        }
+        assert!((acc - inverse_gaussian_cdf(x, mu, lambda)).abs() < 1e-6);
+        // Quantiles of a lognormal sample recover m and s exactly.
+        let r: Vec<f64> = (1..2000)
+            .map(|k| (0.5 + 0.3 * (k as f64 / 2000.0 - 0.5)).exp())
+            .collect();
+        let f = fit_lognormal(&r);
+        assert!((f.a - 0.5).abs() < 1e-3);
+        // 2Dt: the fit beats its neighbours in likelihood.
+        let t = fit_two_dt(&r);
+        let ll = |p: f64, u: f64| r.iter().map(|&x| two_dt_ln_pdf(x, p, u)).sum::<f64>();
+        assert!(t.log_likelihood >= ll(t.a * 1.01, t.b) && t.log_likelihood >= ll(t.a, t.b * 1.01));
+    }
+}
