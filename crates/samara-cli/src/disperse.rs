@@ -145,6 +145,17 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
         s.p99,
         100.0 * s.not_autorotating
     );
+    if let Some(u) = &cfg.units {
+        let m = u.chord_m;
+        println!(
+            "  in SI (c = {m} m): mean {:.2} m, median {:.2} m, 90 % {:.2} m, 99 % {:.2} m from {:.1} m",
+            s.mean * m,
+            s.median * m,
+            s.p90 * m,
+            s.p99 * m,
+            h * m
+        );
+    }
     if let Some((d, f)) = s.beyond {
         println!("  beyond {d} c: {:.2} %", 100.0 * f);
     }
