@@ -38,6 +38,9 @@ pub struct DisperseArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Do not draw the figures and report.html.
+    #[arg(long)]
+    pub no_plots: bool,
 }
 
 /// Runs `samara disperse`.
@@ -124,6 +127,11 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     bar.finish();
     let s = disperse::summarize(&o.table, &cfg, settling, args.beyond)?;
     disperse::write(&dir, &o.table, &s, &command)?;
+    let html = if args.no_plots {
+        None
+    } else {
+        Some(samara::present::report::plot_and_report(&dir)?.1)
+    };
     println!(
         "samara disperse: {} {} of `{}` from {h} c ({} landed; computed {} now in {:.1} s)",
         s.flights,
@@ -174,9 +182,16 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
         ),
         None => println!("  no WALD prediction (needs turbulence and a steady descent speed)"),
     }
-    println!(
-        "output: {} (landings.csv, kernel.csv, dispersal.json)",
-        dir.display()
-    );
+    match html {
+        Some(h) => println!(
+            "output: {} (landings.csv, kernel.csv, dispersal.json, {})",
+            dir.display(),
+            h.display()
+        ),
+        None => println!(
+            "output: {} (landings.csv, kernel.csv, dispersal.json)",
+            dir.display()
+        ),
+    }
     Ok(())
 }

@@ -192,6 +192,36 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
         &s(&d("cont")),
     ]);
     ok(&["validate", "--quiet", "--out", &s(&d("validate"))]);
+    ok(&[
+        "disperse",
+        "--quiet",
+        "--n",
+        "30",
+        "--set",
+        "release.height=60",
+        "--set",
+        "wind.model=uniform",
+        "--set",
+        "wind.speed=1",
+        "--set",
+        "wind.turbulence=ou",
+        "--set",
+        "wind.u_star=0.3",
+        "--out",
+        &s(&d("disperse")),
+    ]);
+    ok(&[
+        "run",
+        "--quiet",
+        "--set",
+        "release.height=40",
+        "--set",
+        "wind.model=uniform",
+        "--set",
+        "wind.speed=0.5",
+        "--out",
+        &s(&d("landing")),
+    ]);
     // Sweeps with a key of words: alone (the words on the x axis), and
     // beside a numeric key (one line per word).
     let t20 = "integrator.t_end=20";
@@ -226,7 +256,8 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
     let mut problems = Vec::new();
     let mut n = 0;
     for f in [
-        "run", "timestep", "strips", "rodpos", "cont", "words", "lines", "validate",
+        "run", "timestep", "strips", "rodpos", "cont", "words", "lines", "validate", "disperse",
+        "landing",
     ] {
         n += check_folder(&d(f), &mut problems);
     }

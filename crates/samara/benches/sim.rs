@@ -65,6 +65,31 @@ fn bench(c: &mut Criterion) {
         let seed = Seed::from_config(&cfg).unwrap();
         b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
     });
+    // One dispersal flight: the thesis seed from H = 500 c (15 m at a 3 cm
+    // chord) to the ground at dt = 0.01, in still air and in a turbulent
+    // log wind (gusts sampled per flight).
+    for (name, sets) in [
+        (
+            "landing_from_500c_still_air",
+            vec!["release.height=500", "integrator.t_end=1500"],
+        ),
+        (
+            "landing_from_500c_turbulent_log_wind",
+            vec![
+                "release.height=500",
+                "integrator.t_end=1500",
+                "wind.model=\"log\"",
+                "wind.u_star=0.55",
+                "wind.turbulence=\"ou\"",
+            ],
+        ),
+    ] {
+        let cfg = Config::default().with_overrides(&sets).unwrap();
+        let seed = Seed::from_config(&cfg).unwrap();
+        group.bench_function(name, |b| {
+            b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
+        });
+    }
     group.bench_function("thesis_geometry_until_tumbling", |b| {
         let cfg = Config::preset("thesis-geometry").unwrap();
         let seed = Seed::from_config(&cfg).unwrap();

@@ -9,8 +9,9 @@ use crate::error::Result;
 use crate::flight::integrate::OdeSystem;
 use crate::model::aero::Loads;
 use crate::model::seed::Seed;
-use crate::model::wind::Wind;
+use crate::model::wind::{OuStream, Wind};
 use nalgebra::{Matrix3, SVector, Vector3};
+use std::cell::RefCell;
 
 /// Number of state components.
 pub const STATE_DIM: usize = 13;
@@ -101,7 +102,8 @@ pub fn rotation(q: &[f64; 4]) -> Matrix3<f64> {
 }
 
 /// The air one flight meets: the mean wind over the height above the
-/// ground, plus the turbulent fluctuations sampled along this flight.
+/// ground, plus the turbulent fluctuations sampled along this flight (drawn
+/// as the flight reaches each grid time, so a short flight draws few).
 #[derive(Debug, Clone)]
 pub struct Air {
     /// The mean profile and the turbulence statistics.
@@ -110,28 +112,23 @@ pub struct Air {
     /// `Z = H − z_lab`); without a ground, the mean wind must not depend
     /// on height.
     pub ground: Option<f64>,
-    /// Fluctuations at `t = k gust_dt` (lab), linearly interpolated.
-    pub gusts: Vec<Vector3<f64>>,
-    /// Spacing of `gusts`.
+    /// Spacing of the fluctuations' grid.
     pub gust_dt: f64,
+    gusts: RefCell<(Vec<Vector3<f64>>, Option<OuStream>)>,
 }
 
 impl Air {
-    /// The air of flight number `stream` for times up to `t_end`,
-    /// fluctuations sampled every `dt`.
-    pub fn new(wind: Wind, ground: Option<f64>, stream: u64, dt: f64, t_end: f64) -> Air {
-        let gusts = match &wind.turbulence {
-            Some(t) => {
-                let n = (t_end / dt).ceil() as usize + 2;
-                crate::model::wind::ou_path(t, &wind.dir, stream, dt, n)
-            }
-            None => Vec::new(),
-        };
+    /// The air of flight number `stream`, fluctuations on a grid of `dt`.
+    pub fn new(wind: Wind, ground: Option<f64>, stream: u64, dt: f64) -> Air {
+        let source = wind
+            .turbulence
+            .as_ref()
+            .map(|t| OuStream::new(t, &wind.dir, stream, dt));
         Air {
             wind,
             ground,
-            gusts,
             gust_dt: dt,
+            gusts: RefCell::new((Vec::new(), source)),
         }
     }
 
@@ -140,11 +137,16 @@ impl Air {
     pub fn velocity(&self, t: f64, z_lab: f64) -> Vector3<f64> {
         let z = self.ground.map_or(0.0, |h| h - z_lab);
         let mut v = self.wind.mean(z);
-        if !self.gusts.is_empty() {
+        let mut g = self.gusts.borrow_mut();
+        let (path, source) = &mut *g;
+        if let Some(src) = source {
             let s = (t / self.gust_dt).max(0.0);
-            let k = (s.floor() as usize).min(self.gusts.len() - 2);
-            let f = (s - k as f64).min(1.0);
-            v += self.gusts[k] * (1.0 - f) + self.gusts[k + 1] * f;
+            let k = s.floor() as usize;
+            while path.len() < k + 2 {
+                path.push(src.next_gust());
+            }
+            let f = s - k as f64;
+            v += path[k] * (1.0 - f) + path[k + 1] * f;
         }
         v
     }

@@ -124,10 +124,60 @@ impl Wind {
     }
 }
 
-/// The fluctuations of flight number `stream` at the times `k dt`,
-/// `k = 0..n`, in the lab frame: along the mean wind `dir`, across it, and
-/// vertical. Started from the stationary distribution and advanced by
+/// The fluctuations of one flight, produced one grid time after another:
+/// along the mean wind `dir`, across it, and vertical. Started from the
+/// stationary distribution and advanced by
 /// `u'_{k+1} = e^{−dt/T_L} u'_k + σ sqrt(1 − e^{−2dt/T_L}) ξ_k`.
+#[derive(Debug, Clone)]
+pub struct OuStream {
+    rng: ChaCha8Rng,
+    a: f64,
+    b: f64,
+    sigma: [f64; 3],
+    dir: Vector3<f64>,
+    u: Option<[f64; 3]>,
+}
+
+impl OuStream {
+    /// The fluctuations of flight number `stream` on a grid of step `dt`.
+    pub fn new(t: &Turbulence, dir: &Vector3<f64>, stream: u64, dt: f64) -> OuStream {
+        let mut rng = ChaCha8Rng::seed_from_u64(t.seed);
+        rng.set_stream(stream);
+        let a = (-dt / t.t_l).exp();
+        OuStream {
+            rng,
+            a,
+            b: (1.0 - a * a).sqrt(),
+            sigma: t.sigma,
+            dir: *dir,
+            u: None,
+        }
+    }
+
+    /// The fluctuation at the next grid time (lab frame).
+    pub fn next_gust(&mut self) -> Vector3<f64> {
+        let mut xi = || -> f64 { self.rng.sample(StandardNormal) };
+        let u = match self.u {
+            None => [
+                self.sigma[0] * xi(),
+                self.sigma[1] * xi(),
+                self.sigma[2] * xi(),
+            ],
+            Some(p) => {
+                let mut n = [0.0; 3];
+                for c in 0..3 {
+                    n[c] = self.a * p[c] + self.sigma[c] * self.b * xi();
+                }
+                n
+            }
+        };
+        self.u = Some(u);
+        let across = Vector3::new(-self.dir.y, self.dir.x, 0.0);
+        u[0] * self.dir + u[1] * across + Vector3::new(0.0, 0.0, u[2])
+    }
+}
+
+/// The first `n + 1` fluctuations of flight number `stream`, at `k dt`.
 pub fn ou_path(
     t: &Turbulence,
     dir: &Vector3<f64>,
@@ -135,23 +185,8 @@ pub fn ou_path(
     dt: f64,
     n: usize,
 ) -> Vec<Vector3<f64>> {
-    let mut rng = ChaCha8Rng::seed_from_u64(t.seed);
-    rng.set_stream(stream);
-    let a = (-dt / t.t_l).exp();
-    let b = (1.0 - a * a).sqrt();
-    let mut xi = || -> f64 { rng.sample(StandardNormal) };
-    let mut u = [t.sigma[0] * xi(), t.sigma[1] * xi(), t.sigma[2] * xi()];
-    let across = Vector3::new(-dir.y, dir.x, 0.0);
-    let mut out = Vec::with_capacity(n + 1);
-    for k in 0..=n {
-        if k > 0 {
-            for (c, uc) in u.iter_mut().enumerate() {
-                *uc = a * *uc + t.sigma[c] * b * xi();
-            }
-        }
-        out.push(u[0] * dir + u[1] * across + Vector3::new(0.0, 0.0, u[2]));
-    }
-    out
+    let mut s = OuStream::new(t, dir, stream, dt);
+    (0..=n).map(|_| s.next_gust()).collect()
 }
 
 /// A rotation drawn uniformly (Shoemake 1992) from flight `stream`'s own

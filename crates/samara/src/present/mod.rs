@@ -37,6 +37,8 @@ mod branch;
 pub use branch::*;
 mod validation;
 pub use validation::*;
+mod dispersal;
+pub use dispersal::*;
 
 /// Draws whatever the folder holds (a run or a sweep). A failure inside
 /// the drawing library (it panics on some degenerate inputs) becomes an
@@ -59,7 +61,9 @@ pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
             })
         })
     };
-    if dir.join("summary.json").exists() {
+    if dir.join("dispersal.json").exists() {
+        guarded(dispersal_figures)
+    } else if dir.join("summary.json").exists() {
         guarded(run_figures)
     } else if dir.join("sweep.json").exists() {
         guarded(sweep_figures)

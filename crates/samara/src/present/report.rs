@@ -330,6 +330,49 @@ pub fn frontier_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     write(dir, &page("samara frontier", &b))
 }
 
+/// Writes `report.html` for a dispersal folder (`samara disperse`).
+pub fn dispersal_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let v = read_record(&dir.join("dispersal.json"))?;
+    let mut b = String::new();
+    let _ = writeln!(
+        b,
+        "<h1>samara disperse</h1><p><code>{}</code></p><p>{} flights from {} c, {} landed. \
+         Data: <a href=\"landings.csv\">landings.csv</a>, <a href=\"kernel.csv\">kernel.csv</a>, \
+         <a href=\"dispersal.json\">dispersal.json</a>.</p><table>\
+         <tr><th>mean</th><th>median</th><th>90 %</th><th>99 %</th><th>not autorotating</th></tr>\
+         <tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr></table>\
+         <table><tr><th>kernel</th><th>parameters</th><th>log-likelihood</th></tr>",
+        esc(v["command"].as_str().unwrap_or("")),
+        v["flights"],
+        num(&v["release_height"]),
+        v["landed"],
+        num(&v["mean"]),
+        num(&v["median"]),
+        num(&v["p90"]),
+        num(&v["p99"]),
+        num(&v["not_autorotating"])
+    );
+    for (k, label) in [
+        ("wald", "WALD (μ, λ)"),
+        ("lognormal", "lognormal (m, s)"),
+        ("two_dt", "2Dt (p, u)"),
+        ("predicted_wald", "WALD predicted (μ, λ)"),
+    ] {
+        if v[k].is_object() {
+            let _ = writeln!(
+                b,
+                "<tr><td>{label}</td><td>{}, {}</td><td>{}</td></tr>",
+                num(&v[k]["a"]),
+                num(&v[k]["b"]),
+                num(&v[k]["log_likelihood"])
+            );
+        }
+    }
+    let _ = writeln!(b, "</table><h2>Figures</h2>");
+    b += &figures_html(dir, figs)?;
+    write(dir, &page("samara disperse", &b))
+}
+
 /// Writes `report.html` for a validation folder (`samara validate`).
 pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     let v = read_record(&dir.join("validation.json"))?;
@@ -408,7 +451,9 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 /// report.
 pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
     let figs = crate::present::plot_dir(dir)?;
-    let path = if dir.join("summary.json").exists() {
+    let path = if dir.join("dispersal.json").exists() {
+        dispersal_report(dir, &figs)?
+    } else if dir.join("summary.json").exists() {
         run_report(dir, &figs)?
     } else if dir.join("sweep.json").exists() {
         sweep_report(dir, &figs)?

@@ -281,10 +281,16 @@ fn trajectory_figure(dir: &Path, data: &RunData, u: &Units) -> Result<FigureInfo
         .filter(|p| p.0.is_finite() && p.1.is_finite())
         .collect();
     let ll = u.length.1;
+    // The landing point (MODEL §12.3), in the figure's length unit.
+    let l = &data.summary["landing"];
+    let landing = match (l["x"].as_f64(), l["y"].as_f64()) {
+        (Some(x), Some(y)) => Some((x * lf, y * lf)),
+        _ => None,
+    };
     let info = render!(dir, "trajectory", (1200, 620), |root| {
         let parts = root.split_evenly((1, 2));
         let p1 = trajectory_3d(&parts[0], &cg, &tip, ll)?;
-        let p2 = top_view(&parts[1], &top_cg, &icr, ll)?;
+        let p2 = top_view(&parts[1], &top_cg, &icr, ll, landing)?;
         Ok(FigureInfo {
             name: "trajectory".into(),
             caption: "Left: CG path and wing-tip helix (oblique projection, altitude up). Right: top view of the CG path and the instantaneous centre of rotation".into(),
@@ -440,8 +446,10 @@ pub(crate) fn top_view<DB: DrawingBackend>(
     cg: &[(f64, f64)],
     icr: &[(f64, f64)],
     unit: &str,
+    landing: Option<(f64, f64)>,
 ) -> Draw<Panel> {
-    let (x0, x1, y0, y1) = range_of([cg, icr]);
+    let land: Vec<(f64, f64)> = landing.into_iter().collect();
+    let (x0, x1, y0, y1) = range_of([cg, icr, &land]);
     let (x0, x1, y0, y1) = if x0.is_finite() {
         (x0, x1, y0, y1)
     } else {
@@ -487,6 +495,13 @@ pub(crate) fn top_view<DB: DrawingBackend>(
             .map_err(de)?
             .label("release")
             .legend(|(x, y)| Circle::new((x + 9, y), 4, BLACK.filled()));
+    }
+    if let Some(p) = landing {
+        chart
+            .draw_series(std::iter::once(Cross::new(p, 7, ORANGE_.stroke_width(3))))
+            .map_err(de)?
+            .label("landing")
+            .legend(|(x, y)| Cross::new((x + 9, y), 5, ORANGE_.stroke_width(3)));
     }
     legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     let (xr, yr) = chart.plotting_area().get_pixel_range();

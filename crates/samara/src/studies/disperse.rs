@@ -216,7 +216,7 @@ pub fn settling_speed(cfg: &Config) -> Result<f64> {
 pub fn particle_landing(cfg: &Config, f: f64, h: f64) -> Option<(f64, f64, f64)> {
     let dt = cfg.integrator.dt;
     let t_end = cfg.integrator.t_end;
-    let air = Air::new(Wind::from_config(&cfg.wind), Some(h), 0, dt, t_end);
+    let air = Air::new(Wind::from_config(&cfg.wind), Some(h), 0, dt);
     let v = |t: f64, z: f64| air.velocity(t, z) + nalgebra::Vector3::new(0.0, 0.0, f);
     let mut x = nalgebra::Vector3::zeros();
     let mut t = 0.0;
@@ -276,6 +276,12 @@ pub struct DispersalSummary {
     pub predicted_wald: Option<crate::studies::kernels::Fit>,
     /// The settling speed `F` used for the prediction (and by particles).
     pub settling_speed: Option<f64>,
+    /// Direction the mean wind blows toward [deg from `x_L`].
+    pub wind_direction_deg: f64,
+    /// Mean wind speed at the release height.
+    pub wind_speed_at_release: f64,
+    /// Length of `c` in metres, when the case has `[units]`.
+    pub chord_m: Option<f64>,
 }
 
 /// The summary of an ensemble's table.
@@ -335,6 +341,9 @@ pub fn summarize(
         two_dt: fit_two_dt(&positive),
         predicted_wald: predicted,
         settling_speed: settling,
+        wind_direction_deg: cfg.wind.direction_deg,
+        wind_speed_at_release: wind.speed_at(h),
+        chord_m: cfg.units.as_ref().map(|u| u.chord_m),
     })
 }
 

@@ -1,0 +1,203 @@
+//! Figures of a dispersal ensemble (`samara disperse`): the landing points
+//! on the ground with the wind, and the distance kernel on log–log axes
+//! with the fitted and the predicted kernels.
+
+use super::*;
+use crate::error::{Error, Result};
+use crate::studies::kernels::{lognormal_ln_pdf, two_dt_ln_pdf, wald_ln_pdf};
+use crate::table::Table;
+use plotters::coord::Shift;
+use std::path::Path;
+
+fn record(dir: &Path) -> Result<serde_json::Value> {
+    let path = dir.join("dispersal.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    serde_json::from_str(&text).map_err(|e| Error::Request(format!("dispersal.json: {e}")))
+}
+
+/// Both figures of a dispersal folder.
+pub fn dispersal_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
+    let v = record(dir)?;
+    let t = Table::read(&dir.join("landings.csv"))?;
+    let pts: Vec<(f64, f64, f64)> = (0..t.rows.len())
+        .filter(|&r| t.text(r, "landed") == Some("true"))
+        .filter_map(|r| Some((t.num(r, "x")?, t.num(r, "y")?, t.num(r, "time")?)))
+        .collect();
+    let figs = vec![landings_figure(dir, &v, &pts)?, kernel_figure(dir, &v)?];
+    write_index(dir, &figs)?;
+    Ok(figs)
+}
+
+fn landings_figure(
+    dir: &Path,
+    v: &serde_json::Value,
+    pts: &[(f64, f64, f64)],
+) -> Result<FigureInfo> {
+    let (t0, t1) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.2), b.max(p.2))
+        });
+    let span = pts
+        .iter()
+        .map(|p| p.0.abs().max(p.1.abs()))
+        .fold(1.0, f64::max)
+        * 1.1;
+    let (xs, ys): (Vec<f64>, Vec<f64>) = pts.iter().map(|p| (p.0, p.1)).unzip();
+    let (x0, x1) = (
+        xs.iter().copied().fold(0.0, f64::min),
+        xs.iter().copied().fold(0.0, f64::max),
+    );
+    let (y0, y1) = (
+        ys.iter().copied().fold(0.0, f64::min),
+        ys.iter().copied().fold(0.0, f64::max),
+    );
+    let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    let half = (0.5 * (x1 - x0)).max(0.5 * (y1 - y0)).max(0.02 * span) * 1.15;
+    let dir_deg = v["wind_direction_deg"].as_f64().unwrap_or(0.0).to_radians();
+    let name = "landings";
+    let info = render!(dir, name, (760, 760), |root| {
+        let (top, bottom) = root.split_vertically(700);
+        let mut chart = ChartBuilder::on(&top)
+            .caption("landing points", ("sans-serif", 18))
+            .margin(14)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d((cx - half)..(cx + half), (cy - half)..(cy + half))
+            .map_err(de)?;
+        chart
+            .configure_mesh()
+            .light_line_style(TRANSPARENT)
+            .x_label_formatter(&|x| tick_label(*x))
+            .y_label_formatter(&|x| tick_label(*x))
+            .x_desc("x_L [c]")
+            .y_desc("y_L [c]")
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(de)?;
+        let span_t = (t1 - t0).max(1e-12);
+        chart
+            .draw_series(
+                pts.iter()
+                    .map(|p| Circle::new((p.0, p.1), 3, colormap((p.2 - t0) / span_t).filled())),
+            )
+            .map_err(de)?;
+        // The release point, and the wind as an arrow from it.
+        chart
+            .draw_series(std::iter::once(Cross::new(
+                (0.0, 0.0),
+                8,
+                BLACK.stroke_width(3),
+            )))
+            .map_err(de)?;
+        let len = 0.3 * half;
+        let tip = (len * dir_deg.cos(), len * dir_deg.sin());
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(0.0, 0.0), tip],
+                BLUE_.stroke_width(3),
+            )))
+            .map_err(de)?;
+        let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+        let items = [
+            (Swatch::Cross(BLACK), "release point".to_string()),
+            (Swatch::Stroke(BLUE_, 3), "wind direction".to_string()),
+            (
+                Swatch::Dot(colormap(0.0)),
+                format!("landed after {t0:.0} [sqrt(c/g)]"),
+            ),
+            (Swatch::Dot(colormap(1.0)), format!("after {t1:.0}")),
+        ];
+        legend_row(&bottom, 20, &items)?;
+        Ok(FigureInfo::new(
+            name,
+            "Landing points on the ground, coloured by flight time (dark: short), with the release point and the wind direction",
+            vec![Panel::at("landings", (pxr, pyr), [cx - half, cx + half], [cy - half, cy + half], false, [y0, y1])],
+        ))
+    });
+    Ok(info)
+}
+
+fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
+    let k = Table::read(&dir.join("kernel.csv"))?;
+    let bins: Vec<(f64, f64)> = (0..k.rows.len())
+        .filter_map(|r| {
+            let (a, b, d) = (
+                k.num(r, "r_lo")?,
+                k.num(r, "r_hi")?,
+                k.num(r, "density_per_distance")?,
+            );
+            (d > 0.0).then_some((0.5 * (a + b), d))
+        })
+        .collect();
+    let frac = v["landed"].as_f64().unwrap_or(1.0) / v["flights"].as_f64().unwrap_or(1.0);
+    let (r0, r1) = bins.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| {
+        (a.min(p.0), b.max(p.0))
+    });
+    let (d0, d1) = bins.iter().fold((f64::INFINITY, 0.0f64), |(a, b), p| {
+        (a.min(p.1), b.max(p.1))
+    });
+    let (xa, xb) = (r0 * 0.7, r1 * 1.4);
+    let (ya, yb) = (d0 * 0.2, d1 * 5.0);
+    let fit = |key: &str| (v[key]["a"].as_f64(), v[key]["b"].as_f64());
+    type Pdf = fn(f64, f64, f64) -> f64;
+    let curves: Vec<(&str, &str, Pdf, RGBColor)> = vec![
+        ("wald", "WALD (fitted)", wald_ln_pdf, BLUE_),
+        ("lognormal", "lognormal (fitted)", lognormal_ln_pdf, GREEN_),
+        ("two_dt", "2Dt (fitted)", two_dt_ln_pdf, PURPLE_),
+        (
+            "predicted_wald",
+            "WALD predicted from w_d and the wind",
+            wald_ln_pdf,
+            ORANGE_,
+        ),
+    ];
+    let name = "kernel";
+    let info = render!(dir, name, (900, 640), |root| {
+        let (top, bottom) = root.split_vertically(580);
+        let mut chart = ChartBuilder::on(&top)
+            .caption("dispersal kernel", ("sans-serif", 18))
+            .margin(14)
+            .x_label_area_size(45)
+            .y_label_area_size(75)
+            .build_cartesian_2d((xa..xb).log_scale(), (ya..yb).log_scale())
+            .map_err(de)?;
+        chart
+            .configure_mesh()
+            .light_line_style(TRANSPARENT)
+            .x_label_formatter(&|x| tick_label(*x))
+            .y_label_formatter(&|x| tick_label(*x))
+            .x_desc("landing distance r [c]")
+            .y_desc("density per unit distance [1/c]")
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(de)?;
+        chart
+            .draw_series(bins.iter().map(|&p| Circle::new(p, 4, BLACK.filled())))
+            .map_err(de)?;
+        let mut items = vec![(Swatch::Dot(BLACK), "samara ensemble".to_string())];
+        for (key, label, pdf, color) in &curves {
+            if let (Some(a), Some(b)) = fit(key) {
+                let line: Vec<(f64, f64)> = (0..=400)
+                    .map(|i| xa * (xb / xa).powf(i as f64 / 400.0))
+                    .map(|r| (r, frac * pdf(r, a, b).exp()))
+                    .filter(|p| p.1 > ya && p.1 < yb && p.1.is_finite())
+                    .collect();
+                if line.len() > 1 {
+                    chart
+                        .draw_series(LineSeries::new(line, color.stroke_width(2)))
+                        .map_err(de)?;
+                    items.push((Swatch::Stroke(*color, 2), label.to_string()));
+                }
+            }
+        }
+        legend_row(&bottom, 20, &items)?;
+        let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+        Ok(FigureInfo::new(
+            name,
+            "Landing-distance density of the ensemble with the maximum-likelihood WALD, lognormal and 2Dt kernels and the WALD kernel predicted without fitting",
+            vec![Panel::at("kernel", (pxr, pyr), [xa, xb], [ya, yb], true, [d0, d1])],
+        ))
+    });
+    Ok(info)
+}
