@@ -41,11 +41,17 @@ pub struct DisperseArgs {
     /// Do not draw the figures and report.html.
     #[arg(long)]
     pub no_plots: bool,
+    /// Seed of flight 0 (flight i draws from seed + i); default wind.seed.
+    #[arg(long)]
+    pub seed: Option<u64>,
 }
 
 /// Runs `samara disperse`.
 pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     let (mut cfg, _) = args.case.resolve()?;
+    if let Some(s) = args.seed {
+        cfg.wind.seed = s;
+    }
     let varies = args
         .varies
         .iter()
@@ -125,7 +131,10 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     };
     let o = sweep.run(&ev, &dir, &opts, &|n, t| bar.set(n as u64, t as u64))?;
     bar.finish();
-    let s = disperse::summarize(&o.table, &cfg, settling, args.beyond)?;
+    let mut s = disperse::summarize(&o.table, &cfg, settling, args.beyond)?;
+    if let (None, Some(f)) = (particle, settling) {
+        s.particles = disperse::particle_twin(&cfg, f, args.n);
+    }
     disperse::write(&dir, &o.table, &s, &command)?;
     let html = if args.no_plots {
         None
@@ -172,6 +181,16 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
         s.wald.a, s.wald.b, s.wald.log_likelihood, s.lognormal.a, s.lognormal.b,
         s.lognormal.log_likelihood, s.two_dt.a, s.two_dt.b, s.two_dt.log_likelihood
     );
+    if let Some(p) = &s.particles {
+        println!(
+            "  as point particles at w_d = {:.4} (same gusts): mean {:.3}, median {:.3}, 90 % {:.3}, 99 % {:.3} [c]",
+            settling.unwrap_or(f64::NAN),
+            p.mean,
+            p.median,
+            p.p90,
+            p.p99
+        );
+    }
     match &s.predicted_wald {
         Some(p) => println!(
             "  predicted WALD from w_d = {:.4} and the wind: mu {:.4} lambda {:.4} (log L {:.2})",

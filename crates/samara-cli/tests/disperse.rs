@@ -136,3 +136,44 @@ fn bad_dispersal_input_exits_2_naming_the_key() {
     }
     assert!(!out.exists(), "nothing written for bad input");
 }
+
+#[test]
+fn the_point_particle_twin_is_the_particle_ensemble_with_the_same_gusts() {
+    let root = tempfile::tempdir().unwrap();
+    let (a, b) = (root.path().join("a"), root.path().join("b"));
+    let run = |dir: &std::path::Path, particle: bool| {
+        let mut args = vec![
+            "disperse",
+            "--quiet",
+            "--no-plots",
+            "--n",
+            "16",
+            "--seed",
+            "7",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        if particle {
+            args.push("--particle");
+        }
+        args.extend(CASE);
+        let (code, out, err) = samara(&args);
+        assert_eq!(code, 0, "{err}");
+        out
+    };
+    let seeds = run(&a, false);
+    run(&b, true);
+    let json = |d: &std::path::Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(d.join("dispersal.json")).unwrap()).unwrap()
+    };
+    let (twin, alone) = (json(&a), json(&b));
+    assert_eq!(twin["particles"]["mean"], alone["mean"]);
+    assert_eq!(twin["particles"]["median"], alone["median"]);
+    assert!(
+        seeds.contains("as point particles at w_d = 2.79"),
+        "{seeds}"
+    );
+    // --seed 7 is wind.seed 7: flight 0 is seed 7.
+    let land = std::fs::read_to_string(a.join("landings.csv")).unwrap();
+    assert!(land.lines().nth(1).unwrap().starts_with("0,7,"), "{land}");
+}

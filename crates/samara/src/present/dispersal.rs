@@ -176,6 +176,24 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
             .draw_series(bins.iter().map(|&p| Circle::new(p, 4, BLACK.filled())))
             .map_err(de)?;
         let mut items = vec![(Swatch::Dot(BLACK), "samara ensemble".to_string())];
+        // The point-particle twin, binned like the seeds.
+        if let Some(d) = v["particles"]["distances"].as_array() {
+            let r: Vec<f64> = d.iter().filter_map(|x| x.as_f64()).collect();
+            let total = v["flights"].as_u64().unwrap_or(r.len() as u64) as usize;
+            let pts: Vec<(f64, f64)> = crate::studies::kernels::kernel_bins(&r, total, 40)
+                .iter()
+                .filter(|b| b.3 > 0.0)
+                .map(|b| (0.5 * (b.0 + b.1), b.3))
+                .filter(|p| p.0 > xa && p.0 < xb && p.1 > ya && p.1 < yb)
+                .collect();
+            chart
+                .draw_series(pts.iter().map(|&p| Cross::new(p, 4, GREY_.stroke_width(2))))
+                .map_err(de)?;
+            items.push((
+                Swatch::Cross(GREY_),
+                "point particles at the steady w_d".to_string(),
+            ));
+        }
         for (key, label, pdf, color) in &curves {
             if let (Some(a), Some(b)) = fit(key) {
                 let line: Vec<(f64, f64)> = (0..=400)

@@ -282,6 +282,60 @@ pub struct DispersalSummary {
     pub wind_speed_at_release: f64,
     /// Length of `c` in metres, when the case has `[units]`.
     pub chord_m: Option<f64>,
+    /// The same flights as point particles settling at `settling_speed`
+    /// (same gusts), when the ensemble flew seeds: what the seed's own
+    /// dynamics change.
+    pub particles: Option<ParticleComparison>,
+}
+
+/// The point-particle twin of a seed ensemble.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ParticleComparison {
+    /// Particles that landed.
+    pub landed: usize,
+    /// Mean, median, 90th and 99th percentile distance [c].
+    pub mean: f64,
+    /// See `mean`.
+    pub median: f64,
+    /// See `mean`.
+    pub p90: f64,
+    /// See `mean`.
+    pub p99: f64,
+    /// Maximum-likelihood WALD of their distances.
+    pub wald: crate::studies::kernels::Fit,
+    /// Every landing distance, sorted (for the figure).
+    pub distances: Vec<f64>,
+}
+
+/// Flies the `n` flights `wind.seed = seed0 + i` of `cfg` as point
+/// particles settling at `f` (in parallel; the order does not matter).
+pub fn particle_twin(cfg: &Config, f: f64, n: usize) -> Option<ParticleComparison> {
+    use crate::studies::kernels::*;
+    use rayon::prelude::*;
+    let h = cfg.release_height()?;
+    let seed0 = cfg.wind.seed;
+    let mut r: Vec<f64> = (0..n as u64)
+        .into_par_iter()
+        .filter_map(|i| {
+            let mut c = cfg.clone();
+            c.wind.seed = seed0 + i;
+            particle_landing(&c, f, h).map(|(x, y, _)| x.hypot(y))
+        })
+        .collect();
+    if r.len() < 2 {
+        return None;
+    }
+    r.sort_by(f64::total_cmp);
+    let positive: Vec<f64> = r.iter().copied().filter(|x| *x > 0.0).collect();
+    Some(ParticleComparison {
+        landed: r.len(),
+        mean: r.iter().sum::<f64>() / r.len() as f64,
+        median: quantile(&r, 0.5),
+        p90: quantile(&r, 0.9),
+        p99: quantile(&r, 0.99),
+        wald: fit_wald(&positive),
+        distances: r,
+    })
 }
 
 /// The summary of an ensemble's table.
@@ -344,6 +398,7 @@ pub fn summarize(
         wind_direction_deg: cfg.wind.direction_deg,
         wind_speed_at_release: wind.speed_at(h),
         chord_m: cfg.units.as_ref().map(|u| u.chord_m),
+        particles: None,
     })
 }
 
