@@ -29,7 +29,7 @@ enum Command {
     Run(run::RunArgs),
     /// Sweep any numeric configuration keys over a grid, in parallel and resumable.
     Sweep(sweep::SweepArgs),
-    /// Run a built-in study: timestep, strips, rod-position, rod-mass, fixed-cg, gamma.
+    /// Run a built-in study: timestep, strips, rod-position, rod-mass, fixed-cg, gamma, physics.
     Study(sweep::StudyArgs),
     /// Solve the steady autorotation directly and report its stability eigenvalues.
     Steady(steady::SteadyArgs),

@@ -50,7 +50,7 @@ pub struct SweepArgs {
 /// Options of `samara study`.
 #[derive(clap::Args)]
 pub struct StudyArgs {
-    /// timestep, strips, rod-position, rod-mass, fixed-cg or gamma.
+    /// timestep, strips, rod-position, rod-mass, fixed-cg, gamma or physics.
     pub name: String,
     #[command(flatten)]
     pub case: CaseArgs,
