@@ -75,30 +75,23 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     }
     // Room to land: even a tumbling seed falls at more than 1/3 c per time.
     cfg.integrator.t_end = cfg.integrator.t_end.max(3.0 * h);
-    // Every drawn key must name a number the configuration has.
-    let probe = Disperse {
-        varies: varies.clone(),
-        seed0: cfg.wind.seed,
+    let mut ev = Disperse {
+        varies,
         particle: None,
     };
-    probe.drawn(&cfg)?;
+    // Every drawn key must name a number the configuration has.
+    ev.drawn(&cfg)?;
     let settling = disperse::settling_speed(&cfg).ok();
-    let particle = if args.particle {
-        Some(settling.ok_or_else(|| {
+    if args.particle {
+        ev.particle = Some(settling.ok_or_else(|| {
             Error::Request(
                 "--particle: the case has no steady autorotation to take the settling speed from \
                  (samara steady finds none)"
                     .into(),
             )
-        })?)
-    } else {
-        None
-    };
-    let ev = Disperse {
-        varies,
-        seed0: cfg.wind.seed,
-        particle,
-    };
+        })?);
+    }
+    let particle = ev.particle;
     let dir = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(format!(
             "disperse-{}{}",

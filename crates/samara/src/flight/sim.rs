@@ -210,24 +210,18 @@ fn fly(
                 runaway = Some((p.t, why));
                 return Control::Stop;
             }
-            if let (Some(g), Some((t0, s0))) = (ground, prev) {
-                if state.x_lab.z >= g {
-                    let l = locate_landing(t0, p.t - t0, &s0, &state, g, height.unwrap_or(0.0));
-                    landing = Some(l);
-                    let (flight, _) = analyzer.push(p.t, &state, &p.aux);
-                    if k.is_multiple_of(every) {
-                        obs.sample(&flight);
-                        last_written = k;
-                    }
-                    last_flight = Some(flight);
-                    k += 1;
-                    return Control::Stop;
+            let landed = match (ground, prev) {
+                (Some(g), Some((t0, s0))) if state.x_lab.z >= g => {
+                    let h = height.unwrap_or(0.0);
+                    landing = Some(locate_landing(t0, p.t - t0, &s0, &state, g, h));
+                    true
                 }
-            }
+                _ => false,
+            };
             prev = Some((p.t, state));
             let (flight, stop) = analyzer.push(p.t, &state, &p.aux);
-            // With a ground, a tumbling seed still falls to it.
-            let stop = stop && ground.is_none();
+            // With a ground, a tumbling or steady seed still falls to it.
+            let stop = landed || (stop && ground.is_none());
             if k.is_multiple_of(every) {
                 obs.sample(&flight);
                 last_written = k;

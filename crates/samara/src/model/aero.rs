@@ -198,15 +198,20 @@ impl Aero {
     ) -> (Loads, Option<InflowState>) {
         out.clear();
         if !self.enabled {
-            out.extend((0..self.strips.n).map(|j| StripDetail {
-                y_c: self.strips.y_c[j],
-                chord: self.strips.chord[j],
-                tip_factor: 1.0,
-                ..Default::default()
-            }));
+            self.blank_details(out);
             return (Loads::default(), None);
         }
         self.with_terms(u_b, omega_b, down_b, Some(out))
+    }
+
+    /// Details of strips that carry no load.
+    fn blank_details(&self, out: &mut Vec<StripDetail>) {
+        out.extend((0..self.strips.n).map(|j| StripDetail {
+            y_c: self.strips.y_c[j],
+            chord: self.strips.chord[j],
+            tip_factor: 1.0,
+            ..Default::default()
+        }));
     }
 
     /// The wing strips alone at the CG velocity `u` relative to the air the
@@ -233,12 +238,7 @@ impl Aero {
             if !self.wing {
                 if let Some(d) = d {
                     d.clear();
-                    d.extend((0..self.strips.n).map(|j| StripDetail {
-                        y_c: self.strips.y_c[j],
-                        chord: self.strips.chord[j],
-                        tip_factor: 1.0,
-                        ..Default::default()
-                    }));
+                    self.blank_details(d);
                 }
                 return Loads::default();
             }

@@ -19,7 +19,7 @@
 //! vanish at both ends (so the plate's symmetries carry over) and the
 //! fits are used unchanged in [10°, 80°].
 
-use crate::model::polar::{atan2_first_quadrant, dickinson_core, Dickinson1999, PolarEval, LANES};
+use crate::model::polar::{atan2_first_quadrant, dickinson_core, Dickinson1999, PolarEval};
 
 /// Width of each blend zone [deg].
 pub const BLEND_DEG: f64 = 10.0;
@@ -87,26 +87,11 @@ fn smooth_core(p: &Dickinson1999Smooth, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
     ]
 }
 
+// The trait's lane loop over `eval` is already branch-free here.
 impl PolarEval for Dickinson1999Smooth {
-    #[inline]
+    #[inline(always)]
     fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
         smooth_core(self, wx, wz, w2)
-    }
-
-    #[inline(always)]
-    fn eval_lanes(
-        &self,
-        wx: &[f64; LANES],
-        wz: &[f64; LANES],
-        w2: &[f64; LANES],
-        out: &mut [[f64; LANES]; 3],
-    ) {
-        for l in 0..LANES {
-            let [cl, cd, cm] = smooth_core(self, wx[l], wz[l], w2[l]);
-            out[0][l] = cl;
-            out[1][l] = cd;
-            out[2][l] = cm;
-        }
     }
 }
 

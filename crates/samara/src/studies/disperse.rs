@@ -100,8 +100,6 @@ impl Vary {
 pub struct Disperse {
     /// The drawn keys.
     pub varies: Vec<Vary>,
-    /// Seed of flight 0 (`wind.seed` of the base).
-    pub seed0: u64,
     /// Point-particle mode: settle at this constant speed instead of flying.
     pub particle: Option<f64>,
 }
