@@ -4,6 +4,7 @@
 
 mod disperse;
 mod inertia;
+mod merge;
 mod orbit;
 mod progress;
 mod run;
@@ -43,6 +44,8 @@ enum Command {
     Regime(orbit::RegimeArgs),
     /// Fly an ensemble from a release height through wind and report where the seeds land.
     Disperse(disperse::DisperseArgs),
+    /// Join the shard folders of a `--shard K/N` sweep, study or ensemble into one folder.
+    Merge(merge::MergeArgs),
     /// Judge the physics variants against measured samaras (docs/MODEL.md §11.7).
     Validate(validate::ValidateArgs),
     /// Draw the figures and report.html of an existing run or sweep folder.
@@ -111,6 +114,7 @@ fn main() -> ExitCode {
         Command::Regime(args) => orbit::regime(&args),
         Command::Validate(args) => validate::validate(&args),
         Command::Disperse(args) => disperse::disperse(&args),
+        Command::Merge(args) => merge::merge(&args),
         Command::Continue(args) => steady::continue_(&args),
         Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),

@@ -3,7 +3,7 @@
 use crate::progress::Progress;
 use crate::CaseArgs;
 use samara::studies::builtin::{self, Study};
-use samara::studies::engine::{Axis, Sweep, SweepOptions, SweepOutcome};
+use samara::studies::engine::{Axis, Shard, Sweep, SweepOptions, SweepOutcome};
 use samara::studies::evaluate::Simulate;
 use std::path::{Path, PathBuf};
 
@@ -30,6 +30,11 @@ pub struct SweepRunArgs {
     /// stability (columns eq_*).
     #[arg(long)]
     pub steady: bool,
+    /// Run only the K-th of N slices of the points (0 <= K < N; point i is
+    /// in slice i mod N) into the folder; `samara merge` joins the N
+    /// folders (one Slurm array task per slice).
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
 }
 
 /// Options of `samara sweep`.
@@ -84,7 +89,33 @@ fn options(r: &SweepRunArgs) -> anyhow::Result<SweepOptions> {
     Ok(SweepOptions {
         jobs: r.jobs,
         fresh: r.fresh,
+        shard: r.shard.as_deref().map(Shard::parse).transpose()?,
+        ..Default::default()
     })
+}
+
+/// `-shard-K-of-N` for the default folder of a shard.
+fn shard_suffix(r: &SweepRunArgs) -> String {
+    r.shard
+        .as_deref()
+        .and_then(|s| Shard::parse(s).ok())
+        .map_or(String::new(), |s| {
+            format!("-shard-{}-of-{}", s.index, s.count)
+        })
+}
+
+/// What a shard says instead of a summary of a slice of points.
+fn report_shard(o: &SweepOutcome, sh: Shard) {
+    println!(
+        "wrote {} (shard {}/{}: {} points; computed {} now in {:.2} s); when every shard is \
+         done: samara merge --out DIR <the shard folders>",
+        o.dir.join("results.csv").display(),
+        sh.index,
+        sh.count,
+        o.table.rows.len(),
+        o.computed,
+        o.wall_s
+    );
 }
 
 fn report_outcome(o: &SweepOutcome, plots: bool) -> anyhow::Result<()> {
@@ -115,7 +146,10 @@ fn report_outcome(o: &SweepOutcome, plots: bool) -> anyhow::Result<()> {
 
 /// Runs `samara sweep`.
 pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
-    let defaults = ["analysis.stop_when_steady=true".to_string()];
+    let defaults: Vec<String> = samara::studies::engine::SWEEP_DEFAULTS
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     let base = samara::config::resolve_with(
         args.case.preset.as_deref(),
         &defaults,
@@ -142,7 +176,7 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         .join("-");
     let dir = args.run.out.clone().unwrap_or_else(|| {
         let suffix = if args.run.steady { "-steady" } else { "" };
-        PathBuf::from("out").join(format!("sweep-{name}{suffix}"))
+        PathBuf::from("out").join(format!("sweep-{name}{suffix}{}", shard_suffix(&args.run)))
     });
     let sweep = Sweep {
         name,
@@ -154,10 +188,13 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
     let sim = Simulate {
         steady: args.run.steady,
     };
-    let o = sweep.run(&sim, &dir, &options(&args.run)?, &|d, n| {
-        p.set(d as u64, n as u64)
-    })?;
+    let opts = options(&args.run)?;
+    let o = sweep.run(&sim, &dir, &opts, &|d, n| p.set(d as u64, n as u64))?;
     p.finish();
+    if let Some(sh) = opts.shard {
+        report_shard(&o, sh);
+        return Ok(());
+    }
     let key = &sweep.axes[0].key;
     if sweep.axes.len() == 1 {
         print!("{}", builtin::summarize_1d(&o.table, key, key));
@@ -185,17 +222,19 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
     let dir = args.run.out.clone().unwrap_or_else(|| {
         let suffix = if args.run.steady { "-steady" } else { "" };
         Path::new("out").join(format!(
-            "study-{}-{}{suffix}",
+            "study-{}-{}{suffix}{}",
             study.name(),
-            base.case_name()
+            base.case_name(),
+            shard_suffix(&args.run)
         ))
     });
     let p = bar(args.run.quiet);
+    let opts = options(&args.run)?;
     let report = builtin::run_with(
         study,
         &base,
         &dir,
-        &options(&args.run)?,
+        &opts,
         Simulate {
             steady: args.run.steady,
         },
@@ -210,7 +249,10 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
     );
     print!("{}", report.text);
     for o in &report.sweeps {
-        report_outcome(o, !args.run.no_plots)?;
+        match opts.shard {
+            Some(sh) => report_shard(o, sh),
+            None => report_outcome(o, !args.run.no_plots)?,
+        }
     }
     Ok(())
 }

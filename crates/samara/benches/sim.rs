@@ -51,6 +51,17 @@ fn bench(c: &mut Criterion) {
     group.bench_function("thesis_ab4_6000_steps", |b| {
         b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
     });
+    // What `samara.run` in Python wraps: the seed, the flight with its
+    // time series collected in memory, and the summary.
+    group.bench_function("thesis_in_memory_as_python_run", |b| {
+        b.iter(|| {
+            let seed = Seed::from_config(black_box(&cfg)).unwrap();
+            let mut ts = samara::flight::output::TimeseriesColumns::new(&cfg).unwrap();
+            let r = simulate(&seed, &cfg, &mut ts).unwrap();
+            let report = samara::flight::output::RunReport::new(&cfg, &seed, &r).unwrap();
+            (ts, serde_json::to_value(&report).unwrap())
+        })
+    });
     group.bench_function("thesis_full_physics_ab4_6000_steps", |b| {
         let plus = Config::preset("samara-plus").unwrap();
         let cfg = Config {
@@ -113,6 +124,7 @@ fn bench(c: &mut Criterion) {
             let opts = samara::studies::engine::SweepOptions {
                 jobs: None,
                 fresh: true,
+                ..Default::default()
             };
             samara::studies::builtin::run(
                 samara::studies::builtin::Study::RodMass,

@@ -51,6 +51,10 @@ pub enum Error {
         /// The underlying error.
         cause: std::io::Error,
     },
+    /// Work stopped on request (Ctrl-C in Python) before it finished; what
+    /// was done is kept.
+    #[error("{0}")]
+    Cancelled(String),
     /// Drawing a figure.
     #[error("plot {name}: {msg}")]
     Plot {

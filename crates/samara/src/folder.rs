@@ -43,7 +43,8 @@ impl FolderKind {
         }
     }
 
-    fn describe(self) -> &'static str {
+    /// What the folder is, in words (`a run folder`).
+    pub fn describe(self) -> &'static str {
         match self {
             FolderKind::Empty => "empty",
             FolderKind::Run => "a run folder",

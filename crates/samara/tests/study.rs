@@ -54,6 +54,7 @@ fn results_do_not_depend_on_the_number_of_threads() {
             &SweepOptions {
                 jobs: Some(1),
                 fresh: true,
+                ..Default::default()
             },
             &|_, _| {},
         )
@@ -65,6 +66,7 @@ fn results_do_not_depend_on_the_number_of_threads() {
             &SweepOptions {
                 jobs: Some(2),
                 fresh: true,
+                ..Default::default()
             },
             &|_, _| {},
         )
@@ -155,6 +157,7 @@ fn an_interrupted_sweep_resumes_only_the_missing_points() {
             &SweepOptions {
                 jobs: None,
                 fresh: true,
+                ..Default::default()
             },
             &|_, _| {},
         )

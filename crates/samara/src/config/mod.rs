@@ -11,7 +11,7 @@
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 mod sections;
 pub use sections::*;
@@ -281,37 +281,100 @@ pub fn resolve_with(
                     path.display()
                 ))
             })?;
-            let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-                Error::Config(format!(
-                    "{}: not valid TOML: {}",
-                    path.display(),
-                    e.message().trim()
-                ))
-            })?;
-            if let Some(p) = preset {
-                table.insert("preset".into(), toml::Value::String(p.to_string()));
-            }
-            let name = match table.get("preset") {
-                Some(toml::Value::String(s)) => s.clone(),
-                _ => "thesis".to_string(),
-            };
-            let in_file = |e: Error| Error::Config(format!("{}: {e}", path.display()));
-            let mut merged = Config::preset(&name)
-                .map_err(in_file)?
-                .with_overrides(defaults)?
-                .to_table();
-            merge_tables(&mut merged, &table);
-            let mut cfg = Config::from_table(&merged, Some(&name)).map_err(in_file)?;
-            if let (Some(t), Some(dir)) = (&cfg.aero.table, path.parent()) {
-                if t.is_relative() && table.get("aero").and_then(|a| a.get("table")).is_some() {
-                    cfg.aero.table = Some(dir.join(t));
-                }
-            }
-            cfg
+            from_document(
+                preset,
+                defaults,
+                &text,
+                &path.display().to_string(),
+                path.parent(),
+            )?
         }
         None => Config::preset(preset.unwrap_or("thesis"))?.with_overrides(defaults)?,
     };
     base.with_overrides(sets)
+}
+
+/// A TOML document (`label` names it in errors) laid over its preset with
+/// `defaults`; a relative `aero.table` is taken from `dir`.
+fn from_document(
+    preset: Option<&str>,
+    defaults: &[String],
+    text: &str,
+    label: &str,
+    dir: Option<&Path>,
+) -> Result<Config> {
+    let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        Error::Config(format!("{label}: not valid TOML: {}", e.message().trim()))
+    })?;
+    if let Some(p) = preset {
+        table.insert("preset".into(), toml::Value::String(p.to_string()));
+    }
+    let name = match table.get("preset") {
+        Some(toml::Value::String(s)) => s.clone(),
+        _ => "thesis".to_string(),
+    };
+    let in_doc = |e: Error| Error::Config(format!("{label}: {e}"));
+    let mut merged = Config::preset(&name)
+        .map_err(in_doc)?
+        .with_overrides(defaults)?
+        .to_table();
+    merge_tables(&mut merged, &table);
+    let mut cfg = Config::from_table(&merged, Some(&name)).map_err(in_doc)?;
+    if let (Some(t), Some(dir)) = (&cfg.aero.table, dir) {
+        if t.is_relative() && table.get("aero").and_then(|a| a.get("table")).is_some() {
+            cfg.aero.table = Some(dir.join(t));
+        }
+    }
+    Ok(cfg)
+}
+
+/// Where a configuration comes from, in the order every front end (the
+/// CLI's flags, the Python `Config`) lays it down: a preset, a TOML
+/// document, then `key.path=value` overrides. Kept as a recipe rather
+/// than a resolved [`Config`] so that a command can put its own defaults
+/// under the user's settings ([`Recipe::resolve_with`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Recipe {
+    /// The preset (default: the document's `preset`, else `thesis`).
+    pub preset: Option<String>,
+    /// The TOML document laid over the preset.
+    pub document: Document,
+    /// Overrides, `key.path=value`, applied last.
+    pub sets: Vec<String>,
+}
+
+/// The TOML document of a [`Recipe`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub enum Document {
+    /// None: the preset alone.
+    #[default]
+    None,
+    /// A file (relative polar-table paths are taken from its folder).
+    File(PathBuf),
+    /// A text (relative paths are taken from the working folder).
+    Text(String),
+}
+
+impl Recipe {
+    /// The configuration, checked.
+    pub fn resolve(&self) -> Result<Config> {
+        self.resolve_with(&[])
+    }
+
+    /// The configuration with `defaults` between the preset and the
+    /// document, so that the document and the overrides still win.
+    pub fn resolve_with(&self, defaults: &[String]) -> Result<Config> {
+        match &self.document {
+            Document::None => resolve_with(self.preset.as_deref(), defaults, None, &self.sets),
+            Document::File(p) => {
+                resolve_with(self.preset.as_deref(), defaults, Some(p), &self.sets)
+            }
+            Document::Text(t) => {
+                from_document(self.preset.as_deref(), defaults, t, "the TOML text", None)?
+                    .with_overrides(&self.sets)
+            }
+        }
+    }
 }
 
 /// The keys of `a` whose values differ from those in `b`.

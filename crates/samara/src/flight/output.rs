@@ -124,43 +124,101 @@ pub struct RunWriter {
     csv: Option<CsvThread>,
 }
 
+/// The values of one `timeseries.csv` row ([`COLUMNS`], then
+/// [`SI_COLUMNS`] with `scales`) into `cells`; returns how many. A missing
+/// value is `None` (an empty cell).
+pub fn timeseries_values(
+    f: &Flight,
+    scales: Option<&Scales>,
+    cells: &mut [Option<f64>; 48],
+) -> usize {
+    let s = &f.state;
+    let deg = 180.0 / std::f64::consts::PI;
+    let mut n = 0;
+    let mut put = |v: Option<f64>| {
+        cells[n] = v;
+        n += 1;
+    };
+    put(Some(f.t));
+    s.x_lab.iter().for_each(|&v| put(Some(v)));
+    s.u_lab.iter().for_each(|&v| put(Some(v)));
+    s.q.iter().for_each(|&v| put(Some(v)));
+    s.omega_body.iter().for_each(|&v| put(Some(v)));
+    put(Some(f.w_d));
+    put(Some(f.omega));
+    put(Some(f.omega_abs));
+    put(Some(f.beta * deg));
+    put(Some(f.theta * deg));
+    put(Some(f.psi * deg));
+    put(f.lambda);
+    (0..3).for_each(|i| put(f.icr_lab.map(|v| v[i])));
+    put(f.r_g);
+    (0..3).for_each(|i| put(f.cf.map(|v| v[i])));
+    (0..3).for_each(|i| put(f.cm.map(|v| v[i])));
+    f.loads.force.iter().for_each(|&v| put(Some(v)));
+    f.loads.moment.iter().for_each(|&v| put(Some(v)));
+    f.tip_lab.iter().for_each(|&v| put(Some(v)));
+    if let Some(sc) = scales {
+        put(Some(f.t * sc.time_s));
+        s.x_lab.iter().for_each(|&v| put(Some(v * sc.length_m)));
+        put(Some(f.w_d * sc.velocity_m_s));
+        put(Some(f.omega * sc.rate_rad_s));
+        put(Some(f.omega * sc.rate_rad_s / std::f64::consts::TAU));
+        put(f.r_g.map(|r| r * sc.length_m));
+    }
+    n
+}
+
+/// The scales of a configuration's `[units]`, if it has them.
+pub fn scales_of(cfg: &Config) -> Result<Option<Scales>> {
+    cfg.units
+        .as_ref()
+        .map(|u| Scales::new(u, cfg.fluid.density_ratio))
+        .transpose()
+}
+
+/// The time series in memory, column by column (what `timeseries.csv`
+/// holds, a missing value as NaN): an [`Observer`] for callers that want
+/// arrays, not a file.
+#[derive(Debug, Clone)]
+pub struct TimeseriesColumns {
+    /// Column names ([`COLUMNS`], then [`SI_COLUMNS`] with units).
+    pub names: Vec<&'static str>,
+    /// One vector per column.
+    pub values: Vec<Vec<f64>>,
+    scales: Option<Scales>,
+}
+
+impl TimeseriesColumns {
+    /// Empty columns for a run of `cfg`.
+    pub fn new(cfg: &Config) -> Result<TimeseriesColumns> {
+        let scales = scales_of(cfg)?;
+        let mut names: Vec<&'static str> = COLUMNS.to_vec();
+        if scales.is_some() {
+            names.extend_from_slice(SI_COLUMNS);
+        }
+        Ok(TimeseriesColumns {
+            values: vec![Vec::new(); names.len()],
+            names,
+            scales,
+        })
+    }
+}
+
+impl Observer for TimeseriesColumns {
+    fn sample(&mut self, f: &Flight) {
+        let mut cells = [None; 48];
+        let n = timeseries_values(f, self.scales.as_ref(), &mut cells);
+        for (col, c) in self.values.iter_mut().zip(&cells[..n]) {
+            col.push(c.unwrap_or(f64::NAN));
+        }
+    }
+}
+
 impl Rows {
     fn row(&mut self, f: &Flight) -> &str {
-        let s = &f.state;
-        let deg = 180.0 / std::f64::consts::PI;
         let mut cells: [Option<f64>; 48] = [None; 48];
-        let mut n = 0;
-        let mut put = |v: Option<f64>| {
-            cells[n] = v;
-            n += 1;
-        };
-        put(Some(f.t));
-        s.x_lab.iter().for_each(|&v| put(Some(v)));
-        s.u_lab.iter().for_each(|&v| put(Some(v)));
-        s.q.iter().for_each(|&v| put(Some(v)));
-        s.omega_body.iter().for_each(|&v| put(Some(v)));
-        put(Some(f.w_d));
-        put(Some(f.omega));
-        put(Some(f.omega_abs));
-        put(Some(f.beta * deg));
-        put(Some(f.theta * deg));
-        put(Some(f.psi * deg));
-        put(f.lambda);
-        (0..3).for_each(|i| put(f.icr_lab.map(|v| v[i])));
-        put(f.r_g);
-        (0..3).for_each(|i| put(f.cf.map(|v| v[i])));
-        (0..3).for_each(|i| put(f.cm.map(|v| v[i])));
-        f.loads.force.iter().for_each(|&v| put(Some(v)));
-        f.loads.moment.iter().for_each(|&v| put(Some(v)));
-        f.tip_lab.iter().for_each(|&v| put(Some(v)));
-        if let Some(sc) = &self.scales {
-            put(Some(f.t * sc.time_s));
-            s.x_lab.iter().for_each(|&v| put(Some(v * sc.length_m)));
-            put(Some(f.w_d * sc.velocity_m_s));
-            put(Some(f.omega * sc.rate_rad_s));
-            put(Some(f.omega * sc.rate_rad_s / std::f64::consts::TAU));
-            put(f.r_g.map(|r| r * sc.length_m));
-        }
+        let n = timeseries_values(f, self.scales.as_ref(), &mut cells);
         let l = &mut self.line;
         l.clear();
         let mut buf = ryu::Buffer::new();
@@ -340,10 +398,7 @@ impl RunWriter {
         let dir = staged.dir();
         let path = dir.join("config.toml");
         std::fs::write(&path, cfg.to_toml_string()).map_err(|e| Error::io(&path, e))?;
-        let scales = match &cfg.units {
-            Some(u) => Some(Scales::new(u, cfg.fluid.density_ratio)?),
-            None => None,
-        };
+        let scales = scales_of(cfg)?;
         let csv = if cfg.output.timeseries {
             Some(CsvThread::start(dir.join("timeseries.csv"), scales)?)
         } else {
@@ -424,37 +479,48 @@ pub const SPAN_COLUMNS: &[&str] = &[
     "pitch_moment",
 ];
 
+/// The span loads of a run as columns: [`SPAN_COLUMNS`] (with `j` as a
+/// number), then `v_i` and `tip_factor` when the run solved an inflow.
+pub fn span_columns(result: &RunResult) -> (Vec<&'static str>, Vec<Vec<f64>>) {
+    let mut names = SPAN_COLUMNS.to_vec();
+    if result.inflow.is_some() {
+        names.extend(["v_i", "tip_factor"]);
+    }
+    let mut cols = vec![Vec::with_capacity(result.span.len()); names.len()];
+    for (j, s) in result.span.iter().enumerate() {
+        let mut row = vec![
+            j as f64,
+            s.y_c,
+            s.chord,
+            s.alpha.to_degrees(),
+            s.cl,
+            s.cd,
+            s.cm,
+            s.q,
+            s.force.x,
+            s.force.z,
+            s.pitch_moment,
+        ];
+        if let Some(st) = &result.inflow {
+            row.extend([st.v_i, s.tip_factor]);
+        }
+        for (c, v) in cols.iter_mut().zip(row) {
+            c.push(v);
+        }
+    }
+    (names, cols)
+}
+
 fn write_span(path: &Path, result: &RunResult) -> Result<()> {
     let mut w = BufWriter::new(File::create(path).map_err(|e| Error::io(path, e))?);
     let io = |e| Error::io(path, e);
-    let inflow = result.inflow;
-    let extra = if inflow.is_some() {
-        ",v_i,tip_factor"
-    } else {
-        ""
-    };
-    writeln!(w, "{}{extra}", SPAN_COLUMNS.join(",")).map_err(io)?;
-    for (j, s) in result.span.iter().enumerate() {
-        write!(
-            w,
-            "{j},{},{},{},{},{},{},{},{},{},{}",
-            num(s.y_c),
-            num(s.chord),
-            num(s.alpha.to_degrees()),
-            num(s.cl),
-            num(s.cd),
-            num(s.cm),
-            num(s.q),
-            num(s.force.x),
-            num(s.force.z),
-            num(s.pitch_moment)
-        )
-        .map_err(io)?;
-        match &inflow {
-            Some(st) => writeln!(w, ",{},{}", num(st.v_i), num(s.tip_factor)),
-            None => writeln!(w),
-        }
-        .map_err(io)?;
+    let (names, cols) = span_columns(result);
+    writeln!(w, "{}", names.join(",")).map_err(io)?;
+    for j in 0..result.span.len() {
+        let cells: Vec<String> = std::iter::once(j.to_string())
+            .chain(cols[1..].iter().map(|c| num(c[j])))
+            .collect();
+        writeln!(w, "{}", cells.join(",")).map_err(io)?;
     }
     w.flush().map_err(io)
 }

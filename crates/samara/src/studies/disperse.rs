@@ -447,3 +447,135 @@ pub fn write(dir: &std::path::Path, t: &Table, s: &DispersalSummary, command: &s
     )
     .map_err(|e| Error::io(&path, e))
 }
+
+/// An ensemble as `samara disperse` and the Python API ask for it: the
+/// request beside the case, checked and planned by [`Ensemble::plan`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Ensemble {
+    /// Flights.
+    pub n: usize,
+    /// `KEY=DIST(a,b)` specifications of the drawn keys.
+    pub varies: Vec<String>,
+    /// Fly point particles at the case's steady descent speed instead.
+    pub particle: bool,
+    /// Seed of flight 0 (default: the case's `wind.seed`).
+    pub seed: Option<u64>,
+    /// Also report the fraction landing beyond this distance [c].
+    pub beyond: Option<f64>,
+}
+
+/// A checked ensemble: the sweep over `wind.seed` and what each flight computes.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// The case, with its seed and room to land.
+    pub cfg: Config,
+    /// The release height [c].
+    pub height: f64,
+    /// Flight `i` is point `i` of this sweep.
+    pub sweep: crate::studies::engine::Sweep,
+    /// What a flight computes.
+    pub evaluator: Disperse,
+    /// The case's steady descent speed, when it has one.
+    pub settling: Option<f64>,
+    /// The request.
+    pub request: Ensemble,
+}
+
+/// The `request` recorded in `sweep.json` of an ensemble (for `samara merge`).
+pub const REQUEST_KIND: &str = "disperse";
+
+impl Ensemble {
+    /// Checks the request against the case (every input error before any
+    /// flight) and plans it.
+    pub fn plan(&self, cfg: &Config, command: &str) -> Result<Plan> {
+        let mut cfg = cfg.clone();
+        if let Some(s) = self.seed {
+            cfg.wind.seed = s;
+        }
+        let varies = self
+            .varies
+            .iter()
+            .map(|v| Vary::parse(v))
+            .collect::<Result<Vec<_>>>()?;
+        let h = cfg.release_height().ok_or_else(|| {
+            Error::invalid(
+                "release.height",
+                "unset",
+                "a dispersal ensemble needs a release height (--set release.height=H)",
+            )
+        })?;
+        if self.n == 0 {
+            return Err(Error::Request(
+                "--n 0: an ensemble needs at least one flight".into(),
+            ));
+        }
+        if let Some(b) = self.beyond.filter(|b| !(b.is_finite() && *b >= 0.0)) {
+            return Err(Error::Request(format!(
+                "--beyond {b}: must be a distance >= 0"
+            )));
+        }
+        // Room to land: even a tumbling seed falls at more than 1/3 c per time.
+        cfg.integrator.t_end = cfg.integrator.t_end.max(3.0 * h);
+        let mut evaluator = Disperse {
+            varies,
+            particle: None,
+        };
+        // Every drawn key must name a number the configuration has.
+        evaluator.drawn(&cfg)?;
+        let settling = settling_speed(&cfg).ok();
+        if self.particle {
+            evaluator.particle = Some(settling.ok_or_else(|| {
+                Error::Request(
+                    "--particle: the case has no steady autorotation to take the settling speed \
+                     from (samara steady finds none)"
+                        .into(),
+                )
+            })?);
+        }
+        let seed0 = cfg.wind.seed as i64;
+        let axis = crate::studies::engine::Axis {
+            key: "wind.seed".into(),
+            values: (0..self.n as i64)
+                .map(|i| toml::Value::Integer(seed0 + i))
+                .collect(),
+        };
+        Ok(Plan {
+            sweep: crate::studies::engine::Sweep {
+                name: "disperse".into(),
+                base: cfg.clone(),
+                axes: vec![axis],
+                command: command.to_string(),
+            },
+            cfg,
+            height: h,
+            evaluator,
+            settling,
+            request: self.clone(),
+        })
+    }
+
+    /// What `sweep.json` records of the request.
+    pub fn to_request(&self) -> serde_json::Value {
+        serde_json::json!({ "kind": REQUEST_KIND, "ensemble": self })
+    }
+
+    /// The request recorded in a `sweep.json`, if it is an ensemble's.
+    pub fn from_request(record: &serde_json::Value) -> Option<Ensemble> {
+        let r = record.get("request")?;
+        (r.get("kind")?.as_str()? == REQUEST_KIND)
+            .then(|| serde_json::from_value(r.get("ensemble")?.clone()).ok())
+            .flatten()
+    }
+}
+
+impl Plan {
+    /// The summary of the ensemble's rows, with the point-particle twin of
+    /// a flying ensemble.
+    pub fn summarize(&self, t: &Table) -> Result<DispersalSummary> {
+        let mut s = summarize(t, &self.cfg, self.settling, self.request.beyond)?;
+        if let (None, Some(f)) = (self.evaluator.particle, self.settling) {
+            s.particles = particle_twin(&self.cfg, f, self.request.n);
+        }
+        Ok(s)
+    }
+}

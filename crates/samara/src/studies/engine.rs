@@ -8,6 +8,12 @@
 //! the missing points. When all points are done the file is rewritten in
 //! point order, so its content does not depend on the number of threads or
 //! on interruptions (except the `wall_s` column, a measurement).
+//!
+//! A sweep can be cut into `N` deterministic shards (point `i` belongs to
+//! shard `i mod N`), each run into its own folder, on its own machine (a
+//! Slurm job array); [`merge`] joins complete shard folders into the folder
+//! the unsharded sweep would have written. [`Sweep::evaluate`] computes
+//! points without any folder (the Python API and Dask workers).
 
 use crate::config::{parse_value, Config};
 use crate::error::{Error, Result};
@@ -18,7 +24,8 @@ use serde::Serialize;
 use std::fs::OpenOptions;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 /// One axis of a sweep.
@@ -175,6 +182,13 @@ pub fn point_config(base: &Config, axes: &[Axis], values: &[&toml::Value]) -> Re
     base.with_overrides(&sets)
 }
 
+/// Defaults a sweep lays over its preset, under the user's settings: a
+/// point stops flying once its autorotation is steady.
+pub const SWEEP_DEFAULTS: &[&str] = &["analysis.stop_when_steady=true"];
+
+/// A computed point: its index and its cells.
+type Row = (usize, Vec<String>);
+
 /// Most points one sweep may have (a million flights is about an hour on
 /// two cores; more is almost always a typo in a `--grid`).
 pub const MAX_POINTS: usize = 10_000_000;
@@ -203,6 +217,46 @@ pub struct Sweep {
     pub command: String,
 }
 
+/// One of `count` deterministic slices of a sweep's points: point `i`
+/// belongs to shard `i mod count` (round robin, so that slow corners of a
+/// grid are shared out).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+pub struct Shard {
+    /// Which slice, `0..count`.
+    pub index: usize,
+    /// How many slices.
+    pub count: usize,
+}
+
+impl Shard {
+    /// `K/N` with `0 <= K < N` (as `--shard` takes it; `$SLURM_ARRAY_TASK_ID/N`).
+    pub fn parse(spec: &str) -> Result<Shard> {
+        let bad =
+            |why: &str| Error::Request(format!("--shard {spec}: {why} (expected K/N, 0 <= K < N)"));
+        let (k, n) = spec.split_once('/').ok_or_else(|| bad("no `/`"))?;
+        let index: usize = k
+            .trim()
+            .parse()
+            .map_err(|_| bad("K is not a whole number"))?;
+        let count: usize = n
+            .trim()
+            .parse()
+            .map_err(|_| bad("N is not a whole number"))?;
+        if count == 0 || count > MAX_POINTS {
+            return Err(bad("N must be in 1..=10000000"));
+        }
+        if index >= count {
+            return Err(bad("K must be less than N (shards are numbered from 0)"));
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// Whether point `i` is in this shard.
+    pub fn owns(&self, i: usize) -> bool {
+        i % self.count == self.index
+    }
+}
+
 /// How to run a sweep.
 #[derive(Debug, Clone, Default)]
 pub struct SweepOptions {
@@ -210,6 +264,14 @@ pub struct SweepOptions {
     pub jobs: Option<usize>,
     /// Ignore existing results.
     pub fresh: bool,
+    /// Run only this slice of the points.
+    pub shard: Option<Shard>,
+    /// Set to stop: points not yet started are skipped and the sweep ends
+    /// with [`Error::Cancelled`] (what finished is kept and resumes).
+    pub cancel: Option<Arc<AtomicBool>>,
+    /// What the command asked for beyond the grid (recorded in
+    /// `sweep.json` as `request`, for a later [`merge`] to finish with).
+    pub request: Option<serde_json::Value>,
 }
 
 /// What a finished sweep did.
@@ -231,11 +293,18 @@ struct SweepRecord<'a> {
     command: &'a str,
     name: &'a str,
     evaluator: String,
+    /// Of this folder's content (the sweep and, when sharded, the shard).
     fingerprint: String,
+    /// Of the whole sweep, the same for all its shards.
+    sweep_fingerprint: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    shard: Option<Shard>,
     points: usize,
     axes: &'a [Axis],
     columns: Vec<String>,
     base_config: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    request: Option<&'a serde_json::Value>,
 }
 
 /// FNV-1a, stable across Rust versions (unlike `DefaultHasher`).
@@ -313,7 +382,8 @@ impl Sweep {
         Ok(())
     }
 
-    fn header(&self, ev: &dyn Evaluator) -> Vec<String> {
+    /// The columns of `results.csv`: `index`, the axes, the evaluator's, `wall_s`.
+    pub fn header(&self, ev: &dyn Evaluator) -> Vec<String> {
         let mut h = vec!["index".to_string()];
         h.extend(self.axes.iter().map(|a| a.key.clone()));
         h.extend(ev.columns());
@@ -330,6 +400,92 @@ impl Sweep {
             ev.name(),
             self.header(ev).join(",")
         ))
+    }
+
+    /// Computes the points `indices` in parallel, without any folder:
+    /// the rows `results.csv` would hold for them, in the order given.
+    pub fn evaluate(
+        &self,
+        ev: &dyn Evaluator,
+        indices: &[usize],
+        opts: &SweepOptions,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Vec<Vec<String>>> {
+        self.check_keys()?;
+        let total = self.checked_len()?;
+        if let Some(&i) = indices.iter().find(|&&i| i >= total) {
+            return Err(Error::Request(format!(
+                "point {i} does not exist: the sweep has {total} points"
+            )));
+        }
+        let finished = AtomicUsize::new(0);
+        let n = indices.len();
+        let rows = self.compute(ev, indices, opts, &|_, _| {
+            let k = finished.fetch_add(1, Ordering::Relaxed) + 1;
+            progress(k, n);
+            Ok(())
+        })?;
+        let rows: Vec<Vec<String>> = rows.into_iter().flatten().map(|(_, r)| r).collect();
+        if rows.len() < n {
+            return Err(Error::Cancelled(format!(
+                "stopped after {} of {n} points",
+                rows.len()
+            )));
+        }
+        Ok(rows)
+    }
+
+    /// The row of every point in `indices` (none for a point skipped after
+    /// a cancel), calling `sink` with each finished row.
+    fn compute(
+        &self,
+        ev: &dyn Evaluator,
+        indices: &[usize],
+        opts: &SweepOptions,
+        sink: &(dyn Fn(usize, &[String]) -> Result<()> + Sync),
+    ) -> Result<Vec<Option<Row>>> {
+        let failure: Mutex<Option<Error>> = Mutex::new(None);
+        let stop = || {
+            opts.cancel
+                .as_ref()
+                .is_some_and(|c| c.load(Ordering::Relaxed))
+                || failure.lock().map_or(true, |f| f.is_some())
+        };
+        let work = || {
+            indices
+                .par_iter()
+                .map(|&i| {
+                    if stop() {
+                        return None;
+                    }
+                    let t0 = Instant::now();
+                    let values = self.point(i);
+                    let mut row = vec![i.to_string()];
+                    row.extend(values.iter().map(|v| cell(v)));
+                    row.extend(ev.evaluate(point_config(&self.base, &self.axes, &values)));
+                    row.push(fmt_f64(t0.elapsed().as_secs_f64()));
+                    if let Err(e) = sink(i, &row) {
+                        if let Ok(mut f) = failure.lock() {
+                            f.get_or_insert(e);
+                        }
+                    }
+                    Some((i, row))
+                })
+                .collect::<Vec<_>>()
+        };
+        let rows = match opts.jobs {
+            // More threads than points would only idle.
+            Some(n) => rayon::ThreadPoolBuilder::new()
+                .num_threads(n.clamp(1, indices.len().max(1)))
+                .build()
+                .map_err(|e| Error::Request(format!("--jobs {n}: {e}")))?
+                .install(work),
+            None => work(),
+        };
+        if let Some(e) = failure.into_inner().ok().flatten() {
+            return Err(e);
+        }
+        Ok(rows)
     }
 
     /// Runs the sweep into `dir`, resuming what is there unless
@@ -354,7 +510,15 @@ impl Sweep {
         // Held until this returns; the system drops it if the process dies.
         let _lock = FolderLock::take(dir)?;
         let header = self.header(ev);
-        let fingerprint = self.fingerprint(ev);
+        let sweep_fingerprint = self.fingerprint(ev);
+        let fingerprint = match opts.shard {
+            Some(sh) => fnv1a(&format!(
+                "{sweep_fingerprint}\nshard {}/{}",
+                sh.index, sh.count
+            )),
+            None => sweep_fingerprint.clone(),
+        };
+        let owns = |i: usize| opts.shard.is_none_or(|sh| sh.owns(i));
         let results = dir.join("results.csv");
         let record_path = dir.join("sweep.json");
 
@@ -388,7 +552,8 @@ impl Sweep {
             if old.header == header {
                 let naxes = self.axes.len();
                 for r in old.rows {
-                    let Some(i) = r[0].parse::<usize>().ok().filter(|&i| i < total) else {
+                    let Some(i) = r[0].parse::<usize>().ok().filter(|&i| i < total && owns(i))
+                    else {
                         continue;
                     };
                     let expected: Vec<String> = self.point(i).iter().map(|v| cell(v)).collect();
@@ -411,10 +576,13 @@ impl Sweep {
             name: &self.name,
             evaluator: ev.name(),
             fingerprint,
+            sweep_fingerprint,
+            shard: opts.shard,
             points: total,
             axes: &self.axes,
             columns: header.clone(),
             base_config: self.base.to_toml_string(),
+            request: opts.request.as_ref(),
         };
         std::fs::write(
             &record_path,
@@ -432,57 +600,47 @@ impl Sweep {
             .append(true)
             .open(&results)
             .map_err(|e| Error::io(&results, e))?;
-        let sink = Mutex::new(file);
-        let missing: Vec<usize> = (0..total).filter(|&i| done[i].is_none()).collect();
-        let finished = std::sync::atomic::AtomicUsize::new(total - missing.len());
-        progress(finished.load(std::sync::atomic::Ordering::Relaxed), total);
-        let write_err: Mutex<Option<Error>> = Mutex::new(None);
-        let work = || {
-            missing
-                .par_iter()
-                .map(|&i| {
-                    let t0 = Instant::now();
-                    let values = self.point(i);
-                    let mut row = vec![i.to_string()];
-                    row.extend(values.iter().map(|v| cell(v)));
-                    row.extend(ev.evaluate(point_config(&self.base, &self.axes, &values)));
-                    row.push(fmt_f64(t0.elapsed().as_secs_f64()));
-                    let line = csv_line(&row);
-                    if let Ok(mut f) = sink.lock() {
-                        if let Err(e) = f.write_all(line.as_bytes()).and_then(|_| f.flush()) {
-                            if let Ok(mut w) = write_err.lock() {
-                                w.get_or_insert(Error::io(&results, e));
-                            }
-                        }
-                    }
-                    let n = finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                    progress(n, total);
-                    (i, row)
-                })
-                .collect::<Vec<_>>()
+        let file = Mutex::new(file);
+        let missing: Vec<usize> = (0..total)
+            .filter(|&i| owns(i) && done[i].is_none())
+            .collect();
+        let owned = match opts.shard {
+            Some(sh) => (total + sh.count - 1 - sh.index) / sh.count,
+            None => total,
         };
-        let new_rows = match opts.jobs {
-            // More threads than points would only idle.
-            Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n.clamp(1, missing.len().max(1)))
-                .build()
-                .map_err(|e| Error::Request(format!("--jobs {n}: {e}")))?
-                .install(work),
-            None => work(),
-        };
-        if let Some(e) = write_err.into_inner().ok().flatten() {
-            return Err(e);
-        }
-        let computed = new_rows.len();
-        for (i, row) in new_rows {
+        let finished = AtomicUsize::new(owned - missing.len());
+        progress(finished.load(Ordering::Relaxed), owned);
+        let new_rows = self.compute(ev, &missing, opts, &|_, row| {
+            let line = csv_line(row);
+            let mut f = file
+                .lock()
+                .map_err(|_| Error::Request("results.csv writer poisoned".into()))?;
+            f.write_all(line.as_bytes())
+                .and_then(|_| f.flush())
+                .map_err(|e| Error::io(&results, e))?;
+            let n = finished.fetch_add(1, Ordering::Relaxed) + 1;
+            progress(n, owned);
+            Ok(())
+        })?;
+        drop(file);
+        let computed = new_rows.iter().flatten().count();
+        let skipped = new_rows.len() - computed;
+        for (i, row) in new_rows.into_iter().flatten() {
             done[i] = Some(row);
         }
         let table = Table {
             header,
             rows: done.into_iter().flatten().collect(),
         };
-        drop(sink);
         table.write(&results)?;
+        if skipped > 0 {
+            return Err(Error::Cancelled(format!(
+                "stopped after {} of {owned} points; {} holds them, and running the same \
+                 sweep into it again computes only the rest",
+                table.rows.len(),
+                dir.display()
+            )));
+        }
         Ok(SweepOutcome {
             table,
             computed,
@@ -490,6 +648,215 @@ impl Sweep {
             dir: dir.to_path_buf(),
         })
     }
+}
+
+/// What [`merge`] made.
+#[derive(Debug, Clone)]
+pub struct MergeOutcome {
+    /// All rows, in point order (as the unsharded sweep writes them).
+    pub table: Table,
+    /// The merged folder.
+    pub dir: PathBuf,
+    /// How many shard folders went in.
+    pub shards: usize,
+    /// The merged `sweep.json` (with the shards' `request`, if any).
+    pub record: serde_json::Value,
+}
+
+/// Joins the complete shard folders of one sweep into `out`, which then
+/// holds what the unsharded sweep would have written: `results.csv` the
+/// same byte for byte (but for the `wall_s` timings) and `sweep.json`
+/// without a shard. Every shard must be there once and finished; a shard
+/// still being written (its folder locked) is refused.
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
+    let Some(first) = dirs.first() else {
+        return Err(Error::Request(
+            "samara merge needs the shard folders to merge".into(),
+        ));
+    };
+    let mut locks = Vec::with_capacity(dirs.len() + 1);
+    let mut records = Vec::with_capacity(dirs.len());
+    let mut canonical = Vec::with_capacity(dirs.len());
+    for d in dirs {
+        let c = d.canonicalize().map_err(|e| Error::io(d, e))?;
+        if canonical.contains(&c) {
+            return Err(Error::Request(format!(
+                "{}: given twice; give every shard folder once",
+                d.display()
+            )));
+        }
+        canonical.push(c);
+        if d.canonicalize()
+            .ok()
+            .is_some_and(|c| out.canonicalize().ok() == Some(c))
+        {
+            return Err(Error::Request(format!(
+                "{}: is both a shard and the output; choose another --out",
+                d.display()
+            )));
+        }
+        let path = d.join("sweep.json");
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            Error::Request(format!(
+                "{}: not a sweep folder ({}: {e})",
+                d.display(),
+                path.display()
+            ))
+        })?;
+        let v: serde_json::Value = serde_json::from_str(&text)
+            .map_err(|e| Error::Request(format!("{}: corrupt ({e})", path.display())))?;
+        locks.push(FolderLock::take(d)?);
+        records.push(v);
+    }
+    let field = |v: &serde_json::Value, d: &Path, k: &str| -> Result<String> {
+        v.get(k)
+            .and_then(|x| x.as_str().map(str::to_string))
+            .ok_or_else(|| {
+                Error::Request(format!(
+                    "{}: sweep.json has no `{k}` (written by an older samara?)",
+                    d.display()
+                ))
+            })
+    };
+    let sweep_fp = field(&records[0], first, "sweep_fingerprint")?;
+    let total = records[0]["points"].as_u64().unwrap_or(0) as usize;
+    let shard_of = |v: &serde_json::Value| -> Shard {
+        serde_json::from_value(v["shard"].clone()).unwrap_or(Shard { index: 0, count: 1 })
+    };
+    let count = shard_of(&records[0]).count;
+    let mut seen: Vec<Option<&PathBuf>> = vec![None; count];
+    for (d, v) in dirs.iter().zip(&records) {
+        if field(v, d, "sweep_fingerprint")? != sweep_fp {
+            return Err(Error::Request(format!(
+                "{} is a shard of another sweep than {} (configuration, axes or columns \
+                 differ); merge only the shards of one sweep",
+                d.display(),
+                first.display()
+            )));
+        }
+        let sh = shard_of(v);
+        if sh.count != count {
+            return Err(Error::Request(format!(
+                "{} is shard {}/{} but {} is one of {count}; merge the shards of one --shard K/N run",
+                d.display(),
+                sh.index,
+                sh.count,
+                first.display()
+            )));
+        }
+        if let Some(other) = seen[sh.index].replace(d) {
+            return Err(Error::Request(format!(
+                "{} and {} are both shard {}/{count}",
+                other.display(),
+                d.display(),
+                sh.index
+            )));
+        }
+    }
+    let missing: Vec<String> = (0..count)
+        .filter(|&k| seen[k].is_none())
+        .map(|k| format!("{k}/{count}"))
+        .collect();
+    if !missing.is_empty() {
+        return Err(Error::Request(format!(
+            "{} {} {} missing: give every shard folder of the sweep",
+            if missing.len() == 1 {
+                "shard"
+            } else {
+                "shards"
+            },
+            missing.join(", "),
+            if missing.len() == 1 { "is" } else { "are" },
+        )));
+    }
+    let header: Vec<String> = serde_json::from_value(records[0]["columns"].clone())
+        .map_err(|e| Error::Request(format!("{}: sweep.json columns: {e}", first.display())))?;
+    let mut rows: Vec<Option<Vec<String>>> = vec![None; total];
+    for (d, v) in dirs.iter().zip(&records) {
+        let sh = shard_of(v);
+        let t = Table::read(&d.join("results.csv"))?;
+        if t.header != header {
+            return Err(Error::Request(format!(
+                "{}: results.csv columns differ from its sweep.json; rerun the shard with --fresh",
+                d.display()
+            )));
+        }
+        let mut n = 0;
+        for r in t.rows {
+            match r[0].parse::<usize>() {
+                Ok(i) if i < total && sh.owns(i) => {
+                    rows[i] = Some(r);
+                    n += 1;
+                }
+                _ => {
+                    return Err(Error::Request(format!(
+                        "{}: results.csv has a row `{}` that is not a point of shard {}/{count}",
+                        d.display(),
+                        r[0],
+                        sh.index
+                    )))
+                }
+            }
+        }
+        let owned = (total + count - 1 - sh.index) / count;
+        if n < owned {
+            return Err(Error::Request(format!(
+                "{}: shard {}/{count} has {n} of its {owned} points; run its command again to \
+                 finish it (it resumes), then merge",
+                d.display(),
+                sh.index
+            )));
+        }
+    }
+    if !matches!(FolderKind::of(out), FolderKind::Empty | FolderKind::Sweep) {
+        return Err(Error::Request(format!(
+            "{}: is {}; merge writes only into a new, an empty or a sweep folder \
+             (choose another --out)",
+            out.display(),
+            FolderKind::of(out).describe()
+        )));
+    }
+    locks.push(FolderLock::take(out)?);
+    // Never overwrite the results of another sweep.
+    if let Ok(text) = std::fs::read_to_string(out.join("sweep.json")) {
+        let old = serde_json::from_str::<serde_json::Value>(&text).ok();
+        let old_fp = old.as_ref().and_then(|v| v["sweep_fingerprint"].as_str());
+        if old_fp != Some(sweep_fp.as_str()) {
+            return Err(Error::Request(format!(
+                "{} holds the results of another sweep; choose another --out",
+                out.display()
+            )));
+        }
+    }
+    let table = Table {
+        header,
+        rows: rows.into_iter().flatten().collect(),
+    };
+    table.write(&out.join("results.csv"))?;
+    let mut record = records[0].clone();
+    if let Some(m) = record.as_object_mut() {
+        m.remove("shard");
+        m.insert("fingerprint".into(), serde_json::json!(sweep_fp));
+        m.insert(
+            "merged_from".into(),
+            serde_json::json!(dirs
+                .iter()
+                .map(|d| d.display().to_string())
+                .collect::<Vec<_>>()),
+        );
+    }
+    let path = out.join("sweep.json");
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&record).expect("record serialises") + "\n",
+    )
+    .map_err(|e| Error::io(&path, e))?;
+    Ok(MergeOutcome {
+        table,
+        dir: out.to_path_buf(),
+        shards: dirs.len(),
+        record,
+    })
 }
 
 fn csv_line(row: &[String]) -> String {

@@ -315,7 +315,21 @@ pub fn write_outputs(
     command: &str,
 ) -> Result<serde_json::Value> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-    let table = crate::table::Table {
+    branch_table(prob, branch).write(&dir.join("branch.csv"))?;
+    let mut v = branch_summary(prob, branch, range, wall_s, command);
+    v["branch_csv"] = serde_json::json!(dir.join("branch.csv"));
+    let path = dir.join("continuation.json");
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&v).expect("json") + "\n",
+    )
+    .map_err(|e| Error::io(&path, e))?;
+    Ok(v)
+}
+
+/// The rows of `branch.csv`.
+pub fn branch_table(prob: &SeedProblem, branch: &Branch) -> crate::table::Table {
+    crate::table::Table {
         header: BRANCH_COLUMNS.iter().map(|c| c.to_string()).collect(),
         rows: branch
             .points
@@ -323,8 +337,19 @@ pub fn write_outputs(
             .enumerate()
             .map(|(i, p)| branch_row(prob, i, p))
             .collect(),
-    };
-    table.write(&dir.join("branch.csv"))?;
+    }
+}
+
+/// What `continuation.json` says of a branch: its end, its bifurcations
+/// with their type and the parameter under its own name (`s` for the
+/// homotopy), and its stability as intervals of the parameter.
+pub fn branch_summary(
+    prob: &SeedProblem,
+    branch: &Branch,
+    range: (f64, f64),
+    wall_s: f64,
+    command: &str,
+) -> serde_json::Value {
     let name = prob.param.name();
     let specials: Vec<serde_json::Value> = branch
         .bifurcations()
@@ -370,7 +395,7 @@ pub fn write_outputs(
             from = to;
         }
     }
-    let v = serde_json::json!({
+    serde_json::json!({
         "command": command,
         "parameter": name,
         "range": [range.0, range.1],
@@ -379,15 +404,7 @@ pub fn write_outputs(
         "bifurcations": specials,
         "stability_segments": segments,
         "wall_s": wall_s,
-        "branch_csv": dir.join("branch.csv"),
-    });
-    let path = dir.join("continuation.json");
-    std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&v).expect("json") + "\n",
-    )
-    .map_err(|e| Error::io(&path, e))?;
-    Ok(v)
+    })
 }
 
 /// The inertia homotopy of a case: from its imposed inertia (`s = 0`) to

@@ -144,7 +144,22 @@ pub fn run_with(
     command: &str,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<StudyReport> {
-    let report = run_inner(study, base, dir, opts, sim, command, progress)?;
+    let mut report = run_inner(study, base, dir, opts, sim, command, progress)?;
+    if let Some(sh) = opts.shard {
+        // A shard holds a slice of the points: no summary of it would be true.
+        report.text = format!(
+            "shard {}/{}: {} of the study's points; `samara merge` joins the shard folders \
+             into the study's results\n",
+            sh.index,
+            sh.count,
+            report
+                .sweeps
+                .iter()
+                .map(|o| o.table.rows.len())
+                .sum::<usize>()
+        );
+        return Ok(report);
+    }
     for o in &report.sweeps {
         let path = o.dir.join("summary.txt");
         let text = format!(

@@ -1,0 +1,78 @@
+//! `samara merge`: join the shard folders of one sweep, study or ensemble
+//! (run with `--shard K/N`, e.g. as a Slurm job array) into one folder.
+
+use samara::studies::disperse::{self, Ensemble};
+use samara::studies::engine;
+use std::path::{Path, PathBuf};
+
+/// Options of `samara merge`.
+#[derive(clap::Args)]
+pub struct MergeArgs {
+    /// The shard folders (every shard of one `--shard K/N` run, once).
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// The merged folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Do not draw figures or report.html.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// Runs `samara merge`.
+pub fn merge(args: &MergeArgs) -> anyhow::Result<()> {
+    // A study with one sweep per subfolder (fixed-cg) merges subfolder by
+    // subfolder.
+    let subs = if args.dirs[0].join("sweep.json").exists() {
+        vec![None]
+    } else {
+        let mut names: Vec<String> = std::fs::read_dir(&args.dirs[0])
+            .map(|rd| {
+                rd.flatten()
+                    .filter(|e| e.path().join("sweep.json").exists())
+                    .filter_map(|e| e.file_name().to_str().map(str::to_string))
+                    .collect()
+            })
+            .unwrap_or_default();
+        names.sort();
+        if names.is_empty() {
+            return Err(samara::Error::Request(format!(
+                "{}: not a shard folder (no sweep.json)",
+                args.dirs[0].display()
+            ))
+            .into());
+        }
+        names.into_iter().map(Some).collect()
+    };
+    for sub in subs {
+        let pick = |d: &Path| sub.as_ref().map_or(d.to_path_buf(), |s| d.join(s));
+        let dirs: Vec<PathBuf> = args.dirs.iter().map(|d| pick(d)).collect();
+        let out = pick(&args.out);
+        let m = engine::merge(&dirs, &out)?;
+        println!(
+            "merged {} shards into {} ({} points)",
+            m.shards,
+            out.join("results.csv").display(),
+            m.table.rows.len()
+        );
+        if let Some(request) = Ensemble::from_request(&m.record) {
+            let base = m.record["base_config"].as_str().unwrap_or_default();
+            let cfg = samara::Config::from_toml_str(base, None)?;
+            let command = m.record["command"].as_str().unwrap_or_default();
+            let plan = request.plan(&cfg, command)?;
+            let s = plan.summarize(&m.table)?;
+            disperse::write(&out, &m.table, &s, command)?;
+            print!("{}", crate::disperse::summary_text(&plan, &s, None));
+        }
+        if !args.no_plots {
+            let (figs, html) = samara::present::report::plot_and_report(&out)?;
+            println!(
+                "figures: {} in {} ({})",
+                figs.len(),
+                out.display(),
+                html.display()
+            );
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,234 @@
+"""samara: the autorotating descent of winged seeds (maple-type samaras).
+
+A fast, exact simulator with a compiled Rust core. Everything is
+non-dimensional (lengths in the maximum chord ``c``, velocities in
+``sqrt(g c)``, times in ``sqrt(c/g)``) unless the configuration has a
+``[units]`` table, which adds SI columns.
+
+>>> import samara
+>>> flight = samara.run(samara.Config("thesis"))
+>>> flight.outcome
+'autorotating'
+
+Configurations take the same key paths, values and checks as the command
+line's ``--preset``, ``--config`` and ``--set``; a bad input raises
+:class:`ConfigError` (a ``ValueError``) whose message names the key path.
+The GIL is released while samara computes, and Ctrl-C stops a long sweep
+or ensemble between points.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterable, Mapping, Optional, Sequence, Union
+
+from . import _samara
+from ._samara import Config, ConfigError, SamaraError, __version__
+
+__all__ = [
+    "Config",
+    "ConfigError",
+    "SamaraError",
+    "Flight",
+    "inertia",
+    "run",
+    "steady",
+    "continuation",
+    "sweep",
+    "disperse",
+    "__version__",
+]
+
+
+def _frame(header: Sequence[str], columns: Sequence[Any]):
+    import pandas as pd
+
+    return pd.DataFrame(dict(zip(header, columns)), columns=list(header))
+
+
+class Flight:
+    """One simulated descent: what ``samara run`` writes, in memory.
+
+    Attributes
+    ----------
+    summary : dict
+        The ``summary.json`` of the run.
+    outcome : str
+        ``autorotating``, ``not_autorotating`` or ``diverged``.
+    reason : str or None
+        Why the seed did not autorotate (or diverged).
+    steady : dict or None
+        The steady values over the last revolution (``w_d``, ``omega``,
+        ``lambda``, ``beta_deg``, ``theta_deg``, ...), or None.
+    landing : dict or None
+        Where the seed landed, when the run has a release height.
+    """
+
+    def __init__(self, raw: Dict[str, Any]):
+        self.summary: Dict[str, Any] = raw["summary"]
+        self._ts_columns = raw["timeseries_columns"]
+        self._ts = raw["timeseries"]
+        self._span_columns = raw["span_columns"]
+        self._span = raw["span"]
+        self._timeseries = None
+        self._span_frame = None
+
+    @property
+    def outcome(self) -> str:
+        return self.summary["outcome"]
+
+    @property
+    def reason(self) -> Optional[str]:
+        return self.summary.get("reason")
+
+    @property
+    def steady(self) -> Optional[Dict[str, Any]]:
+        return self.summary.get("steady")
+
+    @property
+    def landing(self) -> Optional[Dict[str, Any]]:
+        return self.summary.get("landing")
+
+    @property
+    def arrays(self) -> Dict[str, Any]:
+        """The time series as NumPy arrays by column name (no pandas needed)."""
+        return dict(zip(self._ts_columns, self._ts))
+
+    @property
+    def timeseries(self):
+        """The time series as a pandas DataFrame: the columns and rows of
+        ``timeseries.csv`` (a missing value is NaN)."""
+        if self._timeseries is None:
+            self._timeseries = _frame(self._ts_columns, self._ts)
+        return self._timeseries
+
+    @property
+    def span(self):
+        """The span loads at the end of the run (``span.csv``) as a DataFrame."""
+        if self._span_frame is None:
+            df = _frame(self._span_columns, self._span)
+            df["j"] = df["j"].astype("int64")
+            self._span_frame = df
+        return self._span_frame
+
+    def __repr__(self) -> str:
+        st = self.steady
+        tail = (
+            f", w_d={st['w_d']:.4f}, omega={st['omega']:.4f}" if st else ""
+        )
+        return f"<samara.Flight {self.outcome}{tail}>"
+
+
+def inertia(cfg: Config) -> Dict[str, Any]:
+    """Mass properties: masses, CG, inertia tensors and principal axes
+    (what ``samara inertia --json`` prints)."""
+    return _samara.inertia(cfg)
+
+
+def run(cfg: Optional[Config] = None) -> Flight:
+    """Fly the case (default: the thesis seed) and return its :class:`Flight`."""
+    return Flight(_samara.run(cfg if cfg is not None else Config()))
+
+
+def steady(cfg: Optional[Config] = None, guess_time: float = 30.0) -> Dict[str, Any]:
+    """Solve the steady autorotation directly (``samara steady --json``).
+
+    Returns a dict with ``found``; when found, the steady quantities, the
+    ``residual``, ``stable``, the ``modes`` and ``eigenvalues`` as a complex
+    NumPy array (least damped first); else the ``reason``.
+    """
+    return _samara.steady(cfg if cfg is not None else Config(), guess_time)
+
+
+def continuation(
+    cfg: Config,
+    key: str,
+    start: float,
+    stop: float,
+    *,
+    max_points: int = 2000,
+    max_step: float = 0.05,
+):
+    """Follow the steady autorotation along ``key`` from ``start`` to
+    ``stop`` (``samara continue --param KEY=START:STOP``).
+
+    Returns the branch (the columns of ``branch.csv``) as a DataFrame; its
+    ``attrs["summary"]`` holds ``continuation.json`` (bifurcations, stability
+    intervals, end reason).
+    """
+    raw = _samara.continuation(cfg, key, start, stop, max_points, max_step)
+    df = _frame(raw["header"], raw["columns"])
+    df.attrs["summary"] = raw["summary"]
+    return df
+
+
+def _grid_spec(grid: Mapping[str, Iterable[Any]], steady: bool) -> Dict[str, Any]:
+    return {"grid": {k: list(v) for k, v in grid.items()}, "steady": bool(steady)}
+
+
+def sweep(
+    cfg: Config,
+    grid: Mapping[str, Iterable[Any]],
+    *,
+    steady: bool = False,
+    jobs: Optional[int] = None,
+    out: Union[str, os.PathLike, None] = None,
+):
+    """Sweep configuration keys over a full grid, in parallel
+    (``samara sweep``): one row per point, the columns of ``results.csv``.
+
+    ``grid`` maps key paths to values, e.g.
+    ``{"geometry.rod.dx": np.linspace(0, 0.3, 21)}``; the first key varies
+    slowest. ``steady=True`` adds the equilibrium columns ``eq_*``.
+    ``jobs`` threads (default: all cores). With ``out``, the sweep is also
+    written to that folder and resumes what an interrupted run left there.
+    """
+    raw = _samara.execute(cfg, "sweep", _grid_spec(grid, steady), jobs, out)
+    return _frame(raw["header"], raw["columns"])
+
+
+def _ensemble_spec(
+    n: int,
+    vary: Union[Mapping[str, str], Sequence[str], None],
+    particle: bool,
+    seed: Optional[int],
+    beyond: Optional[float],
+) -> Dict[str, Any]:
+    return {
+        "n": int(n),
+        "vary": dict(vary) if isinstance(vary, Mapping) else list(vary or []),
+        "particle": bool(particle),
+        "seed": seed,
+        "beyond": beyond,
+    }
+
+
+def _landings(raw: Dict[str, Any]):
+    df = _frame(raw["header"], raw["columns"])
+    df = df.drop(columns=["wall_s"])
+    df.attrs["summary"] = raw["summary"]
+    return df
+
+
+def disperse(
+    cfg: Config,
+    n: int = 1000,
+    *,
+    vary: Union[Mapping[str, str], Sequence[str], None] = None,
+    particle: bool = False,
+    seed: Optional[int] = None,
+    beyond: Optional[float] = None,
+    jobs: Optional[int] = None,
+    out: Union[str, os.PathLike, None] = None,
+):
+    """Fly an ensemble of ``n`` seeds from ``release.height`` through the
+    configured wind (``samara disperse``).
+
+    ``vary`` draws keys per flight: ``{"geometry.rod.dx": "normal(0.1,0.02)"}``
+    (``normal(mean,sd)``, ``uniform(a,b)``, ``lognormal(mu,sigma)``).
+    Returns the landings (the columns of ``landings.csv``) as a DataFrame;
+    ``attrs["summary"]`` holds ``dispersal.json`` (quantiles, fitted kernels).
+    """
+    spec = _ensemble_spec(n, vary, particle, seed, beyond)
+    return _landings(_samara.execute(cfg, "disperse", spec, jobs, out))
+

@@ -1,0 +1,205 @@
+"""The Python API against the command line it wraps: the same numbers to
+the last digit, the same tables, the same errors."""
+
+import json
+import pickle
+import threading
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import samara
+from conftest import run_cli
+
+
+def test_run_matches_the_cli_to_the_last_digit(cli, tmp_path):
+    run_cli(cli, "run", "--out", tmp_path / "r", "--quiet", "--no-plots")
+    summary = json.loads((tmp_path / "r" / "summary.json").read_text())
+    flight = samara.run(samara.Config("thesis"))
+    assert flight.outcome == "autorotating" == summary["outcome"]
+    for k in ("w_d", "omega", "lambda", "beta_deg", "theta_deg"):
+        assert flight.steady[k] == summary["steady"][k], k
+    # The thesis table 3.1 value the CLI compares with (w_d = 2.794).
+    assert abs(flight.steady["w_d"] - 2.794) < 0.01
+
+    csv = pd.read_csv(tmp_path / "r" / "timeseries.csv")
+    ts = flight.timeseries
+    assert list(ts.columns) == list(csv.columns)
+    assert len(ts) == len(csv) == 6001
+    pd.testing.assert_frame_equal(ts, csv, check_exact=True)
+
+    span = pd.read_csv(tmp_path / "r" / "span.csv")
+    pd.testing.assert_frame_equal(flight.span, span, check_exact=True)
+
+
+def test_si_columns_follow_units(cli, tmp_path):
+    cfg = samara.Config().set("units.chord_m", 0.02).set("integrator.t_end", 5.0)
+    flight = samara.run(cfg)
+    assert "w_d_m_s" in flight.timeseries.columns
+    g, c = cfg.get("units.g"), 0.02
+    ts = flight.timeseries
+    np.testing.assert_allclose(ts["w_d_m_s"], ts["w_d"] * np.sqrt(g * c), rtol=1e-12)
+
+
+def test_bad_keys_and_values_raise_config_error_naming_them():
+    with pytest.raises(samara.ConfigError, match=r"^geometry\.rod\.nope: unknown key"):
+        samara.Config().set("geometry.rod.nope", 1)
+    assert issubclass(samara.ConfigError, ValueError)
+    with pytest.raises(samara.ConfigError, match=r"geometry\.rod\.dx"):
+        samara.Config().set("geometry.rod.dx", "far")
+    with pytest.raises(samara.ConfigError, match=r"fluid\.density_ratio"):
+        samara.Config().set("fluid.density_ratio", -3.0)
+    with pytest.raises(samara.ConfigError, match="unknown preset"):
+        samara.Config("maple")
+    with pytest.raises(samara.ConfigError, match=r"colour: unknown key"):
+        samara.Config(values={"colour": 3})
+    with pytest.raises(samara.ConfigError, match="not valid TOML"):
+        samara.Config(toml="[geometry\n")
+    with pytest.raises(samara.ConfigError, match=r"^--grid|geometry\.nope"):
+        samara.sweep(samara.Config(), {"geometry.nope": [1.0]})
+    # A failed set leaves the config as it was.
+    cfg = samara.Config().set("geometry.rod.dx", 0.1)
+    with pytest.raises(samara.ConfigError):
+        cfg.set("geometry.rod.dx", "x")
+    assert cfg.get("geometry.rod.dx") == 0.1
+
+
+def test_config_sources_round_trip(tmp_path):
+    cfg = samara.Config("thesis-geometry").set("geometry.rod.dx", 0.05).set("aero.polar", "sinusoidal")
+    assert cfg.get("mass.inertia") == "geometry"
+    assert samara.Config(toml=cfg.to_toml()) == cfg
+    (tmp_path / "case.toml").write_text(cfg.to_toml())
+    assert samara.Config(file=tmp_path / "case.toml") == cfg
+    assert samara.Config(values=cfg.to_dict()) == cfg
+    assert pickle.loads(pickle.dumps(cfg)) == cfg
+    other = cfg.copy().set("geometry.rod.dx", 0.2)
+    assert cfg.get("geometry.rod.dx") == 0.05 and other.get("geometry.rod.dx") == 0.2
+
+
+def test_inertia_matches_the_cli(cli):
+    ours = samara.inertia(samara.Config("thesis-geometry"))
+    theirs = json.loads(run_cli(cli, "inertia", "--preset", "thesis-geometry", "--json"))
+    assert ours == theirs
+
+
+def test_steady_matches_the_cli(cli):
+    ours = samara.steady(samara.Config())
+    theirs = json.loads(run_cli(cli, "steady", "--json"))
+    assert ours["found"] and theirs["found"]
+    assert ours["w_d"] == theirs["w_d"] and ours["stable"] == theirs["stable"]
+    ev = ours["eigenvalues"]
+    assert ev.dtype == np.complex128
+    np.testing.assert_array_equal(ev.real, [e[0] for e in theirs["eigenvalues"]])
+    np.testing.assert_array_equal(ev.imag, [e[1] for e in theirs["eigenvalues"]])
+
+
+def test_continuation_matches_the_cli(cli, tmp_path):
+    cfg = samara.Config("thesis-geometry")
+    df = samara.continuation(cfg, "geometry.rod.mass_fraction", 0.0, 0.3)
+    run_cli(
+        cli, "continue", "--preset", "thesis-geometry",
+        "--param", "geometry.rod.mass_fraction=0:0.3", "--out", tmp_path / "c", "--no-plots", "--quiet",
+    )
+    branch = pd.read_csv(tmp_path / "c" / "branch.csv")
+    pd.testing.assert_frame_equal(df, branch, check_exact=True)
+    cont = json.loads((tmp_path / "c" / "continuation.json").read_text())
+    assert df.attrs["summary"]["bifurcations"] == cont["bifurcations"]
+
+
+def _results(path):
+    return pd.read_csv(path).drop(columns=["wall_s"])
+
+
+def test_sweep_equals_the_cli_results(cli, tmp_path):
+    cfg = samara.Config("thesis-geometry")
+    grid = {"geometry.rod.dx": np.linspace(0, 0.3, 4), "geometry.rod.mass_fraction": [0.1, 0.3]}
+    df = samara.sweep(cfg, grid, steady=True)
+    run_cli(
+        cli, "sweep", "--preset", "thesis-geometry", "--grid", "geometry.rod.dx=0:0.3:4",
+        "--list", "geometry.rod.mass_fraction=0.1,0.3", "--steady",
+        "--out", tmp_path / "s", "--quiet", "--no-plots",
+    )
+    csv = _results(tmp_path / "s" / "results.csv")
+    assert list(df.columns) == list(csv.columns) + ["wall_s"]
+    pd.testing.assert_frame_equal(df.drop(columns=["wall_s"]), csv, check_exact=True)
+    # Into a folder: the same rows, and the folder is a resumable sweep.
+    df2 = samara.sweep(cfg, grid, steady=True, out=tmp_path / "py")
+    pd.testing.assert_frame_equal(df2.drop(columns=["wall_s"]), csv, check_exact=True)
+    pd.testing.assert_frame_equal(_results(tmp_path / "py" / "results.csv"), csv, check_exact=True)
+
+
+def test_the_gil_is_released_while_a_sweep_computes():
+    ticks = []
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        begin = time.perf_counter()
+        samara.sweep(samara.Config(), {"geometry.rod.dx": np.linspace(0, 0.3, 40)}, jobs=1)
+        end = time.perf_counter()
+    finally:
+        stop.set()
+        t.join()
+    during = [x for x in ticks if begin < x < end]
+    # With the GIL held the thread could not tick at all during the sweep.
+    assert end - begin > 0.05
+    assert len(during) > 10, (len(during), end - begin)
+
+
+def test_ctrl_c_stops_a_long_sweep_and_what_finished_resumes(tmp_path):
+    import _thread
+
+    cfg = samara.Config("thesis-geometry")
+    grid = {"geometry.rod.dx": np.linspace(0, 0.3, 400)}
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    begin = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        samara.sweep(cfg, grid, jobs=1, out=tmp_path / "s")
+    stopped = time.perf_counter() - begin - 0.5
+    timer.cancel()
+    done = pd.read_csv(tmp_path / "s" / "results.csv")
+    assert 0 < len(done) < 400, len(done)
+    print(f"stopped {stopped:.3f} s after Ctrl-C with {len(done)} of 400 points")
+    # Resume: the same folder finishes the rest, and equals a fresh sweep.
+    full = samara.sweep(cfg, grid, out=tmp_path / "s")
+    assert len(full) == 400
+    fresh = samara.sweep(cfg, grid)
+    pd.testing.assert_frame_equal(full.drop(columns=["wall_s"]), fresh.drop(columns=["wall_s"]), check_exact=True)
+
+
+ENSEMBLE = [
+    ("release.height", 40.0),
+    ("wind.model", "log"),
+    ("wind.u_star", 0.55),
+    ("wind.turbulence", "ou"),
+]
+
+
+def _ensemble_cfg():
+    # Together: wind.model = "log" needs wind.u_star > 0.
+    return samara.Config().update(dict(ENSEMBLE))
+
+
+def test_disperse_equals_the_cli(cli, tmp_path):
+    df = samara.disperse(_ensemble_cfg(), 30, vary={"geometry.rod.dx": "uniform(0,0.1)"})
+    sets = [a for k, v in ENSEMBLE for a in ("--set", f"{k}={v}")]
+    run_cli(
+        cli, "disperse", "--n", 30, "--vary", "geometry.rod.dx=uniform(0,0.1)", *sets,
+        "--out", tmp_path / "d", "--quiet", "--no-plots",
+    )
+    landings = pd.read_csv(tmp_path / "d" / "landings.csv")
+    pd.testing.assert_frame_equal(df, landings, check_exact=True)
+    summary = json.loads((tmp_path / "d" / "dispersal.json").read_text())
+    summary.pop("command")
+    assert df.attrs["summary"] == summary
+    with pytest.raises(samara.ConfigError, match=r"release\.height"):
+        samara.disperse(samara.Config(), 10)

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Submits the job array and the merge that waits for it.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+mkdir -p out/slurm
+array=$(sbatch --parsable examples/slurm/sweep-array.sh)
+sbatch --dependency="afterok:${array}" examples/slurm/merge.sh
