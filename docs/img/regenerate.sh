@@ -18,4 +18,9 @@ cp out/readme-validate/validation.png docs/img/validation.png
 cargo run --release -q -- disperse --n 200 --set units.chord_m=0.03 --set release.height_m=15 --set wind.model=log --set wind.u_star=0.55 --set wind.turbulence=ou --quiet --fresh --out out/readme-disperse >/dev/null
 cp out/readme-disperse/kernel.png docs/img/dispersal-kernel.png
 cp out/readme-disperse/landings.png docs/img/dispersal-landings.png
+# The viewer's still: the default run at t = 30, paused (needs Chromium).
+chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+  --disable-background-networking --disable-component-update --disable-sync --hide-scrollbars \
+  --user-data-dir="$(mktemp -d)" --window-size=1000,620 --virtual-time-budget=500 \
+  --screenshot=docs/img/viewer.png "file://$PWD/out/readme-run/flight.html#t=30&paused" 2>/dev/null
 echo "docs/img updated"

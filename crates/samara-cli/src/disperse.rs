@@ -110,6 +110,7 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     }
     let s = plan.summarize(&o.table)?;
     disperse::write(&dir, &o.table, &s, &command)?;
+    plan.write_paths(&dir)?;
     let html = if args.no_plots {
         None
     } else {

@@ -2,6 +2,7 @@
 //! library, prints. Exit status 0 on success, 2 on bad input (the message
 //! names the key or flag), 1 on other failures.
 
+mod design;
 mod disperse;
 mod inertia;
 mod merge;
@@ -11,6 +12,7 @@ mod run;
 mod steady;
 mod sweep;
 mod validate;
+mod view;
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -46,8 +48,14 @@ enum Command {
     Disperse(disperse::DisperseArgs),
     /// Join the shard folders of a `--shard K/N` sweep, study or ensemble into one folder.
     Merge(merge::MergeArgs),
+    /// Find the seed of a family with the best objective whose steady autorotation is stable.
+    Optimize(design::OptimizeArgs),
+    /// Fit parameters so that the equilibrium matches a measured seed (weighted least squares).
+    Fit(design::FitArgs),
     /// Judge the physics variants against measured samaras (docs/MODEL.md §11.7).
     Validate(validate::ValidateArgs),
+    /// Write flight.html, the 3-D viewer of a run or dispersal folder (opens offline).
+    View(view::ViewArgs),
     /// Draw the figures and report.html of an existing run or sweep folder.
     Plot {
         /// The folder (written by samara run, sweep or study).
@@ -115,6 +123,9 @@ fn main() -> ExitCode {
         Command::Validate(args) => validate::validate(&args),
         Command::Disperse(args) => disperse::disperse(&args),
         Command::Merge(args) => merge::merge(&args),
+        Command::Optimize(args) => design::optimize(&args),
+        Command::Fit(args) => design::fit(&args),
+        Command::View(args) => view::view(&args),
         Command::Continue(args) => steady::continue_(&args),
         Command::Study(args) => sweep::study(&args),
         Command::Inertia { case, json } => inertia::run(&case, json),

@@ -62,6 +62,7 @@ pub fn merge(args: &MergeArgs) -> anyhow::Result<()> {
             let plan = request.plan(&cfg, command)?;
             let s = plan.summarize(&m.table)?;
             disperse::write(&out, &m.table, &s, command)?;
+            plan.write_paths(&out)?;
             print!("{}", crate::disperse::summary_text(&plan, &s, None));
         }
         if !args.no_plots {

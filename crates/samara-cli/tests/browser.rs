@@ -142,3 +142,216 @@ fn report_renders_in_headless_chromium() {
         "figure colours on screen: {seen:?}"
     );
 }
+
+/// The RGB pixels of a PNG screenshot.
+fn pixels(path: &Path) -> Vec<(u8, u8, u8)> {
+    let file = std::fs::File::open(path).expect("a screenshot");
+    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let ch = info.color_type.samples();
+    buf[..info.buffer_size()]
+        .chunks(ch)
+        .map(|p| (p[0], p[1], p[2]))
+        .collect()
+}
+
+/// A `data-NAME="…"` attribute of the dumped `<body>`.
+fn body_attr(dom: &str, name: &str) -> String {
+    let body = &dom[dom.find("<body").expect("a body")..];
+    let body = &body[..body.find('>').unwrap()];
+    let key = format!("data-{name}=\"");
+    let from = body
+        .find(&key)
+        .unwrap_or_else(|| panic!("no {key} in {body}"))
+        + key.len();
+    body[from..from + body[from..].find('"').unwrap()].to_string()
+}
+
+/// The text of the readout cell `rK`.
+fn readout(dom: &str, k: usize) -> String {
+    let key = format!("id=\"r{k}\">");
+    let from = dom.find(&key).unwrap_or_else(|| panic!("no readout r{k}")) + key.len();
+    dom[from..from + dom[from..].find('<').unwrap()].to_string()
+}
+
+fn run_folder(root: &Path, name: &str, args: &[&str]) -> PathBuf {
+    let out = root.join(name);
+    let st = Command::new(env!("CARGO_BIN_EXE_samara"))
+        .args(["run", "--quiet", "--out", out.to_str().unwrap()])
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    assert!(
+        out.join("flight.html").exists(),
+        "samara run writes the viewer"
+    );
+    out
+}
+
+#[test]
+#[ignore = "needs headless Chromium: cargo test --release -p samara-cli --test browser -- --ignored"]
+fn the_flight_viewer_plays_offline_in_headless_chromium() {
+    let exe = chromium().expect("no Chromium found (install the `chromium` package)");
+    let dir = tempfile::tempdir().unwrap();
+    let profile = dir.path().join("profile");
+    let run = run_folder(dir.path(), "run", &[]);
+    let page = format!("file://{}", run.join("flight.html").display());
+    let report = std::fs::read_to_string(run.join("report.html")).unwrap();
+    assert!(
+        report.contains("href=\"flight.html\""),
+        "report.html links the viewer"
+    );
+
+    // Scrubbed to t = 30 and paused: the readout is timeseries.csv's row.
+    let dom = browser(
+        &exe,
+        &profile,
+        &[
+            "--virtual-time-budget=500",
+            "--dump-dom",
+            &format!("{page}#t=30&paused"),
+        ],
+    );
+    let dom = String::from_utf8_lossy(&dom.stdout).to_string();
+    assert_eq!(body_attr(&dom, "errors"), "0", "no script error");
+    assert_eq!(
+        body_attr(&dom, "resources"),
+        "0",
+        "the page fetched nothing"
+    );
+    let csv = std::fs::read_to_string(run.join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let row: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.parse().unwrap_or(f64::NAN))
+                .collect::<Vec<f64>>()
+        })
+        .find(|r| r[0] == 30.0)
+        .unwrap();
+    let col = |n: &str| row[header.iter().position(|h| *h == n).unwrap()];
+    assert_eq!(readout(&dom, 0), "30.000");
+    assert_eq!(readout(&dom, 1), format!("{:.4}", col("w_d")));
+    assert_eq!(readout(&dom, 2), format!("{:.4}", col("omega")));
+    assert_eq!(readout(&dom, 3), format!("{:.3}°", col("beta_deg")));
+    assert_eq!(readout(&dom, 4), format!("{:.3}°", col("theta_deg")));
+
+    // It animates: two screenshots a second apart differ, and the seed is
+    // on screen in its colours (wing tan, nut and rod brown: r > g > b).
+    let shot = |name: &str, budget: &str| {
+        let p = dir.path().join(name);
+        browser(
+            &exe,
+            &profile,
+            &[
+                "--window-size=1000,700",
+                &format!("--virtual-time-budget={budget}"),
+                &format!("--screenshot={}", p.display()),
+                &format!("{page}#t=20"),
+            ],
+        );
+        pixels(&p)
+    };
+    let a = shot("a.png", "1000");
+    let b = shot("b.png", "2000");
+    assert_eq!(a.len(), b.len());
+    let changed = a.iter().zip(&b).filter(|(p, q)| p != q).count();
+    assert!(changed > 500, "{changed} pixels changed in a second");
+    let seed_ink = a
+        .iter()
+        .filter(|p| p.0 > p.1 && p.1 > p.2 && p.0 as i32 - p.2 as i32 > 60 && p.0 < 230)
+        .count();
+    assert!(seed_ink > 1500, "{seed_ink} pixels in the seed's colours");
+
+    // The autorotating default and the tumbling thesis-geometry seed both
+    // play to the end (10x, on virtual time).
+    let tumbling = run_folder(dir.path(), "tumbling", &["--preset", "thesis-geometry"]);
+    for r in [&run, &tumbling] {
+        let dom = browser(
+            &exe,
+            &profile,
+            &[
+                "--virtual-time-budget=9000",
+                "--dump-dom",
+                &format!("file://{}#speed=10", r.join("flight.html").display()),
+            ],
+        );
+        let dom = String::from_utf8_lossy(&dom.stdout).to_string();
+        assert_eq!(body_attr(&dom, "errors"), "0", "{}", r.display());
+        assert_eq!(
+            body_attr(&dom, "ended"),
+            "true",
+            "{} plays to the end",
+            r.display()
+        );
+    }
+}
+
+#[test]
+#[ignore = "needs headless Chromium: cargo test --release -p samara-cli --test browser -- --ignored"]
+fn the_dispersal_viewer_shows_the_landings() {
+    let exe = chromium().expect("no Chromium found (install the `chromium` package)");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("d");
+    let st = Command::new(env!("CARGO_BIN_EXE_samara"))
+        .args([
+            "disperse",
+            "--quiet",
+            "--n",
+            "40",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .args(["--set", "release.height=40", "--set", "wind.model=log"])
+        .args(["--set", "wind.u_star=0.55", "--set", "wind.turbulence=ou"])
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let paths = std::fs::read_to_string(out.join("paths.csv")).unwrap();
+    assert!(paths.lines().count() > 100, "sampled trajectories kept");
+    let page = format!("file://{}", out.join("flight.html").display());
+    let dom = browser(
+        &exe,
+        &dir.path().join("p"),
+        &["--virtual-time-budget=500", "--dump-dom", &page],
+    );
+    let dom = String::from_utf8_lossy(&dom.stdout).to_string();
+    assert_eq!(body_attr(&dom, "errors"), "0");
+    assert_eq!(readout(&dom, 0), "40", "flights that landed");
+    let shot = dir.path().join("d.png");
+    browser(
+        &exe,
+        &dir.path().join("p"),
+        &[
+            "--window-size=1000,700",
+            "--virtual-time-budget=500",
+            &format!("--screenshot={}", shot.display()),
+            &page,
+        ],
+    );
+    // Landing points are drawn in the flight-time colours (blue to red).
+    let px = pixels(&shot);
+    let warm = px
+        .iter()
+        .filter(|p| p.0 > 180 && p.2 < 120 && p.1 < 190)
+        .count();
+    let cool = px.iter().filter(|p| p.2 > 150 && p.0 < 80).count();
+    assert!(
+        warm > 20 && cool > 20,
+        "landing colours: {warm} warm, {cool} cool pixels"
+    );
+}

@@ -813,6 +813,7 @@ fn execute<'py>(
             if let Job::Disperse(p) = &j {
                 let s = p.summarize(&o.table)?;
                 disperse::write(dir, &o.table, &s, &p.sweep.command)?;
+                p.write_paths(dir)?;
             }
             Ok(o.table.rows)
         }
@@ -860,6 +861,95 @@ fn dispersal_summary<'py>(
     summary_of(py, &p, &header, &rows)
 }
 
+/// Optimises a seed design (as `samara optimize`): `optimum.json` as a
+/// dict and `trace.csv` as columns.
+#[pyfunction]
+#[pyo3(signature = (cfg, vary, objective="w_d", constraints=Vec::new(), margin=1e-3, scan=0, max_iters=200))]
+#[allow(clippy::too_many_arguments)]
+fn optimize<'py>(
+    py: Python<'py>,
+    cfg: &PyConfig,
+    vary: Vec<(String, f64, f64)>,
+    objective: &str,
+    constraints: Vec<String>,
+    margin: f64,
+    scan: usize,
+    max_iters: u64,
+) -> PyResult<Bound<'py, PyDict>> {
+    use samara::studies::design;
+    let bounds = vary
+        .iter()
+        .map(|(k, lo, hi)| design::Bound::parse(&format!("{k}={lo}:{hi}")))
+        .collect::<samara::Result<Vec<_>>>()
+        .map_err(to_py)?;
+    let constraints = constraints
+        .iter()
+        .map(|c| design::Constraint::parse(c))
+        .collect::<samara::Result<Vec<_>>>()
+        .map_err(to_py)?;
+    let objective = design::Objective::parse(objective).map_err(to_py)?;
+    let d = design::Design::new(cfg.cfg.clone(), bounds, objective, constraints, margin)
+        .map_err(to_py)?;
+    let search = design::Search {
+        scan,
+        max_iters,
+        ..design::Search::default()
+    };
+    let r = compute(py, None, || {
+        design::optimize(&d, &search, "samara.optimize (Python)")
+    })?;
+    let out = PyDict::new(py);
+    out.set_item("optimum", json_to_py(py, &r.optimum)?)?;
+    out.set_item("header", &r.trace.header)?;
+    out.set_item("columns", columns(py, &r.trace.header, &r.trace.rows)?)?;
+    Ok(out)
+}
+
+/// Fits free keys to measured steady values (as `samara fit`): `fit.json`
+/// as a dict. `measured` names a row of the measured table; `data` maps
+/// quantities to `(value, sigma)`.
+#[pyfunction]
+#[pyo3(signature = (cfg, free, measured=None, data=None))]
+fn fit<'py>(
+    py: Python<'py>,
+    cfg: &PyConfig,
+    free: Vec<String>,
+    measured: Option<String>,
+    data: Option<Vec<(String, f64, f64)>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use samara::studies::design;
+    let (source, targets) = match (measured, data) {
+        (Some(name), None) => design::measured_targets(&name).map_err(to_py)?,
+        (None, Some(rows)) => {
+            let t = rows
+                .iter()
+                .map(|(q, value, sigma)| {
+                    let quantity = design::Quantity::parse(q).map_err(to_py)?;
+                    if !(value.is_finite() && sigma.is_finite() && *sigma > 0.0) {
+                        return Err(ConfigError::new_err(format!(
+                            "data {q}: value must be a number and sigma a number > 0"
+                        )));
+                    }
+                    Ok(design::Target {
+                        quantity,
+                        value: *value,
+                        sigma: *sigma,
+                    })
+                })
+                .collect::<PyResult<Vec<_>>>()?;
+            ("data".to_string(), t)
+        }
+        _ => return Err(ConfigError::new_err(
+            "give measured= (a row of the measured table) or data= ({quantity: (value, sigma)})",
+        )),
+    };
+    let base = cfg.cfg.clone();
+    let (_, v) = compute(py, None, move || {
+        design::fit_report(&base, &free, &targets, &source, "samara.fit (Python)")
+    })?;
+    json_to_py(py, &v)
+}
+
 /// The compiled core of the `samara` package.
 #[pymodule]
 fn _samara(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -876,5 +966,7 @@ fn _samara(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(table, m)?)?;
     m.add_function(wrap_pyfunction!(execute, m)?)?;
     m.add_function(wrap_pyfunction!(dispersal_summary, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(fit, m)?)?;
     Ok(())
 }

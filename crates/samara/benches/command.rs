@@ -35,6 +35,11 @@ fn bench(c: &mut Criterion) {
     group.bench_function("default_with_figures", |b| {
         b.iter(|| run_into(&dir, &cfg, true))
     });
+    // What the viewer adds to `samara run`: flight.html from the folder.
+    run_into(&dir, &cfg, false);
+    group.bench_function("viewer_of_default_run", |b| {
+        b.iter(|| samara::present::viewer::write_viewer(&dir).unwrap())
+    });
     group.finish();
 }
 

@@ -36,6 +36,8 @@ __all__ = [
     "continuation",
     "sweep",
     "disperse",
+    "optimize",
+    "fit",
     "__version__",
 ]
 
@@ -232,3 +234,57 @@ def disperse(
     spec = _ensemble_spec(n, vary, particle, seed, beyond)
     return _landings(_samara.execute(cfg, "disperse", spec, jobs, out))
 
+
+
+def optimize(
+    cfg: Config,
+    vary: Mapping[str, Sequence[float]],
+    *,
+    objective: str = "w_d",
+    constraints: Sequence[str] = (),
+    margin: float = 1e-3,
+    scan: int = 0,
+    max_iters: int = 200,
+) -> Dict[str, Any]:
+    """Find the design with the best objective whose steady autorotation
+    is stable with ``margin`` (``samara optimize``).
+
+    ``vary`` maps keys to ``(lo, hi)``; ``objective`` is a quantity
+    (``w_d``, ``omega``, ``lambda``, ``beta_deg``, ``theta_deg``,
+    ``r_gyration``, ``flight_time``), minimised, or maximised with a
+    leading ``-``; ``constraints`` are bounds such as ``"beta_deg<30"``.
+    Returns ``optimum.json`` as a dict, with ``"trace"``: every evaluation
+    as a DataFrame (``trace.csv``).
+    """
+    raw = _samara.optimize(
+        cfg,
+        [(k, float(b[0]), float(b[1])) for k, b in vary.items()],
+        objective,
+        list(constraints),
+        float(margin),
+        int(scan),
+        int(max_iters),
+    )
+    out = dict(raw["optimum"])
+    out["trace"] = _frame(raw["header"], raw["columns"])
+    return out
+
+
+def fit(
+    cfg: Config,
+    free: Sequence[str],
+    *,
+    measured: Optional[str] = None,
+    data: Optional[Mapping[str, Sequence[float]]] = None,
+) -> Dict[str, Any]:
+    """Fit the ``free`` keys so that the equilibrium matches measured
+    steady values (``samara fit``), by weighted least squares.
+
+    ``measured`` names a row of the measured table (``"Acer saccharum"``);
+    ``data`` maps quantities to ``(value, sigma)``, e.g.
+    ``{"w_d": (2.3, 0.1), "omega": (6.7, 0.3)}``. Returns ``fit.json`` as a
+    dict: fitted ``values``, ``std_errors``, ``correlations``, ``residuals``,
+    ``stable`` and the ``verification`` by a flight from rest.
+    """
+    rows = None if data is None else [(q, float(v[0]), float(v[1])) for q, v in data.items()]
+    return _samara.fit(cfg, list(free), measured, rows)

@@ -66,3 +66,18 @@ def execute(
 def dispersal_summary(
     cfg: Config, spec: Dict[str, Any], header: Sequence[str], rows: Sequence[Sequence[str]]
 ) -> Dict[str, Any]: ...
+def optimize(
+    cfg: Config,
+    vary: Sequence[Tuple[str, float, float]],
+    objective: str = "w_d",
+    constraints: Sequence[str] = (),
+    margin: float = 1e-3,
+    scan: int = 0,
+    max_iters: int = 200,
+) -> Dict[str, Any]: ...
+def fit(
+    cfg: Config,
+    free: Sequence[str],
+    measured: Optional[str] = None,
+    data: Optional[Sequence[Tuple[str, float, float]]] = None,
+) -> Dict[str, Any]: ...

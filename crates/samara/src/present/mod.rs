@@ -16,6 +16,7 @@
 //! May use: every layer below; reads folders, never runs a simulation.
 
 pub mod report;
+pub mod viewer;
 
 use crate::error::{Error, Result};
 use plotters::prelude::*;
@@ -39,6 +40,7 @@ mod validation;
 pub use validation::*;
 mod dispersal;
 pub use dispersal::*;
+pub mod design;
 
 /// Draws whatever the folder holds (a run or a sweep). A failure inside
 /// the drawing library (it panics on some degenerate inputs) becomes an

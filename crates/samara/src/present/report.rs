@@ -78,6 +78,13 @@ pub fn run_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     let mut b = String::new();
     let case = v["case"].as_str().unwrap_or("run");
     let _ = writeln!(b, "<h1>samara run: {}</h1>", esc(case));
+    if dir.join("flight.html").exists() {
+        let _ = writeln!(
+            b,
+            "<p><a href=\"flight.html\"><b>Watch it fly</b></a>: the 3-D viewer of this run \
+             (flight.html, opens offline).</p>"
+        );
+    }
     let outcome = v["outcome"].as_str().unwrap_or("?");
     let class = if outcome == "autorotating" {
         "ok"
@@ -338,7 +345,7 @@ pub fn dispersal_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
         b,
         "<h1>samara disperse</h1><p><code>{}</code></p><p>{} flights from {} c, {} landed. \
          Data: <a href=\"landings.csv\">landings.csv</a>, <a href=\"kernel.csv\">kernel.csv</a>, \
-         <a href=\"dispersal.json\">dispersal.json</a>.</p><table>\
+         <a href=\"dispersal.json\">dispersal.json</a>; in 3-D: <a href=\"flight.html\">flight.html</a>.</p><table>\
          <tr><th>mean</th><th>median</th><th>90 %</th><th>99 %</th><th>not autorotating</th></tr>\
          <tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr></table>\
          <table><tr><th>kernel</th><th>parameters</th><th>log-likelihood</th></tr>",
@@ -451,6 +458,12 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 /// report.
 pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
     let figs = crate::present::plot_dir(dir)?;
+    // The viewer of a run with a time series, or of an ensemble.
+    if dir.join("dispersal.json").exists()
+        || (dir.join("summary.json").exists() && dir.join("timeseries.csv").exists())
+    {
+        crate::present::viewer::write_viewer(dir)?;
+    }
     let path = if dir.join("dispersal.json").exists() {
         dispersal_report(dir, &figs)?
     } else if dir.join("summary.json").exists() {

@@ -579,3 +579,79 @@ impl Plan {
         Ok(s)
     }
 }
+
+/// Flights whose whole path `paths.csv` keeps, for the viewer.
+pub const SAMPLED_PATHS: usize = 5;
+
+/// Collects a flight's CG path, thinned to at most about 600 points.
+struct PathRecorder {
+    stride: usize,
+    k: usize,
+    points: Vec<[f64; 4]>,
+}
+
+impl crate::flight::sim::Observer for PathRecorder {
+    fn sample(&mut self, f: &crate::flight::analysis::Flight) {
+        if self.k.is_multiple_of(self.stride) {
+            let x = f.state.x_lab;
+            self.points.push([f.t, x.x, x.y, x.z]);
+        }
+        self.k += 1;
+    }
+}
+
+impl Plan {
+    /// Flies the first [`SAMPLED_PATHS`] flights of the ensemble again
+    /// (the same draws and gusts) and writes their CG paths to
+    /// `dir/paths.csv` (`flight, t, x, y, z`), for the viewer. Point
+    /// particles have no path worth drawing: nothing is written for them.
+    pub fn write_paths(&self, dir: &std::path::Path) -> Result<()> {
+        if self.evaluator.particle.is_some() {
+            return Ok(());
+        }
+        use rayon::prelude::*;
+        let n = SAMPLED_PATHS.min(self.request.n);
+        let paths: Vec<Option<Vec<[f64; 4]>>> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let values = self.sweep.point(i);
+                let cfg = crate::studies::engine::point_config(
+                    &self.sweep.base,
+                    &self.sweep.axes,
+                    &values,
+                )
+                .ok()?;
+                let (cfg, _) = self.evaluator.drawn(&cfg).ok()?;
+                let seed = Seed::from_config(&cfg).ok()?;
+                let samples = cfg.integrator.t_end / cfg.integrator.dt;
+                let mut rec = PathRecorder {
+                    stride: (samples / 600.0).ceil().max(1.0) as usize,
+                    k: 0,
+                    points: Vec::new(),
+                };
+                simulate_member(&seed, &cfg, 0, &mut rec).ok()?;
+                Some(rec.points)
+            })
+            .collect();
+        let rows = paths
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.as_ref().map(|p| (i, p)))
+            .flat_map(|(i, p)| {
+                p.iter().map(move |q| {
+                    let mut r = vec![i.to_string()];
+                    r.extend(q.iter().map(|v| fmt_f64(*v)));
+                    r
+                })
+            })
+            .collect();
+        Table {
+            header: ["flight", "t", "x", "y", "z"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+            rows,
+        }
+        .write(&dir.join("paths.csv"))
+    }
+}

@@ -1,0 +1,163 @@
+//! `samara optimize` and `samara fit` end to end: their folders, figures,
+//! the infeasible case (exit 0, said plainly) and bad input (exit 2).
+
+mod common;
+use common::samara;
+
+#[test]
+fn optimize_writes_the_optimum_its_trace_and_the_map_of_two_keys() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("o");
+    let (code, text, err) = samara(&[
+        "optimize",
+        "--preset",
+        "thesis-geometry",
+        "--vary",
+        "geometry.rod.dx=0:0.3",
+        "--vary",
+        "geometry.rod.mass_fraction=0:0.5",
+        "--constraint",
+        "beta_deg<40",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("optimum:") && text.contains("from rest: autorotating"),
+        "{text}"
+    );
+    let o: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("optimum.json")).unwrap()).unwrap();
+    assert_eq!(o["feasible"], true);
+    assert_eq!(o["steady"]["stable"], true);
+    assert!(o["steady"]["beta_deg"].as_f64().unwrap() < 40.0);
+    assert!(o["max_re"].as_f64().unwrap() < -1e-3);
+    // The trace holds every evaluation, and the optimum is its best feasible one.
+    let trace = std::fs::read_to_string(out.join("trace.csv")).unwrap();
+    assert_eq!(
+        trace.lines().count() - 1,
+        o["evaluations"].as_u64().unwrap() as usize
+    );
+    let best = o["objective_value"].as_f64().unwrap();
+    let header: Vec<&str> = trace.lines().next().unwrap().split(',').collect();
+    let (ci, cf) = (
+        header.iter().position(|h| *h == "objective").unwrap(),
+        header.iter().position(|h| *h == "feasible").unwrap(),
+    );
+    for l in trace.lines().skip(1) {
+        let c: Vec<&str> = l.split(',').collect();
+        if c[cf] == "true" {
+            assert!(c[ci].parse::<f64>().unwrap() >= best, "{l}");
+        }
+    }
+    for f in ["convergence.svg", "convergence.png", "map.svg", "map.png"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+}
+
+#[test]
+fn an_infeasible_optimisation_says_so_and_exits_0() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("o");
+    let (code, text, err) = samara(&[
+        "optimize",
+        "--preset",
+        "thesis-geometry",
+        "--vary",
+        "geometry.rod.mass_fraction=0:0.1",
+        "--no-plots",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("no point within the bounds has a stable steady autorotation")
+            && text.contains("least infeasible point"),
+        "{text}"
+    );
+    let o: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("optimum.json")).unwrap()).unwrap();
+    assert_eq!(o["feasible"], false);
+}
+
+#[test]
+fn fit_to_a_measured_maple_reports_values_errors_and_the_check_from_rest() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("f");
+    let (code, text, err) = samara(&[
+        "fit",
+        "--set",
+        "aero.polar=sinusoidal",
+        "--free",
+        "aero.sinusoidal.a,aero.cm",
+        "--measured",
+        "Acer saccharum",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("std. error") && text.contains("from rest:"),
+        "{text}"
+    );
+    let f: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("fit.json")).unwrap()).unwrap();
+    assert_eq!(f["keys"].as_array().unwrap().len(), 2);
+    assert_eq!(f["residuals"].as_array().unwrap().len(), 4);
+    assert_eq!(f["dof"], 2);
+    assert!(out.join("fit.png").exists());
+}
+
+#[test]
+fn bad_design_requests_name_what_is_wrong() {
+    let cases: [(&[&str], &str); 7] = [
+        (
+            &["optimize", "--vary", "geometry.rod.nope=0:1"],
+            "geometry.rod.nope",
+        ),
+        (&["optimize", "--vary", "geometry.rod.dx=0.3:0"], "LO < HI"),
+        (
+            &[
+                "optimize",
+                "--vary",
+                "geometry.rod.dx=0:0.3",
+                "--objective",
+                "speed",
+            ],
+            "unknown quantity",
+        ),
+        (
+            &[
+                "optimize",
+                "--vary",
+                "geometry.rod.dx=0:0.3",
+                "--constraint",
+                "beta_deg=3",
+            ],
+            "--constraint",
+        ),
+        (
+            &[
+                "optimize",
+                "--vary",
+                "geometry.rod.dx=0:0.3",
+                "--objective",
+                "-flight_time",
+            ],
+            "release.height",
+        ),
+        (
+            &["fit", "--free", "aero.cm", "--measured", "Quercus"],
+            "no such row",
+        ),
+        (
+            &["fit", "--free", "aero.nope", "--measured", "Acer rubrum"],
+            "aero.nope",
+        ),
+    ];
+    for (args, want) in cases {
+        let (code, _, err) = samara(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+    }
+}

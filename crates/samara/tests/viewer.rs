@@ -1,0 +1,153 @@
+//! The viewer's page (`flight.html`): the seed it draws is the run's
+//! geometry, its frames are the time series, and it is self-contained.
+//!
+//! The planform area is checked against the closed form of MODEL §3.2,
+//! written out here from the configuration's numbers: the quarter circle
+//! of radius c = 1 plus the trapezium from the root chord 2 r_n to c at
+//! y* = R b, with b = c/(1 − R).
+
+use samara::config::Config;
+use samara::flight::output::RunWriter;
+use samara::flight::sim;
+use samara::present::viewer;
+use serde_json::Value;
+use std::path::Path;
+
+fn run_into(dir: &Path, cfg: &Config) {
+    let seed = samara::Seed::from_config(cfg).unwrap();
+    let mut w = RunWriter::create(dir, cfg).unwrap();
+    let r = sim::simulate(&seed, cfg, &mut w).unwrap();
+    w.finish(cfg, &seed, &r).unwrap();
+}
+
+fn shoelace(points: &[Value]) -> f64 {
+    let p: Vec<(f64, f64)> = points
+        .iter()
+        .map(|v| (v[0].as_f64().unwrap(), v[1].as_f64().unwrap()))
+        .collect();
+    let mut a = 0.0;
+    for i in 0..p.len() {
+        let (x0, y0) = p[i];
+        let (x1, y1) = p[(i + 1) % p.len()];
+        a += x0 * y1 - x1 * y0;
+    }
+    0.5 * a.abs()
+}
+
+#[test]
+fn the_exported_seed_is_the_runs_geometry() {
+    for (preset, sets) in [
+        ("thesis", vec![]),
+        (
+            "thesis-geometry",
+            vec!["geometry.rod.dx=0.1", "geometry.nut_oblateness=0.6"],
+        ),
+    ] {
+        let cfg = Config::preset(preset)
+            .unwrap()
+            .with_overrides(&sets)
+            .unwrap();
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("run");
+        run_into(&dir, &cfg);
+        let data = viewer::run_data(&dir).unwrap();
+        let g = &data["geometry"];
+        let gc = &cfg.geometry;
+        let r_n = gc.nut_radius;
+        let big_r = gc.max_chord_position;
+        let b = 1.0 / (1.0 - big_r);
+        let y_star = big_r * b;
+        let area = std::f64::consts::PI / 4.0 + (2.0 * r_n + 1.0) * y_star / 2.0;
+        let drawn = shoelace(g["planform"].as_array().unwrap());
+        assert!(
+            (drawn / area - 1.0).abs() < 0.005,
+            "{preset}: drawn planform {drawn} vs {area}"
+        );
+        // The outline spans the seed: root to tip, leading to trailing edge.
+        let ys: Vec<f64> = g["planform"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v[1].as_f64().unwrap())
+            .collect();
+        assert_eq!(ys.iter().cloned().fold(f64::NAN, f64::max), b);
+        let nut = &g["nut"]["semi_axes"];
+        assert_eq!(nut[0].as_f64(), Some(r_n));
+        assert_eq!(nut[1].as_f64(), Some(r_n));
+        assert_eq!(nut[2].as_f64(), Some(gc.nut_radius * gc.nut_oblateness));
+        let seed = samara::Seed::from_config(&cfg).unwrap();
+        let rod = seed.geometry.rod.unwrap();
+        assert_eq!(g["rod"]["diameter"].as_f64(), Some(gc.rod.diameter));
+        assert_eq!(g["rod"]["diameter"].as_f64(), Some(rod.diameter));
+        assert_eq!(g["rod"]["length"].as_f64(), Some(rod.length));
+        assert_eq!(
+            g["rod"]["length"].as_f64(),
+            Some(gc.rod.length_fraction * b)
+        );
+        assert_eq!(g["rod"]["x"].as_f64(), Some(rod.x));
+        assert_eq!(g["cg_c"][0].as_f64(), Some(seed.mass.cg_c.x));
+    }
+}
+
+#[test]
+fn the_frames_are_the_time_series_thinned_for_the_eye() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let cfg = Config::default();
+    run_into(&dir, &cfg);
+    let csv = samara::table::Table::read(&dir.join("timeseries.csv")).unwrap();
+    let data = viewer::run_data(&dir).unwrap();
+    let f = &data["frames"];
+    let t: Vec<f64> = f["t"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    // 60 frames per time unit at most, and the last sample kept.
+    let per_unit = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
+    assert!(
+        per_unit <= viewer::FRAMES_PER_TIME && per_unit > 30.0,
+        "{per_unit}"
+    );
+    assert_eq!(t[t.len() - 1], cfg.integrator.t_end);
+    // The readout's values are the CSV's, to the last digit.
+    for (k, &tk) in t.iter().enumerate().step_by(97) {
+        let row = (0..csv.rows.len())
+            .find(|&i| csv.num(i, "t") == Some(tk))
+            .unwrap();
+        for col in ["w_d", "omega", "beta_deg", "theta_deg"] {
+            assert_eq!(f[col][k].as_f64(), csv.num(row, col), "{col} at t = {tk}");
+        }
+        let q = f["qw"][k].as_f64().unwrap();
+        assert!((q - csv.num(row, "qw").unwrap()).abs() <= 5e-7);
+    }
+}
+
+#[test]
+fn the_page_is_self_contained_and_small() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    run_into(&dir, &Config::default());
+    let path = viewer::write_viewer(&dir).unwrap();
+    let html = std::fs::read_to_string(&path).unwrap();
+    let size = html.len();
+    assert!(size < 2_000_000, "{size} bytes");
+    // Nothing the browser could fetch: no URL, no loader, and a policy
+    // that forbids any request.
+    for bad in [
+        "http:",
+        "https:",
+        "src=",
+        "href=",
+        "fetch(",
+        "XMLHttpRequest",
+        "import(",
+    ] {
+        assert!(!html.contains(bad), "{bad}");
+    }
+    assert!(html.contains("default-src 'none'"));
+    // Not a run folder: a clear refusal.
+    let e = viewer::write_viewer(tmp.path()).unwrap_err().to_string();
+    assert!(e.contains("neither a run folder"), "{e}");
+}
