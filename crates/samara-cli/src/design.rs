@@ -105,7 +105,7 @@ pub fn optimize(args: &OptimizeArgs) -> anyhow::Result<()> {
     let figs = if args.no_plots {
         Vec::new()
     } else {
-        samara::present::design::optimize_figures(&dir)?
+        samara::present::report::plot_and_report(&dir)?.0
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&r.optimum)?);
@@ -186,7 +186,7 @@ pub fn optimize(args: &OptimizeArgs) -> anyhow::Result<()> {
         if figs.is_empty() {
             String::new()
         } else {
-            format!(", {}", crate::count(figs.len(), "figure"))
+            format!(", {}, report.html", crate::count(figs.len(), "figure"))
         }
     );
     Ok(())
@@ -223,7 +223,7 @@ pub fn fit(args: &FitArgs) -> anyhow::Result<()> {
         serde_json::to_string_pretty(&v)? + "\n",
     )?;
     if !args.no_plots {
-        samara::present::design::fit_figure(&dir)?;
+        samara::present::report::plot_and_report(&dir)?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&v)?);
@@ -281,7 +281,11 @@ pub fn fit(args: &FitArgs) -> anyhow::Result<()> {
     println!(
         "output: {} (fit.json{})",
         dir.display(),
-        if args.no_plots { "" } else { ", fit.svg/png" }
+        if args.no_plots {
+            ""
+        } else {
+            ", fit.svg/png, report.html"
+        }
     );
     Ok(())
 }

@@ -149,9 +149,16 @@ fn plot(dir: &std::path::Path) -> anyhow::Result<()> {
     // A folder of results (`out`, or a fixed-cg study with one sweep per
     // subfolder) is drawn folder by folder.
     let is_result = |d: &std::path::Path| {
-        ["sweep.json", "summary.json", "branch.csv", "frontier.json"]
-            .iter()
-            .any(|f| d.join(f).exists())
+        [
+            "sweep.json",
+            "summary.json",
+            "branch.csv",
+            "frontier.json",
+            "optimum.json",
+            "fit.json",
+        ]
+        .iter()
+        .any(|f| d.join(f).exists())
     };
     if !is_result(dir) {
         if let Ok(rd) = std::fs::read_dir(dir) {

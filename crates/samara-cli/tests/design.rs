@@ -50,9 +50,21 @@ fn optimize_writes_the_optimum_its_trace_and_the_map_of_two_keys() {
             assert!(c[ci].parse::<f64>().unwrap() >= best, "{l}");
         }
     }
-    for f in ["convergence.svg", "convergence.png", "map.svg", "map.png"] {
+    for f in [
+        "convergence.svg",
+        "convergence.png",
+        "map.svg",
+        "map.png",
+        "report.html",
+    ] {
         assert!(out.join(f).exists(), "{f}");
     }
+    // `samara plot` redraws the folder.
+    std::fs::remove_file(out.join("map.png")).unwrap();
+    let (code, text, err) = samara(&["plot", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("2 figures"), "{text}");
+    assert!(out.join("map.png").exists());
 }
 
 #[test]
@@ -105,7 +117,7 @@ fn fit_to_a_measured_maple_reports_values_errors_and_the_check_from_rest() {
     assert_eq!(f["keys"].as_array().unwrap().len(), 2);
     assert_eq!(f["residuals"].as_array().unwrap().len(), 4);
     assert_eq!(f["dof"], 2);
-    assert!(out.join("fit.png").exists());
+    assert!(out.join("fit.png").exists() && out.join("report.html").exists());
 }
 
 #[test]

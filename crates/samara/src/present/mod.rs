@@ -73,6 +73,18 @@ pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
         guarded(branch_figures)
     } else if dir.join("frontier.json").exists() {
         guarded(|d| Ok(vec![frontier_figure(d)?]))
+    } else if dir.join("optimum.json").exists() {
+        guarded(|d| {
+            let figs = design::optimize_figures(d)?;
+            write_index(d, &figs)?;
+            Ok(figs)
+        })
+    } else if dir.join("fit.json").exists() {
+        guarded(|d| {
+            let figs = vec![design::fit_figure(d)?];
+            write_index(d, &figs)?;
+            Ok(figs)
+        })
     } else if dir.join("validation.json").exists() {
         guarded(|d| {
             let figs = vec![validation_figure(d)?, polar_figure(d)?];
@@ -81,7 +93,7 @@ pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
         })
     } else {
         Err(Error::Request(format!(
-            "{}: neither a run folder (summary.json), a sweep folder (sweep.json), a continuation folder (branch.csv), a frontier (frontier.json) nor a validation (validation.json)",
+            "{}: neither a run folder (summary.json), a sweep folder (sweep.json), a continuation folder (branch.csv), a frontier (frontier.json), a validation (validation.json), an optimisation (optimum.json) nor a fit (fit.json)",
             dir.display()
         )))
     }

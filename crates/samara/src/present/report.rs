@@ -337,6 +337,78 @@ pub fn frontier_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     write(dir, &page("samara frontier", &b))
 }
 
+/// Writes `report.html` for an optimisation folder (`samara optimize`).
+pub fn optimize_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let v = read_record(&dir.join("optimum.json"))?;
+    let mut b = String::new();
+    let _ = writeln!(
+        b,
+        "<h1>samara optimize: {}</h1><p><code>{}</code></p><p>{}. Data: \
+         <a href=\"optimum.json\">optimum.json</a>, <a href=\"trace.csv\">trace.csv</a> \
+         ({} evaluations).</p><table><tr><th>key</th><th>optimum</th></tr>",
+        esc(v["objective"].as_str().unwrap_or("")),
+        esc(v["command"].as_str().unwrap_or("")),
+        if v["feasible"] == true {
+            "The best stable design found".to_string()
+        } else {
+            format!(
+                "<b>No feasible design</b>: the least infeasible point ({})",
+                esc(v["note"].as_str().unwrap_or(""))
+            )
+        },
+        v["evaluations"]
+    );
+    if let Some(d) = v["design"].as_object() {
+        for (k, x) in d {
+            let _ = writeln!(b, "<tr><td>{}</td><td>{x}</td></tr>", esc(k));
+        }
+    }
+    let st = &v["steady"];
+    let _ =
+        writeln!(
+        b,
+        "</table><p>Steady: w_d = {}, Ω = {}, β = {} deg, θ = {} deg, stable: {}; max Re λ = {}. \
+         From rest: {}.</p>",
+        st["w_d"], st["omega"], st["beta_deg"], st["theta_deg"], st["stable"], v["max_re"],
+        esc(v["verification"]["outcome"].as_str().unwrap_or("not flown"))
+    );
+    b += &figures_html(dir, figs)?;
+    write(dir, &page("samara optimize", &b))
+}
+
+/// Writes `report.html` for a calibration folder (`samara fit`).
+pub fn fit_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
+    let v = read_record(&dir.join("fit.json"))?;
+    let mut b = String::new();
+    let _ =
+        writeln!(
+        b,
+        "<h1>samara fit: {}</h1><p><code>{}</code></p><p>Data: <a href=\"fit.json\">fit.json</a>. \
+         χ² = {} with {} degrees of freedom; the fitted equilibrium is {}; from rest: {}.</p>\
+         <table><tr><th>parameter</th><th>start</th><th>fitted</th><th>std. error</th></tr>",
+        esc(v["measured"].as_str().unwrap_or("")),
+        esc(v["command"].as_str().unwrap_or("")),
+        v["chi2"],
+        v["dof"],
+        if v["stable"] == true { "stable" } else { "unstable" },
+        esc(v["verification"]["outcome"].as_str().unwrap_or(""))
+    );
+    let keys = v["keys"].as_array().cloned().unwrap_or_default();
+    for (i, k) in keys.iter().enumerate() {
+        let _ = writeln!(
+            b,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            esc(k.as_str().unwrap_or("")),
+            v["start"][i],
+            v["values"][i],
+            v["std_errors"][i]
+        );
+    }
+    b += "</table>";
+    b += &figures_html(dir, figs)?;
+    write(dir, &page("samara fit", &b))
+}
+
 /// Writes `report.html` for a dispersal folder (`samara disperse`).
 pub fn dispersal_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     let v = read_record(&dir.join("dispersal.json"))?;
@@ -472,6 +544,10 @@ pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
         sweep_report(dir, &figs)?
     } else if dir.join("branch.csv").exists() {
         branch_report(dir, &figs)?
+    } else if dir.join("optimum.json").exists() {
+        optimize_report(dir, &figs)?
+    } else if dir.join("fit.json").exists() {
+        fit_report(dir, &figs)?
     } else if dir.join("validation.json").exists() {
         validation_report(dir, &figs)?
     } else {
