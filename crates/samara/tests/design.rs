@@ -229,3 +229,57 @@ fn fit_standard_errors_cover_the_truth_under_known_noise() {
     }
     assert!(covered >= 9, "covered in {covered} of 10 trials");
 }
+
+#[test]
+fn the_longest_flight_is_the_flight_samara_flies_for_that_design() {
+    let base = Config::default()
+        .with_overrides(&["release.height=40", "integrator.t_end=200"])
+        .unwrap();
+    let d = Design::new(
+        base.clone(),
+        vec![Bound::parse("geometry.rod.dx=0:0.3").unwrap()],
+        Objective::parse("-flight_time").unwrap(),
+        vec![],
+        1e-3,
+    )
+    .unwrap();
+    let r = design::optimize(
+        &d,
+        &Search {
+            scan: 7,
+            max_iters: 30,
+            ..Search::default()
+        },
+        "test",
+    )
+    .unwrap();
+    assert!(r.feasible);
+    let dx = r.optimum["design"]["geometry.rod.dx"].as_f64().unwrap();
+    let t = r.optimum["objective_value"].as_f64().unwrap();
+    // The same flight, flown here from the design's configuration.
+    let cfg = base.with_number("geometry.rod.dx", dx).unwrap();
+    let seed = Seed::from_config(&cfg).unwrap();
+    let landing =
+        samara::flight::sim::simulate_member(&seed, &cfg, 0, &mut samara::flight::sim::NoObserver)
+            .unwrap()
+            .landing
+            .unwrap();
+    assert_eq!(t, landing.time);
+    // No feasible evaluation flew longer (the objective is maximised).
+    let (cv, cf) = (
+        r.trace.col("objective").unwrap(),
+        r.trace.col("feasible").unwrap(),
+    );
+    for row in &r.trace.rows {
+        if row[cf] == "true" {
+            assert!(row[cv].parse::<f64>().unwrap() <= t, "{row:?}");
+        }
+    }
+    // A slower descent is a longer flight: about H / w_d plus the start.
+    let w = r.optimum["steady"]["w_d"].as_f64().unwrap();
+    assert!(
+        (t - 40.0 / w).abs() < 0.15 * t,
+        "t = {t}, H/w_d = {}",
+        40.0 / w
+    );
+}
