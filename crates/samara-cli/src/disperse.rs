@@ -72,10 +72,7 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
             "disperse-{}{}{}",
             cfg.case_name(),
             if args.particle { "-particle" } else { "" },
-            shard.map_or(String::new(), |s| format!(
-                "-shard-{}-of-{}",
-                s.index, s.count
-            ))
+            crate::sweep::shard_suffix(shard)
         ))
     });
     let bar = Progress::new(

@@ -94,14 +94,11 @@ fn options(r: &SweepRunArgs) -> anyhow::Result<SweepOptions> {
     })
 }
 
-/// `-shard-K-of-N` for the default folder of a shard.
-fn shard_suffix(r: &SweepRunArgs) -> String {
-    r.shard
-        .as_deref()
-        .and_then(|s| Shard::parse(s).ok())
-        .map_or(String::new(), |s| {
-            format!("-shard-{}-of-{}", s.index, s.count)
-        })
+/// `-shard-K-of-N` for the default folder of a shard (empty without one).
+pub fn shard_suffix(shard: Option<Shard>) -> String {
+    shard.map_or(String::new(), |s| {
+        format!("-shard-{}-of-{}", s.index, s.count)
+    })
 }
 
 /// What a shard says instead of a summary of a slice of points.
@@ -174,9 +171,10 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         .map(|a| a.key.rsplit('.').next().unwrap_or(&a.key).to_string())
         .collect::<Vec<_>>()
         .join("-");
+    let opts = options(&args.run)?;
     let dir = args.run.out.clone().unwrap_or_else(|| {
         let suffix = if args.run.steady { "-steady" } else { "" };
-        PathBuf::from("out").join(format!("sweep-{name}{suffix}{}", shard_suffix(&args.run)))
+        PathBuf::from("out").join(format!("sweep-{name}{suffix}{}", shard_suffix(opts.shard)))
     });
     let sweep = Sweep {
         name,
@@ -188,7 +186,6 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
     let sim = Simulate {
         steady: args.run.steady,
     };
-    let opts = options(&args.run)?;
     let o = sweep.run(&sim, &dir, &opts, &|d, n| p.set(d as u64, n as u64))?;
     p.finish();
     if let Some(sh) = opts.shard {
@@ -219,17 +216,17 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
         args.case.config.as_deref(),
         &args.case.sets,
     )?;
+    let opts = options(&args.run)?;
     let dir = args.run.out.clone().unwrap_or_else(|| {
         let suffix = if args.run.steady { "-steady" } else { "" };
         Path::new("out").join(format!(
             "study-{}-{}{suffix}{}",
             study.name(),
             base.case_name(),
-            shard_suffix(&args.run)
+            shard_suffix(opts.shard)
         ))
     });
     let p = bar(args.run.quiet);
-    let opts = options(&args.run)?;
     let report = builtin::run_with(
         study,
         &base,

@@ -84,18 +84,8 @@ fn report_renders_in_headless_chromium() {
             &url,
         ],
     );
-    let file = std::fs::File::open(&shot).expect("a screenshot");
-    let mut reader = png::Decoder::new(std::io::BufReader::new(file))
-        .read_info()
-        .unwrap();
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    let ch = info.color_type.samples();
-    let (w, h) = (info.width as usize, info.height as usize);
-    let px = |x: usize, y: usize| {
-        let i = (y * w + x) * ch;
-        (buf[i], buf[i + 1], buf[i + 2])
-    };
+    let (w, h, pix) = pixels(&shot);
+    let px = |x: usize, y: usize| pix[y * w + x];
     let near = |a: (u8, u8, u8), b: (u8, u8, u8)| {
         (a.0 as i32 - b.0 as i32).abs()
             + (a.1 as i32 - b.1 as i32).abs()
@@ -143,8 +133,8 @@ fn report_renders_in_headless_chromium() {
     );
 }
 
-/// The RGB pixels of a PNG screenshot.
-fn pixels(path: &Path) -> Vec<(u8, u8, u8)> {
+/// The width, height and RGB pixels (row by row) of a PNG screenshot.
+fn pixels(path: &Path) -> (usize, usize, Vec<(u8, u8, u8)>) {
     let file = std::fs::File::open(path).expect("a screenshot");
     let mut reader = png::Decoder::new(std::io::BufReader::new(file))
         .read_info()
@@ -152,10 +142,11 @@ fn pixels(path: &Path) -> Vec<(u8, u8, u8)> {
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).unwrap();
     let ch = info.color_type.samples();
-    buf[..info.buffer_size()]
+    let px = buf[..info.buffer_size()]
         .chunks(ch)
         .map(|p| (p[0], p[1], p[2]))
-        .collect()
+        .collect();
+    (info.width as usize, info.height as usize, px)
 }
 
 /// A `data-NAME="…"` attribute of the dumped `<body>`.
@@ -260,7 +251,7 @@ fn the_flight_viewer_plays_offline_in_headless_chromium() {
                 &format!("{page}#t=20"),
             ],
         );
-        pixels(&p)
+        pixels(&p).2
     };
     let a = shot("a.png", "1000");
     let b = shot("b.png", "2000");
@@ -344,7 +335,7 @@ fn the_dispersal_viewer_shows_the_landings() {
         ],
     );
     // Landing points are drawn in the flight-time colours (blue to red).
-    let px = pixels(&shot);
+    let (_, _, px) = pixels(&shot);
     let warm = px
         .iter()
         .filter(|p| p.0 > 180 && p.2 < 120 && p.1 < 190)

@@ -721,8 +721,6 @@ fn job(cfg: &PyConfig, kind: &str, spec: &Bound<'_, PyDict>) -> PyResult<Job> {
                 axes,
                 command: "samara.sweep (Python)".into(),
             };
-            sweep.check_keys().map_err(to_py)?;
-            sweep.checked_len().map_err(to_py)?;
             Ok(Job::Sweep(Box::new(sweep), Simulate { steady }))
         }
         "disperse" => {
@@ -738,11 +736,14 @@ fn job(cfg: &PyConfig, kind: &str, spec: &Bound<'_, PyDict>) -> PyResult<Job> {
     }
 }
 
-/// Checks a job and returns its number of points and its column names.
+/// Checks a job (before its chunks go to workers) and returns its number
+/// of points and its column names.
 #[pyfunction]
 fn plan(cfg: &PyConfig, kind: &str, spec: &Bound<'_, PyDict>) -> PyResult<(usize, Vec<String>)> {
     let j = job(cfg, kind, spec)?;
-    Ok((j.sweep().len(), j.sweep().header(j.evaluator())))
+    j.sweep().check_keys().map_err(to_py)?;
+    let n = j.sweep().checked_len().map_err(to_py)?;
+    Ok((n, j.sweep().header(j.evaluator())))
 }
 
 fn options(jobs: Option<usize>, cancel: &Arc<AtomicBool>) -> PyResult<SweepOptions> {
@@ -771,7 +772,10 @@ fn rows(
     let j = job(cfg, kind, spec)?;
     let cancel = Arc::new(AtomicBool::new(false));
     let opts = options(jobs, &cancel)?;
-    let idx = indices.unwrap_or_else(|| (0..j.sweep().len()).collect());
+    let idx = match indices {
+        Some(i) => i,
+        None => (0..j.sweep().checked_len().map_err(to_py)?).collect(),
+    };
     compute(py, Some(&cancel), || {
         j.sweep().evaluate(j.evaluator(), &idx, &opts, &|_, _| {})
     })
@@ -818,7 +822,7 @@ fn execute<'py>(
             Ok(o.table.rows)
         }
         None => {
-            let all: Vec<usize> = (0..j.sweep().len()).collect();
+            let all: Vec<usize> = (0..j.sweep().checked_len()?).collect();
             j.sweep().evaluate(j.evaluator(), &all, &opts, &|_, _| {})
         }
     })?;

@@ -4,15 +4,10 @@
 //! `trace.csv`, `optimum.json` and `fit.json`.
 
 use super::*;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::table::Table;
 use plotters::coord::Shift;
 use std::path::Path;
-
-fn read_json(path: &Path) -> Result<serde_json::Value> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    serde_json::from_str(&text).map_err(|e| Error::Request(format!("{}: {e}", path.display())))
-}
 
 fn finite_range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = v

@@ -3,16 +3,14 @@
 //! with the fitted and the predicted kernels.
 
 use super::*;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::studies::kernels::{lognormal_ln_pdf, two_dt_ln_pdf, wald_ln_pdf};
 use crate::table::Table;
 use plotters::coord::Shift;
 use std::path::Path;
 
 fn record(dir: &Path) -> Result<serde_json::Value> {
-    let path = dir.join("dispersal.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
-    serde_json::from_str(&text).map_err(|e| Error::Request(format!("dispersal.json: {e}")))
+    read_json(&dir.join("dispersal.json"))
 }
 
 /// Both figures of a dispersal folder.

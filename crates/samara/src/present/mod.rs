@@ -42,6 +42,12 @@ mod dispersal;
 pub use dispersal::*;
 pub mod design;
 
+/// A JSON record of a folder (`summary.json`, `optimum.json`, ...).
+pub(crate) fn read_json(path: &Path) -> Result<serde_json::Value> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    serde_json::from_str(&text).map_err(|e| Error::Request(format!("{}: {e}", path.display())))
+}
+
 /// Draws whatever the folder holds (a run or a sweep). A failure inside
 /// the drawing library (it panics on some degenerate inputs) becomes an
 /// error instead of a crash.

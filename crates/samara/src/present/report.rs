@@ -214,11 +214,6 @@ pub fn run_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 }
 
 /// Reads the JSON record of a folder (`sweep.json`, `continuation.json`).
-fn read_record(path: &Path) -> Result<serde_json::Value> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    serde_json::from_str(&text).map_err(|e| Error::Request(format!("{}: {e}", path.display())))
-}
-
 /// The page heading: the command's kind and subject, and the command line
 /// that made the folder.
 fn heading(kind: &str, name: &str, record: &serde_json::Value) -> String {
@@ -234,7 +229,7 @@ fn heading(kind: &str, name: &str, record: &serde_json::Value) -> String {
 
 /// Writes `report.html` for a sweep folder.
 pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let v = read_record(&dir.join("sweep.json"))?;
+    let v = crate::present::read_json(&dir.join("sweep.json"))?;
     let name = v["name"].as_str().unwrap_or("sweep");
     let mut b = heading("sweep", name, &v);
     let _ = writeln!(b, "<table><tr><th>axis</th><th>values</th></tr>");
@@ -285,7 +280,7 @@ pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 
 /// Writes `report.html` for a continuation folder.
 pub fn branch_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let v = read_record(&dir.join("continuation.json"))?;
+    let v = crate::present::read_json(&dir.join("continuation.json"))?;
     let name = v["parameter"].as_str().unwrap_or("p");
     let mut b = heading("continue", name, &v);
     let _ = writeln!(
@@ -339,7 +334,7 @@ pub fn frontier_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 
 /// Writes `report.html` for an optimisation folder (`samara optimize`).
 pub fn optimize_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let v = read_record(&dir.join("optimum.json"))?;
+    let v = crate::present::read_json(&dir.join("optimum.json"))?;
     let mut b = String::new();
     let _ = writeln!(
         b,
@@ -378,7 +373,7 @@ pub fn optimize_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 
 /// Writes `report.html` for a calibration folder (`samara fit`).
 pub fn fit_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let v = read_record(&dir.join("fit.json"))?;
+    let v = crate::present::read_json(&dir.join("fit.json"))?;
     let mut b = String::new();
     let _ =
         writeln!(
@@ -411,7 +406,7 @@ pub fn fit_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 
 /// Writes `report.html` for a dispersal folder (`samara disperse`).
 pub fn dispersal_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let v = read_record(&dir.join("dispersal.json"))?;
+    let v = crate::present::read_json(&dir.join("dispersal.json"))?;
     let mut b = String::new();
     let _ = writeln!(
         b,
@@ -454,7 +449,7 @@ pub fn dispersal_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 
 /// Writes `report.html` for a validation folder (`samara validate`).
 pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let v = read_record(&dir.join("validation.json"))?;
+    let v = crate::present::read_json(&dir.join("validation.json"))?;
     let mut b = String::new();
     let _ = writeln!(
         b,

@@ -175,11 +175,6 @@ fn page(data: &Value, title: &str) -> String {
         .replace("__DATA__", &json)
 }
 
-fn read_json(path: &Path) -> Result<Value> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    serde_json::from_str(&text).map_err(|e| Error::Request(format!("{}: {e}", path.display())))
-}
-
 /// The page's data for a run folder.
 pub fn run_data(dir: &Path) -> Result<Value> {
     let cfg_path = dir.join("config.toml");
@@ -192,7 +187,7 @@ pub fn run_data(dir: &Path) -> Result<Value> {
     })?;
     let cfg = Config::from_toml_str(&text, None)?;
     let seed = Seed::from_config(&cfg)?;
-    let summary = read_json(&dir.join("summary.json")).unwrap_or(Value::Null);
+    let summary = crate::present::read_json(&dir.join("summary.json")).unwrap_or(Value::Null);
     let frames = frames(&dir.join("timeseries.csv"))?;
     let z0 = frames["z"][0].as_f64().unwrap_or(0.0);
     let (x0, y0) = (
@@ -226,7 +221,7 @@ pub fn run_data(dir: &Path) -> Result<Value> {
 
 /// The page's data for a dispersal folder.
 pub fn dispersal_data(dir: &Path) -> Result<Value> {
-    let summary = read_json(&dir.join("dispersal.json"))?;
+    let summary = crate::present::read_json(&dir.join("dispersal.json"))?;
     let h = summary["release_height"].as_f64().unwrap_or(0.0);
     let t = crate::table::Table::read(&dir.join("landings.csv"))?;
     let mut points = Vec::new();

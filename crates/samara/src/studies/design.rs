@@ -972,7 +972,9 @@ impl levenberg_marquardt::LeastSquaresProblem<f64, nalgebra_lm::Dyn, nalgebra_lm
             self.warm.set(warm);
             r
         };
-        let r0 = at(self.p.as_slice());
+        // The residuals here, needed only for a one-sided difference.
+        let r0 = std::cell::OnceCell::new();
+        let here = || r0.get_or_init(|| at(self.p.as_slice())).clone();
         for k in 0..n {
             let h = 1e-6 * self.p[k].abs().max(1e-2);
             let mut plus = self.p.as_slice().to_vec();
@@ -983,8 +985,8 @@ impl levenberg_marquardt::LeastSquaresProblem<f64, nalgebra_lm::Dyn, nalgebra_lm
             // equilibrium (a bound of the polar, the edge of autorotation).
             let (a, b, d) = match (at(&plus), at(&minus)) {
                 (Some(rp), Some(rm)) => (rp, rm, 2.0 * h),
-                (Some(rp), None) => (rp, r0.clone()?, h),
-                (None, Some(rm)) => (r0.clone()?, rm, h),
+                (Some(rp), None) => (rp, here()?, h),
+                (None, Some(rm)) => (here()?, rm, h),
                 (None, None) => return None,
             };
             for i in 0..m {
@@ -1041,16 +1043,20 @@ pub fn fit(base: &Config, keys: &[String], targets: &[Target]) -> Result<Fit> {
     // Where the search ended, or the best point it saw if that is better
     // (it may stop on a rejected trial).
     let end: Vec<f64> = problem.p.iter().copied().collect();
-    let end_cost = problem
-        .model(&end)
-        .map(|(r, ..)| r.iter().map(|v| v * v).sum::<f64>())
-        .unwrap_or(f64::INFINITY);
-    let values = match problem.best.borrow().clone() {
-        Some((p, c)) if c < end_cost => p,
-        _ => end,
+    let at_end = problem.model(&end);
+    let end_cost = at_end.as_ref().map_or(f64::INFINITY, |(r, ..)| {
+        r.iter().map(|v| v * v).sum::<f64>()
+    });
+    let best = problem.best.borrow().clone();
+    let (values, model) = match best {
+        Some((p, c)) if c < end_cost => {
+            let m = problem.model(&p);
+            (p, m)
+        }
+        _ => (end, at_end),
     };
     problem.p = LmVector::from_vec(values.clone());
-    let (r, q, seed, eq) = problem.model(&values).ok_or_else(|| {
+    let (r, q, seed, eq) = model.ok_or_else(|| {
         Error::Numerical("the fitted parameters have no steady autorotation".into())
     })?;
     let j = levenberg_marquardt::LeastSquaresProblem::jacobian(&problem)

@@ -251,6 +251,11 @@ impl Shard {
         Ok(Shard { index, count })
     }
 
+    /// How many of `total` points are in this shard.
+    pub fn len(&self, total: usize) -> usize {
+        (total + self.count - 1 - self.index) / self.count
+    }
+
     /// Whether point `i` is in this shard.
     pub fn owns(&self, i: usize) -> bool {
         i % self.count == self.index
@@ -605,7 +610,7 @@ impl Sweep {
             .filter(|&i| owns(i) && done[i].is_none())
             .collect();
         let owned = match opts.shard {
-            Some(sh) => (total + sh.count - 1 - sh.index) / sh.count,
+            Some(sh) => sh.len(total),
             None => total,
         };
         let finished = AtomicUsize::new(owned - missing.len());
@@ -798,7 +803,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
                 }
             }
         }
-        let owned = (total + count - 1 - sh.index) / count;
+        let owned = sh.len(total);
         if n < owned {
             return Err(Error::Request(format!(
                 "{}: shard {}/{count} has {n} of its {owned} points; run its command again to \
