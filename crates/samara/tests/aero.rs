@@ -218,9 +218,13 @@ proptest! {
     fn loads_match_independent_strip_sum(
         ux in -5.0f64..5.0, uy in -5.0f64..5.0, uz in -5.0f64..5.0,
         wx in -6.0f64..6.0, wy in -6.0f64..6.0, wz in -6.0f64..6.0,
-        sinusoidal in proptest::bool::ANY,
+        which in 0usize..3,
     ) {
-        let polar = if sinusoidal { PolarKind::Sinusoidal } else { PolarKind::Dickinson1999 };
+        let polar = [
+            PolarKind::Sinusoidal,
+            PolarKind::Dickinson1999,
+            PolarKind::Dickinson1999Smooth,
+        ][which];
         let a = aero(37, polar);
         let (u, w) = (Vector3::new(ux, uy, uz), Vector3::new(wx, wy, wz));
         let mut d = Vec::new();

@@ -14,7 +14,7 @@ use nalgebra::Vector3;
 /// Largest strip count accepted.
 pub use crate::config::MAX_STRIPS;
 
-use crate::model::polar::LANES;
+use crate::model::lanes::{load, Lanes, Real, LANES};
 
 /// The span strips of one seed, stored as parallel arrays.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,7 +32,7 @@ pub struct Strips {
     /// Quarter-chord point relative to G, y component in B [c].
     pub ry: Vec<f64>,
     /// `½ c_j Δy`: force per `|W| × (coefficient-weighted wind)`; the
-    /// arrays `rx, ry, kf, km` are padded to a multiple of the lane count
+    /// arrays `rx, ry, kf, km` are padded to a multiple of [`LANES`]
     /// with zero-chord strips that carry no load.
     kf: Vec<f64>,
     /// `½ c_j² Δy`: pitching moment per `|W|² C_m`.
@@ -297,49 +297,60 @@ fn accumulate_lanes<P: PolarEval>(
     u: &Vector3<f64>,
     w: &Vector3<f64>,
 ) -> Loads {
-    let (ux, uz) = (u.x, u.z);
-    let (wx, wy, wz) = (w.x, w.y, w.z);
-    let mut acc = [[0.0f64; LANES]; 5];
-    for (((rx, ry), kf), km) in
-        s.rx.chunks_exact(LANES)
-            .zip(s.ry.chunks_exact(LANES))
-            .zip(s.kf.chunks_exact(LANES))
-            .zip(s.km.chunks_exact(LANES))
-    {
-        let mut wind_x = [0.0; LANES];
-        let mut wind_z = [0.0; LANES];
-        let mut w2 = [0.0; LANES];
-        for l in 0..LANES {
-            wind_x[l] = -(ux - wz * ry[l]);
-            wind_z[l] = -(uz + wx * ry[l] - wy * rx[l]);
-            w2[l] = wind_x[l] * wind_x[l] + wind_z[l] * wind_z[l];
+    let motion = [u.x, u.z, w.x, w.y, w.z].map(Lanes::splat);
+    let add = |acc: &mut [Lanes; 5], g: [Lanes; 5]| {
+        for (a, g) in acc.iter_mut().zip(g) {
+            *a += g;
         }
-        let (mut ex, mut ez, mut e2) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES {
-            let calm = w2[l] == 0.0;
-            ex[l] = if calm { 1.0 } else { wind_x[l] };
-            ez[l] = if calm { 0.0 } else { wind_z[l] };
-            e2[l] = if calm { 1.0 } else { w2[l] };
-        }
-        let mut coef = [[0.0; LANES]; 3];
-        polar.eval_lanes(&ex, &ez, &e2, &mut coef);
-        for l in 0..LANES {
-            let (cl, cd, cm) = (coef[0][l], coef[1][l], coef[2][l]);
-            let k = kf[l] * w2[l].sqrt();
-            let fx = k * (cd * wind_x[l] - cl * wind_z[l]);
-            let fz = k * (cl * wind_x[l] + cd * wind_z[l]);
-            acc[0][l] += fx;
-            acc[1][l] += fz;
-            acc[2][l] += ry[l] * fz;
-            acc[3][l] += km[l] * w2[l] * cm - rx[l] * fz;
-            acc[4][l] -= ry[l] * fx;
-        }
+    };
+    // Two accumulators, even and odd groups: independent work for the
+    // out-of-order core, and partial sums over strips `j mod 2·LANES`.
+    let zero = Lanes::splat(0.0);
+    let (mut even, mut odd) = ([zero; 5], [zero; 5]);
+    let n = s.kf.len();
+    let mut j = 0;
+    while j + 2 * LANES <= n {
+        add(&mut even, strip_group(s, polar, &motion, j));
+        add(&mut odd, strip_group(s, polar, &motion, j + LANES));
+        j += 2 * LANES;
     }
-    let sum = |a: &[f64; LANES]| a.iter().sum::<f64>();
+    if j < n {
+        add(&mut even, strip_group(s, polar, &motion, j));
+    }
+    let sum = |q: usize| {
+        even[q]
+            .to_array()
+            .into_iter()
+            .chain(odd[q].to_array())
+            .sum::<f64>()
+    };
     Loads {
-        force: Vector3::new(sum(&acc[0]), 0.0, sum(&acc[1])),
-        moment: Vector3::new(sum(&acc[2]), sum(&acc[3]), sum(&acc[4])),
+        force: Vector3::new(sum(0), 0.0, sum(1)),
+        moment: Vector3::new(sum(2), sum(3), sum(4)),
     }
+}
+
+/// Force x, z and moment x, y, z of the strips `j .. j + LANES`, for the
+/// motion `[u_x, u_z, ω_x, ω_y, ω_z]` (each in every lane).
+#[inline(always)]
+fn strip_group<P: PolarEval>(s: &Strips, polar: &P, motion: &[Lanes; 5], j: usize) -> [Lanes; 5] {
+    let [ux, uz, wx, wy, wz] = *motion;
+    let (zero, one) = (Lanes::splat(0.0), Lanes::splat(1.0));
+    let at = |a: &[f64]| load(&a[j..j + LANES]);
+    let (rx, ry, kf, km) = (at(&s.rx), at(&s.ry), at(&s.kf), at(&s.km));
+    let wind_x = -(ux - wz * ry);
+    let wind_z = -(uz + wx * ry - wy * rx);
+    let w2 = wind_x * wind_x + wind_z * wind_z;
+    let calm = w2.eq(zero);
+    let [cl, cd, cm] = polar.eval_lanes(
+        Lanes::select(calm, one, wind_x),
+        Lanes::select(calm, zero, wind_z),
+        Lanes::select(calm, one, w2),
+    );
+    let k = kf * w2.sqrt();
+    let fx = k * (cd * wind_x - cl * wind_z);
+    let fz = k * (cl * wind_x + cd * wind_z);
+    [fx, fz, ry * fz, km * w2 * cm - rx * fz, -(ry * fx)]
 }
 
 /// The reference strip loop (one strip at a time, with per-strip detail),

@@ -4,6 +4,7 @@
 //! properties) → [`aero`] (blade-element strips over a [`polar`], plus the
 //! optional [`terms`] of MODEL §11) are built once, in that order, into a
 //! [`seed::Seed`]. [`smooth_polar`] is the full-circle polar without jumps;
+//! [`lanes`] is the group of strips the hot loop computes on at once;
 //! [`thesis`] and [`measured`] hold the published values the reports
 //! compare against.
 //!
@@ -12,6 +13,7 @@
 
 pub mod aero;
 pub mod geometry;
+pub mod lanes;
 pub mod mass;
 pub mod measured;
 pub mod polar;

@@ -7,33 +7,28 @@
 
 use crate::config::{AeroConfig, PolarKind};
 use crate::error::{Error, Result};
+use crate::model::lanes::{Lanes, Real, LANES};
 use std::path::{Path, PathBuf};
-
-/// Number of strips a polar evaluates at once in the hot loop.
-pub const LANES: usize = 16;
 
 /// A polar evaluated from the wind components; `w2 = W_x² + W_z² > 0`.
 pub trait PolarEval {
     /// `[C_L, C_D, C_m]` for the wind `(wx, wz)`.
     fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3];
 
-    /// The same for [`LANES`] independent winds at once (`cl`, `cd`, `cm`
-    /// written to `out`). Polars override it with branch-free code the
-    /// compiler can vectorise.
+    /// The same for a group of [`LANES`] independent winds. Polars whose
+    /// formula is branch-free override it with that formula on [`Lanes`];
+    /// the others are evaluated strip by strip.
     #[inline(always)]
-    fn eval_lanes(
-        &self,
-        wx: &[f64; LANES],
-        wz: &[f64; LANES],
-        w2: &[f64; LANES],
-        out: &mut [[f64; LANES]; 3],
-    ) {
+    fn eval_lanes(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3] {
+        let (x, z, q) = (wx.to_array(), wz.to_array(), w2.to_array());
+        let mut out = [[0.0; LANES]; 3];
         for l in 0..LANES {
-            let [cl, cd, cm] = self.eval(wx[l], wz[l], w2[l]);
+            let [cl, cd, cm] = self.eval(x[l], z[l], q[l]);
             out[0][l] = cl;
             out[1][l] = cd;
             out[2][l] = cm;
         }
+        out.map(Lanes::from)
     }
 }
 
@@ -165,19 +160,8 @@ impl PolarEval for Dickinson1999 {
     }
 
     #[inline(always)]
-    fn eval_lanes(
-        &self,
-        wx: &[f64; LANES],
-        wz: &[f64; LANES],
-        w2: &[f64; LANES],
-        out: &mut [[f64; LANES]; 3],
-    ) {
-        for l in 0..LANES {
-            let [cl, cd, cm] = dickinson_core(wx[l], wz[l], w2[l], self.cm);
-            out[0][l] = cl;
-            out[1][l] = cd;
-            out[2][l] = cm;
-        }
+    fn eval_lanes(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3] {
+        dickinson_core(wx, wz, w2, self.cm)
     }
 }
 
@@ -197,26 +181,37 @@ const DK_COS_CD: f64 = 0.990_219_427_835_137_4;
 /// small angles (|·| ≤ 0.103) whose sine and cosine short Taylor series
 /// give to rounding. Agrees with [`Dickinson1999::fit`] to ~1e-15 (tested).
 #[inline(always)]
-pub(crate) fn dickinson_core(wx: f64, wz: f64, w2: f64, cm: f64) -> [f64; 3] {
+pub(crate) fn dickinson_core<T: Real>(wx: T, wz: T, w2: T, cm: f64) -> [T; 3] {
     use std::f64::consts::FRAC_PI_4;
     let (u, v) = (wx.abs(), wz.abs());
     let a = atan2_first_quadrant(v, u);
-    let inv = 1.0 / w2;
+    let inv = T::splat(1.0) / w2;
     let cos2a = (u * u - v * v) * inv;
-    let sin2a = 2.0 * u * v * inv;
+    let sin2a = u * 2.0 * v * inv;
     let d = a - FRAC_PI_4;
-    let (sb, cb) = sin_cos_small(0.13 * d);
-    let (sd, cd) = sin_cos_small_tiny(0.04 * d);
+    let (sb, cb) = sin_cos_small(d * 0.13);
+    let (sd, cd) = sin_cos_small_tiny(d * 0.04);
     let s_l = sin2a * DK_COS_CL + cos2a * DK_SIN_CL;
     let c_l = cos2a * DK_COS_CL - sin2a * DK_SIN_CL;
     let s_d = sin2a * DK_COS_CD + cos2a * DK_SIN_CD;
     let c_d = cos2a * DK_COS_CD - sin2a * DK_SIN_CD;
     let sin_lift = s_l * cb + c_l * sb;
     let cos_drag = c_d * cd - s_d * sd;
-    // The sign of α, flipped past ±90°; no lift with the wind along the plate.
-    let sgn = f64::from(u8::from(wz > 0.0)) - f64::from(u8::from(wz < 0.0));
-    let sgn = if wx < 0.0 { -sgn } else { sgn };
-    [sgn * (0.225 + 1.58 * sin_lift), 1.92 - 1.55 * cos_drag, cm]
+    let sgn = sign_of_alpha(wx, wz);
+    [
+        sgn * (sin_lift * 1.58 + 0.225),
+        T::splat(1.92) - cos_drag * 1.55,
+        T::splat(cm),
+    ]
+}
+
+/// The sign of `α = atan2(W_z, W_x)` folded to the flat-plate quarter:
+/// `sign W_z`, flipped past ±90°; 0 with the wind along the plate.
+#[inline(always)]
+pub(crate) fn sign_of_alpha<T: Real>(wx: T, wz: T) -> T {
+    let (zero, one) = (T::splat(0.0), T::splat(1.0));
+    let sgn = T::select(wz.gt(zero), one, zero) - T::select(wz.lt(zero), one, zero);
+    T::select(wx.lt(zero), -sgn, sgn)
 }
 
 /// `atan2(v, u)` for `u, v ≥ 0`, not both zero, in [0, π/2], to rounding.
@@ -225,7 +220,7 @@ pub(crate) fn dickinson_core(wx: f64, wz: f64, w2: f64, cm: f64) -> [f64; 3] {
 /// division), leaving `|y| ≤ tan 7.5°` for 10 Taylor terms (first omitted
 /// term below 1e-18).
 #[inline(always)]
-pub fn atan2_first_quadrant(v: f64, u: f64) -> f64 {
+pub fn atan2_first_quadrant<T: Real>(v: T, u: T) -> T {
     use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, FRAC_PI_6};
     const TAN_7_5: f64 = 0.131_652_497_587_395_83;
     const TAN_22_5: f64 = 0.414_213_562_373_095_03;
@@ -234,41 +229,28 @@ pub fn atan2_first_quadrant(v: f64, u: f64) -> f64 {
     const TAN_30: f64 = 0.577_350_269_189_625_7;
     const PI_12: f64 = std::f64::consts::PI / 12.0;
     let (mn, mx) = (u.min(v), u.max(v));
-    let (t, phi) = if mn > TAN_37_5 * mx {
-        (1.0, FRAC_PI_4)
-    } else if mn > TAN_22_5 * mx {
-        (TAN_30, FRAC_PI_6)
-    } else if mn > TAN_7_5 * mx {
-        (TAN_15, PI_12)
-    } else {
-        (0.0, 0.0)
+    let pick = |a: f64, b: f64, c: f64, d: f64| {
+        let (a, b, c, d) = (T::splat(a), T::splat(b), T::splat(c), T::splat(d));
+        T::select(
+            mn.gt(mx * TAN_37_5),
+            a,
+            T::select(
+                mn.gt(mx * TAN_22_5),
+                b,
+                T::select(mn.gt(mx * TAN_7_5), c, d),
+            ),
+        )
     };
+    let t = pick(1.0, TAN_30, TAN_15, 0.0);
+    let phi = pick(FRAC_PI_4, FRAC_PI_6, PI_12, 0.0);
     let y = (mn - t * mx) / (mx + t * mn);
     let at = phi + y * atan_series(y * y);
-    if v > u {
-        FRAC_PI_2 - at
-    } else {
-        at
-    }
-}
-
-/// `a b + c`, fused where the target has FMA (one rounding instead of two),
-/// plain otherwise (a software fused multiply-add would be far slower).
-#[inline(always)]
-fn fma(a: f64, b: f64, c: f64) -> f64 {
-    #[cfg(target_feature = "fma")]
-    {
-        a.mul_add(b, c)
-    }
-    #[cfg(not(target_feature = "fma"))]
-    {
-        a * b + c
-    }
+    T::select(v.gt(u), T::splat(FRAC_PI_2) - at, at)
 }
 
 /// `atan(y)/y = Σ (−y²)^k/(2k+1)`, k = 0..9, for `|y| ≤ tan 7.5°`.
 #[inline(always)]
-fn atan_series(z: f64) -> f64 {
+fn atan_series<T: Real>(z: T) -> T {
     const C: [f64; 10] = [
         1.0,
         -1.0 / 3.0,
@@ -281,39 +263,28 @@ fn atan_series(z: f64) -> f64 {
         1.0 / 17.0,
         -1.0 / 19.0,
     ];
-    let mut p = C[9];
-    for k in (0..9).rev() {
-        p = fma(z, p, C[k]);
-    }
-    p
+    horner(z, &C)
 }
 
 /// `(sin x, cos x)` for `|x| ≤ 0.103` by Taylor series to `x⁹`/`x¹⁰`
 /// (first omitted terms below 1e-18).
 #[inline(always)]
-fn sin_cos_small(x: f64) -> (f64, f64) {
+fn sin_cos_small<T: Real>(x: T) -> (T, T) {
     let z = x * x;
-    let s = x * fma(
+    let s = x * horner(
         z,
-        fma(
-            z,
-            fma(z, fma(z, 1.0 / 362_880.0, -1.0 / 5040.0), 1.0 / 120.0),
-            -1.0 / 6.0,
-        ),
-        1.0,
+        &[1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0],
     );
-    let c = fma(
+    let c = horner(
         z,
-        fma(
-            z,
-            fma(
-                z,
-                fma(z, fma(z, -1.0 / 3_628_800.0, 1.0 / 40_320.0), -1.0 / 720.0),
-                1.0 / 24.0,
-            ),
+        &[
+            1.0,
             -0.5,
-        ),
-        1.0,
+            1.0 / 24.0,
+            -1.0 / 720.0,
+            1.0 / 40_320.0,
+            -1.0 / 3_628_800.0,
+        ],
     );
     (s, c)
 }
@@ -321,23 +292,21 @@ fn sin_cos_small(x: f64) -> (f64, f64) {
 /// `(sin x, cos x)` for `|x| ≤ 0.032` by Taylor series to `x⁷`/`x⁸`
 /// (first omitted terms below 1e-19).
 #[inline(always)]
-fn sin_cos_small_tiny(x: f64) -> (f64, f64) {
+fn sin_cos_small_tiny<T: Real>(x: T) -> (T, T) {
     let z = x * x;
-    let s = x * fma(
-        z,
-        fma(z, fma(z, -1.0 / 5040.0, 1.0 / 120.0), -1.0 / 6.0),
-        1.0,
-    );
-    let c = fma(
-        z,
-        fma(
-            z,
-            fma(z, fma(z, 1.0 / 40_320.0, -1.0 / 720.0), 1.0 / 24.0),
-            -0.5,
-        ),
-        1.0,
-    );
+    let s = x * horner(z, &[1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0]);
+    let c = horner(z, &[1.0, -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0]);
     (s, c)
+}
+
+/// `Σ c_k z^k` by Horner's rule with fused steps.
+#[inline(always)]
+fn horner<T: Real, const K: usize>(z: T, c: &[f64; K]) -> T {
+    let mut p = T::splat(c[K - 1]);
+    for &ck in c[..K - 1].iter().rev() {
+        p = z.fma(p, T::splat(ck));
+    }
+    p
 }
 
 /// `C_L = a sin 2α`, `C_D = b − c cos 2α`.
@@ -353,13 +322,28 @@ pub struct Sinusoidal {
     pub cm: f64,
 }
 
+impl Sinusoidal {
+    #[inline(always)]
+    fn core<T: Real>(&self, wx: T, wz: T, w2: T) -> [T; 3] {
+        let inv = T::splat(1.0) / w2;
+        let sin2 = wx * 2.0 * wz * inv;
+        let cos2 = (wx * wx - wz * wz) * inv;
+        [
+            sin2 * self.a,
+            T::splat(self.b) - cos2 * self.c,
+            T::splat(self.cm),
+        ]
+    }
+}
+
 impl PolarEval for Sinusoidal {
     #[inline]
     fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
-        let inv = 1.0 / w2;
-        let sin2 = 2.0 * wx * wz * inv;
-        let cos2 = (wx * wx - wz * wz) * inv;
-        [self.a * sin2, self.b - self.c * cos2, self.cm]
+        self.core(wx, wz, w2)
+    }
+    #[inline(always)]
+    fn eval_lanes(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3] {
+        self.core(wx, wz, w2)
     }
 }
 
@@ -635,6 +619,76 @@ mod tests {
             worst = worst.max((atan2_first_quadrant(v, u) - v.atan2(u)).abs());
         }
         assert!(worst < 1e-15, "{worst:e}");
+    }
+
+    #[test]
+    fn a_lane_group_gives_each_strip_its_own_bits() {
+        let table = TablePolar::parse("0,0,0.1\n30,1.2,0.5\n90,0.2,2\n", Path::new("t"), -0.02);
+        let polars = [
+            dk(),
+            Polar::Dickinson1999Smooth(crate::model::smooth_polar::Dickinson1999Smooth::new(-0.01)),
+            Polar::Sinusoidal(Sinusoidal {
+                a: 1.4,
+                b: 1.1,
+                c: 0.9,
+                cm: 0.0,
+            }),
+            Polar::Table(table.unwrap()),
+        ];
+        // Every octant, both axes, the 7.5°/22.5°/37.5° seams of the
+        // arctangent's reduction, and magnitudes far from 1.
+        let mut winds = Vec::new();
+        for k in 0..=96 {
+            let t = (k as f64 * 3.75 - 180.0).to_radians();
+            let r = [1e-3, 0.7, 3.0, 250.0][k % 4];
+            winds.push((r * t.cos(), r * t.sin()));
+        }
+        for p in &polars {
+            for group in winds.chunks(LANES) {
+                let (mut x, mut z, mut q) = ([1.0; LANES], [0.0; LANES], [1.0; LANES]);
+                for (l, &(wx, wz)) in group.iter().enumerate() {
+                    (x[l], z[l], q[l]) = (wx, wz, wx * wx + wz * wz);
+                }
+                let out = with_each(p, |e| e.group(x.into(), z.into(), q.into()));
+                for l in 0..LANES {
+                    let one = with_each(p, |e| e.one(x[l], z[l], q[l]));
+                    for c in 0..3 {
+                        assert_eq!(
+                            out[c].to_array()[l].to_bits(),
+                            one[c].to_bits(),
+                            "{} at ({}, {}) coefficient {c}",
+                            p.name(),
+                            x[l],
+                            z[l]
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    fn with_each<R>(p: &Polar, f: impl Fn(&dyn PolarEvalDyn) -> R) -> R {
+        match p {
+            Polar::Dickinson1999(p) => f(p),
+            Polar::Dickinson1999Smooth(p) => f(p),
+            Polar::Sinusoidal(p) => f(p),
+            Polar::Table(p) => f(p),
+        }
+    }
+
+    /// The two entry points of [`PolarEval`] behind one object type.
+    trait PolarEvalDyn {
+        fn one(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3];
+        fn group(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3];
+    }
+
+    impl<P: PolarEval> PolarEvalDyn for P {
+        fn one(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
+            self.eval(wx, wz, w2)
+        }
+        fn group(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3] {
+            self.eval_lanes(wx, wz, w2)
+        }
     }
 
     #[test]

@@ -19,7 +19,10 @@
 //! vanish at both ends (so the plate's symmetries carry over) and the
 //! fits are used unchanged in [10°, 80°].
 
-use crate::model::polar::{atan2_first_quadrant, dickinson_core, Dickinson1999, PolarEval};
+use crate::model::lanes::{Lanes, Real};
+use crate::model::polar::{
+    atan2_first_quadrant, dickinson_core, sign_of_alpha, Dickinson1999, PolarEval,
+};
 
 /// Width of each blend zone [deg].
 pub const BLEND_DEG: f64 = 10.0;
@@ -64,33 +67,37 @@ impl Dickinson1999Smooth {
     }
 }
 
-/// The blend, branch-free so that the lane loop vectorises.
+/// The blend, written once for a strip and for a lane group.
 #[inline(always)]
-fn smooth_core(p: &Dickinson1999Smooth, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
+fn smooth_core<T: Real>(p: &Dickinson1999Smooth, wx: T, wz: T, w2: T) -> [T; 3] {
     use std::f64::consts::FRAC_PI_2;
     let [cl_fit, cd_fit, _] = dickinson_core(wx, wz, w2, p.cm);
     let (u, v) = (wx.abs(), wz.abs());
     let a = atan2_first_quadrant(v, u);
-    let inv = 1.0 / w2;
-    let sin2a = 2.0 * u * v * inv;
+    let inv = T::splat(1.0) / w2;
+    let sin2a = u * 2.0 * v * inv;
     let cos2a = (u * u - v * v) * inv;
-    let sgn = f64::from(u8::from(wz > 0.0)) - f64::from(u8::from(wz < 0.0));
-    let sgn = if wx < 0.0 { -sgn } else { sgn };
-    let s = (a.min(FRAC_PI_2 - a) * (1.0 / BLEND_DEG.to_radians())).clamp(0.0, 1.0);
-    let w = s * s * (3.0 - 2.0 * s);
-    let cl_plate = sgn * p.half_cn * sin2a;
-    let cd_plate = p.cd0 + p.half_cn * (1.0 - cos2a);
+    let sgn = sign_of_alpha(wx, wz);
+    let s = (a.min(T::splat(FRAC_PI_2) - a) * (1.0 / BLEND_DEG.to_radians()))
+        .max(T::splat(0.0))
+        .min(T::splat(1.0));
+    let w = s * s * (T::splat(3.0) - s * 2.0);
+    let cl_plate = sgn * (sin2a * p.half_cn);
+    let cd_plate = (T::splat(1.0) - cos2a) * p.half_cn + p.cd0;
     [
-        w * cl_fit + (1.0 - w) * cl_plate,
-        w * cd_fit + (1.0 - w) * cd_plate,
-        p.cm,
+        w * cl_fit + (T::splat(1.0) - w) * cl_plate,
+        w * cd_fit + (T::splat(1.0) - w) * cd_plate,
+        T::splat(p.cm),
     ]
 }
 
-// The trait's lane loop over `eval` is already branch-free here.
 impl PolarEval for Dickinson1999Smooth {
     #[inline(always)]
     fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
+        smooth_core(self, wx, wz, w2)
+    }
+    #[inline(always)]
+    fn eval_lanes(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3] {
         smooth_core(self, wx, wz, w2)
     }
 }
