@@ -184,9 +184,14 @@ pub fn summary_text(
         say!("  beyond {d} c: {:.2} %", 100.0 * f);
     }
     say!(
-        "  fitted: WALD mu {:.4} lambda {:.4} (log L {:.2}); lognormal m {:.4} s {:.4} ({:.2}); 2Dt p {:.4} u {:.4} ({:.2})",
+        "  fitted: WALD mu {:.4} lambda {:.4} (log L {:.2}); lognormal m {:.4} s {:.4} ({:.2}); 2Dt p {:.4} u {:.4} ({:.2}{})",
         s.wald.a, s.wald.b, s.wald.log_likelihood, s.lognormal.a, s.lognormal.b,
-        s.lognormal.log_likelihood, s.two_dt.a, s.two_dt.b, s.two_dt.log_likelihood
+        s.lognormal.log_likelihood, s.two_dt.a, s.two_dt.b, s.two_dt.log_likelihood,
+        if s.two_dt.at_search_bound {
+            "; at the edge of its search: no 2Dt kernel is this narrow"
+        } else {
+            ""
+        }
     );
     if let Some(p) = &s.particles {
         say!(

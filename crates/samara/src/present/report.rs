@@ -435,9 +435,14 @@ pub fn dispersal_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
         if v[k].is_object() {
             let _ = writeln!(
                 b,
-                "<tr><td>{label}</td><td>{}, {}</td><td>{}</td></tr>",
+                "<tr><td>{label}</td><td>{}, {}{}</td><td>{}</td></tr>",
                 num(&v[k]["a"]),
                 num(&v[k]["b"]),
+                if v[k]["at_search_bound"] == true {
+                    " (at the edge of the search: no 2Dt kernel is this narrow)"
+                } else {
+                    ""
+                },
                 num(&v[k]["log_likelihood"])
             );
         }

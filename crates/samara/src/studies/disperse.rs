@@ -374,6 +374,7 @@ pub fn summarize(
                 a: mu,
                 b: lambda,
                 log_likelihood: positive.iter().map(|&x| wald_ln_pdf(x, mu, lambda)).sum(),
+                at_search_bound: false,
             })
         }
         _ => None,

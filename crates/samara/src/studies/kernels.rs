@@ -89,6 +89,11 @@ pub struct Fit {
     pub b: f64,
     /// Log-likelihood of the distances.
     pub log_likelihood: f64,
+    /// The maximum lies at the edge of the parameters searched (only the
+    /// 2Dt fit searches): the family's best is its limit there, not a
+    /// member of it. Written to JSON only when true.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub at_search_bound: bool,
 }
 
 /// Log-density of the WALD kernel of distance.
@@ -116,6 +121,7 @@ pub fn fit_wald(r: &[f64]) -> Fit {
         a: mu,
         b: lambda,
         log_likelihood: r.iter().map(|&x| wald_ln_pdf(x, mu, lambda)).sum(),
+        at_search_bound: false,
     }
 }
 
@@ -128,12 +134,16 @@ pub fn fit_lognormal(r: &[f64]) -> Fit {
         a: m,
         b: s,
         log_likelihood: r.iter().map(|&x| lognormal_ln_pdf(x, m, s)).sum(),
+        at_search_bound: false,
     }
 }
 
 /// 2Dt by maximum likelihood: for a given `u` the best `p` is
 /// `n / Σ ln(1 + r²/u)`; the profile likelihood over `ln u` is maximised by
-/// golden-section search.
+/// golden-section search over `u` in `[1e-6, 1e6]` times the mean `r²`.
+/// Its narrowest members, the Gaussian limit (`p, u → ∞` with `u/p`
+/// fixed), spread by half their mean distance; a kernel carried downwind
+/// is narrower and drives the search to its upper end, which the fit says.
 pub fn fit_two_dt(r: &[f64]) -> Fit {
     let n = r.len() as f64;
     let profile = |lu: f64| {
@@ -142,7 +152,8 @@ pub fn fit_two_dt(r: &[f64]) -> Fit {
         (r.iter().map(|&x| two_dt_ln_pdf(x, p, u)).sum::<f64>(), p, u)
     };
     let m2 = r.iter().map(|x| x * x).sum::<f64>() / n;
-    let (mut lo, mut hi) = ((m2 * 1e-6).ln(), (m2 * 1e6).ln());
+    let (lo0, hi0) = ((m2 * 1e-6).ln(), (m2 * 1e6).ln());
+    let (mut lo, mut hi) = (lo0, hi0);
     let g = 0.5 * (5f64.sqrt() - 1.0);
     for _ in 0..200 {
         let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
@@ -155,11 +166,13 @@ pub fn fit_two_dt(r: &[f64]) -> Fit {
             break;
         }
     }
-    let (ll, p, u) = profile(0.5 * (lo + hi));
+    let mid = 0.5 * (lo + hi);
+    let (ll, p, u) = profile(mid);
     Fit {
         a: p,
         b: u,
         log_likelihood: ll,
+        at_search_bound: (mid - lo0).min(hi0 - mid) < 1e-6 * (hi0 - lo0),
     }
 }
 
@@ -272,5 +285,26 @@ mod tests {
         let t = fit_two_dt(&r);
         let ll = |p: f64, u: f64| r.iter().map(|&x| two_dt_ln_pdf(x, p, u)).sum::<f64>();
         assert!(t.log_likelihood >= ll(t.a * 1.01, t.b) && t.log_likelihood >= ll(t.a, t.b * 1.01));
+        // Those distances spread by a tenth of their mean. The narrowest
+        // 2Dt kernels, its Gaussian limit (Rayleigh in distance), spread
+        // by half (coefficient of variation sqrt(4/π − 1) = 0.52), so the
+        // search runs to its edge.
+        assert!(t.at_search_bound, "{t:?}");
+        // Distances drawn from a 2Dt by its inverse CDF,
+        // r = sqrt(u ((1 − F)^(−1/p) − 1)), give an interior fit near
+        // the truth.
+        let (p, u) = (1.5, 4.0);
+        let r: Vec<f64> = (1..4000)
+            .map(|k| {
+                let f = k as f64 / 4000.0;
+                (u * ((1.0 - f).powf(-1.0 / p) - 1.0)).sqrt()
+            })
+            .collect();
+        let t = fit_two_dt(&r);
+        assert!(!t.at_search_bound, "{t:?}");
+        assert!(
+            (t.a / p - 1.0).abs() < 0.02 && (t.b / u - 1.0).abs() < 0.02,
+            "{t:?}"
+        );
     }
 }
