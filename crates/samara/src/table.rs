@@ -118,6 +118,16 @@ pub struct Columns {
 impl Columns {
     /// Reads `path` (a header, then rows; truncated rows are skipped).
     pub fn read_decimated(path: &Path, max_rows: usize) -> Result<Columns> {
+        Columns::read(path, max_rows, None)
+    }
+
+    /// The same, keeping only the columns `names` (in that order), which
+    /// must all be present.
+    pub fn read_selected(path: &Path, names: &[&str], max_rows: usize) -> Result<Columns> {
+        Columns::read(path, max_rows, Some(names))
+    }
+
+    fn read(path: &Path, max_rows: usize, names: Option<&[&str]>) -> Result<Columns> {
         let bad = |e: csv::Error| Error::Request(format!("{}: {e}", path.display()));
         let open = || {
             csv::ReaderBuilder::new()
@@ -133,6 +143,17 @@ impl Columns {
             .map(str::to_string)
             .collect();
         let width = header.len();
+        let pick: Vec<usize> = match names {
+            None => (0..width).collect(),
+            Some(names) => names
+                .iter()
+                .map(|c| {
+                    header.iter().position(|h| h == c).ok_or_else(|| {
+                        Error::Request(format!("{}: no column `{c}`", path.display()))
+                    })
+                })
+                .collect::<Result<_>>()?,
+        };
         // Pass 1 only counts lines (bytes, no parsing): an upper bound on the
         // rows, off by at most a truncated last line.
         let rows = {
@@ -151,7 +172,7 @@ impl Columns {
             (lines + usize::from(last != b'\n')).saturating_sub(1)
         };
         let stride = rows.div_ceil(max_rows.max(2) - 1).max(1);
-        let mut cols = vec![Vec::with_capacity(rows / stride + 2); width];
+        let mut cols = vec![Vec::with_capacity(rows / stride + 2); pick.len()];
         let parse = |v: &[u8]| {
             std::str::from_utf8(v)
                 .ok()
@@ -170,8 +191,8 @@ impl Columns {
             }
             let keep = i.is_multiple_of(stride);
             if keep {
-                for (c, v) in cols.iter_mut().zip(rec.iter()) {
-                    c.push(parse(v));
+                for (c, &j) in cols.iter_mut().zip(&pick) {
+                    c.push(parse(&rec[j]));
                 }
             }
             prev_skipped = !keep;
@@ -180,12 +201,12 @@ impl Columns {
         }
         // The last row is always kept.
         if prev_skipped {
-            for (c, v) in cols.iter_mut().zip(prev.iter()) {
-                c.push(parse(v));
+            for (c, &j) in cols.iter_mut().zip(&pick) {
+                c.push(parse(&prev[j]));
             }
         }
         Ok(Columns {
-            header,
+            header: pick.iter().map(|&j| header[j].clone()).collect(),
             cols,
             stride,
         })
@@ -220,5 +241,10 @@ mod tests {
         assert!(t.len() <= 101, "{}", t.len());
         assert_eq!((t[0], *t.last().unwrap()), (0.0, 1000.0));
         assert_eq!(few.col("x").unwrap()[1], 2.0 * few.stride as f64);
+        let x = Columns::read_selected(&path, &["x"], 100).unwrap();
+        assert_eq!(x.header, ["x"]);
+        assert_eq!(x.cols[0], few.col("x").unwrap());
+        let e = Columns::read_selected(&path, &["x", "y"], 100).unwrap_err();
+        assert!(e.to_string().contains("no column `y`"), "{e}");
     }
 }

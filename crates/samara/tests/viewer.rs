@@ -125,6 +125,39 @@ fn the_frames_are_the_time_series_thinned_for_the_eye() {
 }
 
 #[test]
+fn a_long_series_is_capped_and_a_missing_one_is_named() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    run_into(&dir, &Config::default());
+    // 30 000 samples one time unit apart: the rate allows them all, the
+    // cap does not.
+    let ts = dir.join("timeseries.csv");
+    let header = std::fs::read_to_string(&ts).unwrap();
+    let header = header.lines().next().unwrap().to_string();
+    let width = header.split(',').count();
+    let mut text = header + "\n";
+    for i in 0..30_000 {
+        text += &format!("{i}{}\n", ",0.5".repeat(width - 1));
+    }
+    std::fs::write(&ts, text).unwrap();
+    let data = viewer::run_data(&dir).unwrap();
+    let t = data["frames"]["t"].as_array().unwrap();
+    assert!(
+        t.len() <= viewer::MAX_FRAMES && t.len() > viewer::MAX_FRAMES / 2,
+        "{}",
+        t.len()
+    );
+    assert_eq!(t[0].as_f64(), Some(0.0));
+    assert_eq!(t[t.len() - 1].as_f64(), Some(29_999.0));
+    std::fs::remove_file(&ts).unwrap();
+    let e = viewer::run_data(&dir).unwrap_err().to_string();
+    assert!(
+        e.contains("timeseries.csv") && e.contains("output.timeseries"),
+        "{e}"
+    );
+}
+
+#[test]
 fn the_page_is_self_contained_and_small() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");

@@ -17,6 +17,7 @@ use crate::error::{Error, Result};
 use crate::flight::output::scales_of;
 use crate::model::geometry::Geometry;
 use crate::model::seed::Seed;
+use crate::table::Columns;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -88,73 +89,41 @@ fn num(v: f64, exact: bool) -> Value {
     json!(r)
 }
 
-/// The frames of a run's time series: every `stride`-th row (at most
-/// [`FRAMES_PER_TIME`] per time unit and [`MAX_FRAMES`] in all) and the last.
+/// The frames of a run's time series: at most [`MAX_FRAMES`] rows, read
+/// with the figures' bounded reader, then thinned to at most
+/// [`FRAMES_PER_TIME`] per time unit; the last row is always kept.
 fn frames(path: &Path) -> Result<Value> {
-    let bad = |e: csv::Error| Error::Request(format!("{}: {e}", path.display()));
-    let mut rdr = csv::ReaderBuilder::new()
-        .flexible(true)
-        .from_path(path)
-        .map_err(|e| match e.kind() {
-            csv::ErrorKind::Io(_) => Error::Request(format!(
-                "{}: cannot be read; the viewer needs the run's time series \
-                 (run with output.timeseries = true)",
-                path.display()
-            )),
-            _ => bad(e),
-        })?;
-    let header: Vec<String> = rdr
-        .headers()
-        .map_err(bad)?
-        .iter()
-        .map(str::to_string)
-        .collect();
-    let idx: Vec<usize> = FRAME_COLUMNS
-        .iter()
-        .map(|c| {
-            header
-                .iter()
-                .position(|h| h == c)
-                .ok_or_else(|| Error::Request(format!("{}: no column `{c}`", path.display())))
-        })
-        .collect::<Result<_>>()?;
-    let mut rows: Vec<Vec<f64>> = Vec::new();
-    for rec in rdr.records() {
-        let Ok(rec) = rec else { continue };
-        if rec.len() != header.len() {
-            continue;
-        }
-        rows.push(
-            idx.iter()
-                .map(|&i| rec[i].parse::<f64>().unwrap_or(f64::NAN))
-                .collect(),
-        );
+    if !path.is_file() {
+        return Err(Error::Request(format!(
+            "{}: cannot be read; the viewer needs the run's time series \
+             (run with output.timeseries = true)",
+            path.display()
+        )));
     }
-    if rows.is_empty() {
+    let cols = Columns::read_selected(path, FRAME_COLUMNS, MAX_FRAMES)?.cols;
+    let t = &cols[0];
+    if t.is_empty() {
         return Err(Error::Request(format!(
             "{}: no samples to play",
             path.display()
         )));
     }
     // A run that diverged at once has one sample: the page shows it.
-    let dt = match rows.get(1) {
-        Some(r) => (r[0] - rows[0][0]).abs().max(1e-12),
+    let dt = match t.get(1) {
+        Some(t1) => (t1 - t[0]).abs().max(1e-12),
         None => 1.0,
     };
-    let span = rows[rows.len() - 1][0] - rows[0][0];
-    let by_rate = (1.0 / (FRAMES_PER_TIME * dt)).ceil().max(1.0) as usize;
-    let by_count = (span / dt / MAX_FRAMES as f64).ceil().max(1.0) as usize;
-    let stride = by_rate.max(by_count);
-    let last = rows.len() - 1;
-    let keep: Vec<usize> = (0..rows.len())
+    let stride = (1.0 / (FRAMES_PER_TIME * dt)).ceil().max(1.0) as usize;
+    let last = t.len() - 1;
+    let keep: Vec<usize> = (0..t.len())
         .filter(|&i| i % stride == 0 || i == last)
         .collect();
     let mut out = serde_json::Map::new();
-    for (c, name) in FRAME_COLUMNS.iter().enumerate() {
+    for (col, name) in cols.iter().zip(FRAME_COLUMNS) {
         let exact = EXACT.contains(name);
         out.insert(
             name.to_string(),
-            Value::Array(keep.iter().map(|&i| num(rows[i][c], exact)).collect()),
+            Value::Array(keep.iter().map(|&i| num(col[i], exact)).collect()),
         );
     }
     Ok(Value::Object(out))
