@@ -87,7 +87,7 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
         request: Some(request.to_request()),
         ..Default::default()
     };
-    let o = plan.sweep.run(&plan.evaluator, &dir, &opts, &|n, t| {
+    let o = plan.sweep.run_to_file(&plan.evaluator, &dir, &opts, &|n, t| {
         bar.set(n as u64, t as u64)
     })?;
     bar.finish();
@@ -98,15 +98,16 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
             sh.index,
             sh.count,
             args.n,
-            o.table.rows.len(),
+            o.rows,
             dir.display(),
             o.computed,
             o.wall_s
         );
         return Ok(());
     }
-    let s = plan.summarize(&o.table)?;
-    disperse::write(&dir, &o.table, &s, &command)?;
+    let landings = disperse::Landings::read(&o.results)?;
+    let s = plan.summarize(&landings)?;
+    disperse::write(&dir, &o.results, &landings, &s, &command)?;
     plan.write_paths(&dir)?;
     let html = if args.no_plots {
         None

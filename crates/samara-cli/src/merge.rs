@@ -53,15 +53,16 @@ pub fn merge(args: &MergeArgs) -> anyhow::Result<()> {
             "merged {} shards into {} ({} points)",
             m.shards,
             out.join("results.csv").display(),
-            m.table.rows.len()
+            m.rows
         );
         if let Some(request) = Ensemble::from_request(&m.record) {
             let base = m.record["base_config"].as_str().unwrap_or_default();
             let cfg = samara::Config::from_toml_str(base, None)?;
             let command = m.record["command"].as_str().unwrap_or_default();
             let plan = request.plan(&cfg, command)?;
-            let s = plan.summarize(&m.table)?;
-            disperse::write(&out, &m.table, &s, command)?;
+            let landings = disperse::Landings::read(&m.results)?;
+            let s = plan.summarize(&landings)?;
+            disperse::write(&out, &m.results, &landings, &s, command)?;
             plan.write_paths(&out)?;
             print!("{}", crate::disperse::summary_text(&plan, &s, None));
         }

@@ -823,8 +823,9 @@ fn execute<'py>(
         Some(dir) => {
             let o = j.sweep().run(j.evaluator(), dir, &opts, &|_, _| {})?;
             if let Job::Disperse(p) = &j {
-                let s = p.summarize(&o.table)?;
-                disperse::write(dir, &o.table, &s, &p.sweep.command)?;
+                let landings = disperse::Landings::of_table(&o.table);
+                let s = p.summarize(&landings)?;
+                disperse::write(dir, &dir.join("results.csv"), &landings, &s, &p.sweep.command)?;
                 p.write_paths(dir)?;
             }
             Ok(o.table.rows)
@@ -853,7 +854,9 @@ fn summary_of<'py>(
         header: header.to_vec(),
         rows: rows.to_vec(),
     };
-    let s = py.detach(|| p.summarize(&t)).map_err(to_py)?;
+    let s = py
+        .detach(|| p.summarize(&disperse::Landings::of_table(&t)))
+        .map_err(to_py)?;
     json_to_py(py, &serde_json::to_value(&s).expect("summary serialises"))
 }
 

@@ -232,29 +232,94 @@ pub fn particle_landing(cfg: &Config, f: f64, h: f64) -> Option<(f64, f64, f64)>
     None
 }
 
-/// The landing distances of an ensemble's table (flights that landed).
-pub fn distances(t: &Table) -> Vec<f64> {
-    (0..t.rows.len())
-        .filter(|&r| t.text(r, "landed") == Some("true"))
-        .filter_map(|r| t.num(r, "distance"))
-        .collect()
+/// What a summary needs of an ensemble's rows, gathered in one pass (from
+/// a table in memory, or streamed from `results.csv`): 8 bytes per landed
+/// flight, nothing per row.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Landings {
+    /// Rows (flights).
+    pub flights: usize,
+    /// Landing distances of the flights that landed, in flight order.
+    pub distances: Vec<f64>,
+    /// Flights that diverged.
+    pub diverged: usize,
+    /// Rows that are invalid points.
+    pub invalid: usize,
+    /// Flights that did not autorotate (diverged included).
+    pub not_autorotating: usize,
+    /// Why the first invalid row is invalid.
+    pub first_invalid_reason: String,
 }
 
-/// Why not one flight of a table landed: every flight diverged, every row
-/// was invalid, or the flights were still in the air at `t_end`.
-fn none_landed(t: &Table, cfg: &Config) -> Error {
-    let n = t.rows.len();
-    let count = |o: &str| (0..n).filter(|&i| t.text(i, "outcome") == Some(o)).count();
-    // An invalid row keeps its error where a flight's `landed` would be.
-    let reason = (0..n)
-        .filter(|&i| t.text(i, "outcome") == Some("invalid"))
-        .filter_map(|i| t.text(i, "landed"))
-        .find(|s| !s.is_empty())
-        .unwrap_or("")
-        .chars()
-        .take(300)
-        .collect::<String>();
-    let (diverged, invalid) = (count("diverged"), count("invalid"));
+impl Landings {
+    fn push(&mut self, outcome: &str, landed: &str, distance: &str) {
+        self.flights += 1;
+        match outcome {
+            "diverged" => {
+                self.diverged += 1;
+                self.not_autorotating += 1;
+            }
+            "not_autorotating" => self.not_autorotating += 1,
+            "invalid" => {
+                self.invalid += 1;
+                // An invalid row keeps its error where a flight's `landed` would be.
+                if self.first_invalid_reason.is_empty() {
+                    self.first_invalid_reason = landed.chars().take(300).collect();
+                }
+            }
+            _ => {}
+        }
+        if landed == "true" {
+            if let Ok(d) = distance.parse::<f64>() {
+                self.distances.push(d);
+            }
+        }
+    }
+
+    /// Of a table's rows.
+    pub fn of_table(t: &Table) -> Landings {
+        let mut l = Landings::default();
+        let col = |n: &str| t.col(n);
+        let (o, la, d) = (col("outcome"), col("landed"), col("distance"));
+        let cell = |r: &Vec<String>, c: Option<usize>| -> String {
+            c.and_then(|c| r.get(c)).cloned().unwrap_or_default()
+        };
+        for r in &t.rows {
+            l.push(&cell(r, o), &cell(r, la), &cell(r, d));
+        }
+        l
+    }
+
+    /// Of an ensemble's `results.csv` (or `landings.csv`), streamed.
+    pub fn read(path: &std::path::Path) -> Result<Landings> {
+        let bad = |e: csv::Error| Error::Request(format!("{}: {e}", path.display()));
+        let mut rdr = csv::ReaderBuilder::new()
+            .flexible(true)
+            .from_reader(crate::table::BoundedLines::open(path)?);
+        let header = rdr.headers().map_err(bad)?.clone();
+        let col = |n: &str| {
+            header.iter().position(|h| h == n).ok_or_else(|| {
+                Error::Request(format!("{}: no column `{n}`", path.display()))
+            })
+        };
+        let (o, la, d) = (col("outcome")?, col("landed")?, col("distance")?);
+        let mut l = Landings::default();
+        let mut rec = csv::StringRecord::new();
+        while rdr.read_record(&mut rec).map_err(bad)? {
+            if rec.len() == header.len() {
+                l.push(&rec[o], &rec[la], &rec[d]);
+            }
+        }
+        Ok(l)
+    }
+}
+
+/// Why not one flight of an ensemble landed: every flight diverged, every
+/// row was invalid, or the flights were still in the air at `t_end`.
+fn none_landed(l: &Landings, cfg: &Config) -> Error {
+    let n = l.flights;
+    let reason = &l.first_invalid_reason;
+    let (diverged, invalid) = (l.diverged, l.invalid);
     Error::Request(if n > 0 && diverged == n {
         format!(
             "all {n} flights diverged (the state grew without bound): check the wind speeds, \
@@ -378,29 +443,22 @@ pub fn particle_twin(cfg: &Config, f: f64, n: usize) -> Option<ParticleCompariso
     })
 }
 
-/// The summary of an ensemble's table.
+/// The summary of an ensemble's rows.
 pub fn summarize(
-    t: &Table,
+    l: &Landings,
     cfg: &Config,
     settling: Option<f64>,
     beyond: Option<f64>,
 ) -> Result<DispersalSummary> {
     use crate::studies::kernels::*;
-    let mut r = distances(t);
+    let mut r = l.distances.clone();
     if r.is_empty() {
-        return Err(none_landed(t, cfg));
+        return Err(none_landed(l, cfg));
     }
     r.sort_by(f64::total_cmp);
-    let n = t.rows.len();
+    let n = l.flights;
     let h = cfg.release_height().unwrap_or(f64::NAN);
-    let not_auto = (0..n)
-        .filter(|&i| {
-            matches!(
-                t.text(i, "outcome"),
-                Some("not_autorotating") | Some("diverged")
-            )
-        })
-        .count();
+    let not_auto = l.not_autorotating;
     let positive: Vec<f64> = r.iter().copied().filter(|x| *x > 0.0).collect();
     let fits = fit_kernels(&positive);
     let wind = Wind::from_config(&cfg.wind);
@@ -443,19 +501,17 @@ pub fn summarize(
     })
 }
 
-/// Writes `landings.csv` (the table without its timing column),
-/// `kernel.csv` and `dispersal.json` into `dir`.
-pub fn write(dir: &std::path::Path, t: &Table, s: &DispersalSummary, command: &str) -> Result<()> {
-    let keep: Vec<usize> = (0..t.header.len())
-        .filter(|&i| t.header[i] != "wall_s")
-        .collect();
-    let pick = |row: &Vec<String>| keep.iter().map(|&i| row[i].clone()).collect::<Vec<_>>();
-    Table {
-        header: pick(&t.header),
-        rows: t.rows.iter().map(pick).collect(),
-    }
-    .write(&dir.join("landings.csv"))?;
-    let bins = crate::studies::kernels::kernel_bins(&distances(t), t.rows.len(), 40);
+/// Writes `landings.csv` (the ensemble's `results.csv` without its
+/// timing column, streamed), `kernel.csv` and `dispersal.json` into `dir`.
+pub fn write(
+    dir: &std::path::Path,
+    results: &std::path::Path,
+    l: &Landings,
+    s: &DispersalSummary,
+    command: &str,
+) -> Result<()> {
+    copy_without_timing(results, &dir.join("landings.csv"))?;
+    let bins = crate::studies::kernels::kernel_bins(&l.distances, l.flights, 40);
     Table {
         header: [
             "r_lo",
@@ -488,6 +544,36 @@ pub fn write(dir: &std::path::Path, t: &Table, s: &DispersalSummary, command: &s
         &path,
         serde_json::to_string_pretty(&v).expect("json") + "\n",
     )
+}
+
+/// `from` without its `wall_s` column, written to `to` through a
+/// temporary file, one row at a time.
+fn copy_without_timing(from: &std::path::Path, to: &std::path::Path) -> Result<()> {
+    let bad = |e: csv::Error| match e.into_kind() {
+        csv::ErrorKind::Io(e) => Error::io(to, e),
+        other => Error::Request(format!("{}: {other:?}", from.display())),
+    };
+    let mut rdr = csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_reader(crate::table::BoundedLines::open(from)?);
+    let header = rdr.headers().map_err(bad)?.clone();
+    let keep: Vec<usize> = (0..header.len())
+        .filter(|&i| &header[i] != "wall_s")
+        .collect();
+    let mut file = crate::folder::AtomicFile::create(to)?;
+    {
+        let mut w = csv::Writer::from_writer(std::io::BufWriter::new(&mut file));
+        w.write_record(keep.iter().map(|&i| &header[i]))
+            .map_err(bad)?;
+        let mut rec = csv::StringRecord::new();
+        while rdr.read_record(&mut rec).map_err(bad)? {
+            if rec.len() == header.len() {
+                w.write_record(keep.iter().map(|&i| &rec[i])).map_err(bad)?;
+            }
+        }
+        w.flush().map_err(|e| Error::io(to, e))?;
+    }
+    file.commit()
 }
 
 /// An ensemble as `samara disperse` and the Python API ask for it: the
@@ -597,13 +683,8 @@ impl Ensemble {
                 )
             })?);
         }
-        let seed0 = cfg.wind.seed as i64;
-        let axis = crate::studies::engine::Axis {
-            key: "wind.seed".into(),
-            values: (0..self.n as i64)
-                .map(|i| toml::Value::Integer(seed0 + i))
-                .collect(),
-        };
+        // Never listed: nothing is built per flight before the first flies.
+        let axis = crate::studies::engine::Axis::integers("wind.seed", cfg.wind.seed as i64, self.n);
         Ok(Plan {
             sweep: crate::studies::engine::Sweep {
                 name: "disperse".into(),
@@ -637,8 +718,8 @@ impl Ensemble {
 impl Plan {
     /// The summary of the ensemble's rows, with the point-particle twin of
     /// a flying ensemble.
-    pub fn summarize(&self, t: &Table) -> Result<DispersalSummary> {
-        let mut s = summarize(t, &self.cfg, self.settling, self.request.beyond)?;
+    pub fn summarize(&self, l: &Landings) -> Result<DispersalSummary> {
+        let mut s = summarize(l, &self.cfg, self.settling, self.request.beyond)?;
         s.t_end_raised_from = self.t_end_raised_from;
         if let (None, Some(f)) = (self.evaluator.particle, self.settling) {
             s.particles = particle_twin(&self.cfg, f, self.request.n);

@@ -18,7 +18,7 @@
 use crate::config::{parse_value, Config};
 use crate::error::{Error, Result};
 use crate::folder::{FolderKind, FolderLock};
-use crate::table::{cell, fmt_f64, Table};
+use crate::table::{cell, fmt_f64, BoundedLines, Table};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fs::OpenOptions;
@@ -34,24 +34,106 @@ pub struct Axis {
     /// Configuration key path, e.g. `geometry.rod.dx`.
     pub key: String,
     /// Values, as TOML values (numbers, or strings such as method names).
-    #[serde(serialize_with = "ser_values")]
-    pub values: Vec<toml::Value>,
+    pub values: Values,
 }
 
-fn ser_values<S: serde::Serializer>(
-    v: &[toml::Value],
-    s: S,
-) -> std::result::Result<S::Ok, S::Error> {
-    use serde::ser::SerializeSeq;
-    let mut seq = s.serialize_seq(Some(v.len()))?;
-    for x in v {
-        match x {
-            toml::Value::Float(f) => seq.serialize_element(f)?,
-            toml::Value::Integer(i) => seq.serialize_element(i)?,
-            other => seq.serialize_element(&cell(other))?,
+/// The values of an axis: listed, or a run of consecutive integers that is
+/// never enumerated (a million flights' `wind.seed` costs nothing before
+/// the first flight, and `sweep.json` records two numbers for it).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Values {
+    /// Every value.
+    List(Vec<toml::Value>),
+    /// `start, start + 1, …, start + count − 1`.
+    Integers {
+        /// The first.
+        start: i64,
+        /// How many.
+        count: usize,
+    },
+}
+
+impl Values {
+    /// How many values.
+    pub fn len(&self) -> usize {
+        match self {
+            Values::List(v) => v.len(),
+            Values::Integers { count, .. } => *count,
         }
     }
-    seq.end()
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Value `i`, if there is one.
+    pub fn get(&self, i: usize) -> Option<toml::Value> {
+        match self {
+            Values::List(v) => v.get(i).cloned(),
+            Values::Integers { start, count } => (i < *count)
+                .then(|| start.checked_add(i as i64).map(toml::Value::Integer))
+                .flatten(),
+        }
+    }
+
+    /// Every value, in order.
+    pub fn iter(&self) -> impl Iterator<Item = toml::Value> + '_ {
+        (0..self.len()).filter_map(|i| self.get(i))
+    }
+
+    /// The values that decide whether the axis's key takes its values (a
+    /// run of integers is one type and range: its ends).
+    fn representatives(&self) -> Vec<toml::Value> {
+        match self {
+            Values::List(v) => v.clone(),
+            Values::Integers { count: 0, .. } => Vec::new(),
+            Values::Integers { count, .. } => [0, count - 1]
+                .iter()
+                .filter_map(|&i| self.get(i))
+                .collect(),
+        }
+    }
+
+    /// The values as `sweep.json` records them (see [`Serialize`]).
+    fn from_json(v: &serde_json::Value) -> Values {
+        match (v.get("start").and_then(|x| x.as_i64()), v.get("count").and_then(|x| x.as_u64())) {
+            (Some(start), Some(count)) => Values::Integers {
+                start,
+                count: count as usize,
+            },
+            _ => Values::List(
+                v.as_array()
+                    .map(|vs| vs.iter().map(json_to_toml).collect())
+                    .unwrap_or_default(),
+            ),
+        }
+    }
+}
+
+impl Serialize for Values {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::{SerializeMap, SerializeSeq};
+        match self {
+            Values::List(v) => {
+                let mut seq = s.serialize_seq(Some(v.len()))?;
+                for x in v {
+                    match x {
+                        toml::Value::Float(f) => seq.serialize_element(f)?,
+                        toml::Value::Integer(i) => seq.serialize_element(i)?,
+                        other => seq.serialize_element(&cell(other))?,
+                    }
+                }
+                seq.end()
+            }
+            Values::Integers { start, count } => {
+                let mut m = s.serialize_map(Some(2))?;
+                m.serialize_entry("start", start)?;
+                m.serialize_entry("count", count)?;
+                m.end()
+            }
+        }
+    }
 }
 
 impl Axis {
@@ -98,7 +180,7 @@ impl Axis {
             .collect();
         Ok(Axis {
             key: key.to_string(),
-            values,
+            values: Values::List(values),
         })
     }
 
@@ -122,7 +204,7 @@ impl Axis {
         }
         Ok(Axis {
             key: key.to_string(),
-            values,
+            values: Values::List(values),
         })
     }
 
@@ -130,10 +212,20 @@ impl Axis {
     pub fn numbers(key: &str, values: impl IntoIterator<Item = f64>) -> Axis {
         Axis {
             key: key.to_string(),
-            values: values
-                .into_iter()
-                .map(|v| toml::Value::Float(clean(v)))
-                .collect(),
+            values: Values::List(
+                values
+                    .into_iter()
+                    .map(|v| toml::Value::Float(clean(v)))
+                    .collect(),
+            ),
+        }
+    }
+
+    /// The integers `start, start + 1, …` (`count` of them), never listed.
+    pub fn integers(key: &str, start: i64, count: usize) -> Axis {
+        Axis {
+            key: key.to_string(),
+            values: Values::Integers { start, count },
         }
     }
 
@@ -141,10 +233,12 @@ impl Axis {
     pub fn words(key: &str, values: &[&str]) -> Axis {
         Axis {
             key: key.to_string(),
-            values: values
-                .iter()
-                .map(|v| toml::Value::String((*v).to_string()))
-                .collect(),
+            values: Values::List(
+                values
+                    .iter()
+                    .map(|v| toml::Value::String((*v).to_string()))
+                    .collect(),
+            ),
         }
     }
 }
@@ -162,7 +256,7 @@ fn clean(v: f64) -> f64 {
 
 /// The configuration of one point: the base with the point's values set.
 /// Whole numbers for integer keys are written as integers.
-pub fn point_config(base: &Config, axes: &[Axis], values: &[&toml::Value]) -> Result<Config> {
+pub fn point_config(base: &Config, axes: &[Axis], values: &[toml::Value]) -> Result<Config> {
     let sets: Vec<String> = axes
         .iter()
         .zip(values)
@@ -182,12 +276,23 @@ pub fn point_config(base: &Config, axes: &[Axis], values: &[&toml::Value]) -> Re
     base.with_overrides(&sets)
 }
 
+/// The values of point `index` of a grid over `axes` (first axis slowest).
+pub fn point_of(axes: &[Axis], index: usize) -> Vec<toml::Value> {
+    let mut rest = index;
+    let mut out = vec![toml::Value::Boolean(false); axes.len()];
+    for (k, a) in axes.iter().enumerate().rev() {
+        let n = a.values.len().max(1);
+        if let Some(v) = a.values.get(rest % n) {
+            out[k] = v;
+        }
+        rest /= n;
+    }
+    out
+}
+
 /// Defaults a sweep lays over its preset, under the user's settings: a
 /// point stops flying once its autorotation is steady.
 pub const SWEEP_DEFAULTS: &[&str] = &["analysis.stop_when_steady=true"];
-
-/// A computed point: its index and its cells.
-type Row = (usize, Vec<String>);
 
 /// Most points one sweep may have (a million flights is about an hour on
 /// two cores; more is almost always a typo in a `--grid`).
@@ -356,15 +461,8 @@ impl Sweep {
     }
 
     /// The values of point `index` (first axis slowest).
-    pub fn point(&self, index: usize) -> Vec<&toml::Value> {
-        let mut rest = index;
-        let mut out = vec![&self.axes[0].values[0]; self.axes.len()];
-        for (k, a) in self.axes.iter().enumerate().rev() {
-            let n = a.values.len();
-            out[k] = &a.values[rest % n];
-            rest /= n;
-        }
-        out
+    pub fn point(&self, index: usize) -> Vec<toml::Value> {
+        point_of(&self.axes, index)
     }
 
     /// Checks that every key exists with the right type (a configuration
@@ -377,7 +475,7 @@ impl Sweep {
             ));
         }
         for a in &self.axes {
-            for v in &a.values {
+            for v in a.values.representatives() {
                 point_config(&self.base, std::slice::from_ref(a), &[v]).map_err(|e| match e {
                     Error::Config(m) => Error::Request(format!("axis {}: {m}", a.key)),
                     other => other,
@@ -425,12 +523,20 @@ impl Sweep {
         }
         let finished = AtomicUsize::new(0);
         let n = indices.len();
-        let rows = self.compute(ev, indices, opts, &|_, _| {
-            let k = finished.fetch_add(1, Ordering::Relaxed) + 1;
-            progress(k, n);
+        let slots: Mutex<Vec<Option<Vec<String>>>> = Mutex::new(vec![None; n]);
+        self.compute(ev, indices, opts, &|k, _, row| {
+            slots
+                .lock()
+                .map_err(|_| Error::Request("a worker panicked".into()))?[k] = Some(row);
+            progress(finished.fetch_add(1, Ordering::Relaxed) + 1, n);
             Ok(())
         })?;
-        let rows: Vec<Vec<String>> = rows.into_iter().flatten().map(|(_, r)| r).collect();
+        let rows: Vec<Vec<String>> = slots
+            .into_inner()
+            .map_err(|_| Error::Request("a worker panicked".into()))?
+            .into_iter()
+            .flatten()
+            .collect();
         if rows.len() < n {
             return Err(Error::Cancelled(format!(
                 "stopped after {} of {n} points",
@@ -440,16 +546,20 @@ impl Sweep {
         Ok(rows)
     }
 
-    /// The row of every point in `indices` (none for a point skipped after
-    /// a cancel), calling `sink` with each finished row.
+    /// Computes every point of `indices`, calling `sink(position in
+    /// indices, point, row)` with each finished row, and returns how many
+    /// were skipped after a cancel. The points are taken in chunks of
+    /// [`CHUNK`], in order, so rows finish close to point order and
+    /// nothing is kept per point.
     fn compute(
         &self,
         ev: &dyn Evaluator,
         indices: &[usize],
         opts: &SweepOptions,
-        sink: &(dyn Fn(usize, &[String]) -> Result<()> + Sync),
-    ) -> Result<Vec<Option<Row>>> {
+        sink: &(dyn Fn(usize, usize, Vec<String>) -> Result<()> + Sync),
+    ) -> Result<usize> {
         let failure: Mutex<Option<Error>> = Mutex::new(None);
+        let skipped = AtomicUsize::new(0);
         let stop = || {
             opts.cancel
                 .as_ref()
@@ -457,28 +567,27 @@ impl Sweep {
                 || failure.lock().map_or(true, |f| f.is_some())
         };
         let work = || {
-            indices
-                .par_iter()
-                .map(|&i| {
+            for (c, chunk) in indices.chunks(CHUNK).enumerate() {
+                chunk.par_iter().enumerate().for_each(|(k, &i)| {
                     if stop() {
-                        return None;
+                        skipped.fetch_add(1, Ordering::Relaxed);
+                        return;
                     }
                     let t0 = Instant::now();
                     let values = self.point(i);
                     let mut row = vec![i.to_string()];
-                    row.extend(values.iter().map(|v| cell(v)));
+                    row.extend(values.iter().map(cell));
                     row.extend(ev.evaluate(point_config(&self.base, &self.axes, &values)));
                     row.push(fmt_f64(t0.elapsed().as_secs_f64()));
-                    if let Err(e) = sink(i, &row) {
+                    if let Err(e) = sink(c * CHUNK + k, i, row) {
                         if let Ok(mut f) = failure.lock() {
                             f.get_or_insert(e);
                         }
                     }
-                    Some((i, row))
-                })
-                .collect::<Vec<_>>()
+                });
+            }
         };
-        let rows = match opts.jobs {
+        match opts.jobs {
             // More threads than points would only idle.
             Some(n) => rayon::ThreadPoolBuilder::new()
                 .num_threads(n.clamp(1, indices.len().max(1)))
@@ -486,15 +595,16 @@ impl Sweep {
                 .map_err(|e| Error::Request(format!("--jobs {n}: {e}")))?
                 .install(work),
             None => work(),
-        };
+        }
         if let Some(e) = failure.into_inner().ok().flatten() {
             return Err(e);
         }
-        Ok(rows)
+        Ok(skipped.into_inner())
     }
 
     /// Runs the sweep into `dir`, resuming what is there unless
-    /// `opts.fresh`. `progress(done, total)` is called as points finish.
+    /// `opts.fresh`, and reads its `results.csv` back (for sweeps whose
+    /// table fits in memory; [`Sweep::run_to_file`] keeps nothing per point).
     pub fn run(
         &self,
         ev: &dyn Evaluator,
@@ -502,6 +612,27 @@ impl Sweep {
         opts: &SweepOptions,
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<SweepOutcome> {
+        let f = self.run_to_file(ev, dir, opts, progress)?;
+        Ok(SweepOutcome {
+            table: Table::read(&f.results)?,
+            computed: f.computed,
+            wall_s: f.wall_s,
+            dir: f.dir,
+        })
+    }
+
+    /// Runs the sweep into `dir`, resuming what is there unless
+    /// `opts.fresh`. `progress(done, total)` is called as points finish.
+    /// Memory does not grow with the points beyond about 20 bytes each: rows go
+    /// to the file as they finish, and the file is put in point order at
+    /// the end by copying each row from where it was written.
+    pub fn run_to_file(
+        &self,
+        ev: &dyn Evaluator,
+        dir: &Path,
+        opts: &SweepOptions,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<SweepFile> {
         let clock = Instant::now();
         self.check_keys()?;
         let total = self.checked_len()?;
@@ -522,8 +653,9 @@ impl Sweep {
         let results = dir.join("results.csv");
         let record_path = dir.join("sweep.json");
 
-        // What an earlier run of the same sweep left.
-        let mut done: Vec<Option<Vec<String>>> = vec![None; total];
+        // Where each row an earlier run of the same sweep left starts.
+        let mut rows = RowIndex::new(total);
+        let mut resumable = false;
         if !opts.fresh && results.exists() {
             let record = std::fs::read_to_string(&record_path).map_err(|e| {
                 Error::Request(format!(
@@ -548,28 +680,10 @@ impl Sweep {
                     dir.display()
                 )));
             }
-            let old = Table::read(&results)?;
-            if old.header == header {
-                let naxes = self.axes.len();
-                for r in old.rows {
-                    let Some(i) = r[0].parse::<usize>().ok().filter(|&i| i < total && owns(i))
-                    else {
-                        continue;
-                    };
-                    let expected: Vec<String> = self.point(i).iter().map(|v| cell(v)).collect();
-                    if r.get(1..=naxes) != Some(&expected[..]) {
-                        return Err(Error::Request(format!(
-                            "{}: results.csv row of point {i} has axis values {:?}, but point {i} \
-                             is {:?}: the file was edited or mixed with another sweep; rerun \
-                             with --fresh to start over",
-                            dir.display(),
-                            r.get(1..=naxes).unwrap_or(&[]),
-                            expected
-                        )));
-                    }
-                    done[i] = Some(r);
-                }
-            }
+            // A killed run may have left half a line: appending after it
+            // would join two rows.
+            drop_partial_line(&results)?;
+            resumable = self.scan(&results, &header, &owns, &mut rows, dir)?;
         }
         let record = SweepRecord {
             command: &self.command,
@@ -588,20 +702,23 @@ impl Sweep {
             &record_path,
             serde_json::to_string_pretty(&record).expect("record serialises") + "\n",
         )?;
-
-        // Rewrite what is kept (dropping a truncated line), then append.
-        let kept = Table {
-            header: header.clone(),
-            rows: done.iter().flatten().cloned().collect(),
-        };
-        kept.write(&results)?;
+        if !resumable {
+            Table {
+                header: header.clone(),
+                rows: Vec::new(),
+            }
+            .write(&results)?;
+        }
         let file = OpenOptions::new()
             .append(true)
             .open(&results)
             .map_err(|e| Error::io(&results, e))?;
-        let file = Mutex::new(file);
+        let end = file
+            .metadata()
+            .map_err(|e| Error::io(&results, e))?
+            .len();
         let missing: Vec<usize> = (0..total)
-            .filter(|&i| owns(i) && done[i].is_none())
+            .filter(|&i| owns(i) && !rows.has(i))
             .collect();
         let owned = match opts.shard {
             Some(sh) => sh.len(total),
@@ -609,51 +726,267 @@ impl Sweep {
         };
         let finished = AtomicUsize::new(owned - missing.len());
         progress(finished.load(Ordering::Relaxed), owned);
-        let new_rows = self.compute(ev, &missing, opts, &|_, row| {
-            let line = csv_line(row);
-            let mut f = file
+        let log = Mutex::new((file, end, rows));
+        let skipped = self.compute(ev, &missing, opts, &|_, i, row| {
+            let line = csv_line(&row);
+            let mut g = log
                 .lock()
                 .map_err(|_| Error::Request("results.csv writer poisoned".into()))?;
+            let (f, end, rows) = &mut *g;
             f.write_all(line.as_bytes())
                 .and_then(|_| f.flush())
                 .map_err(|e| Error::io(&results, e))?;
+            rows.set(i, *end, line.len());
+            *end += line.len() as u64;
+            drop(g);
             let n = finished.fetch_add(1, Ordering::Relaxed) + 1;
             progress(n, owned);
             Ok(())
         })?;
+        let (file, _, rows) = log
+            .into_inner()
+            .map_err(|_| Error::Request("results.csv writer poisoned".into()))?;
         drop(file);
-        let computed = new_rows.iter().flatten().count();
-        let skipped = new_rows.len() - computed;
-        for (i, row) in new_rows.into_iter().flatten() {
-            done[i] = Some(row);
-        }
-        let table = Table {
-            header,
-            rows: done.into_iter().flatten().collect(),
-        };
-        table.write(&results)?;
+        let written = rows.rewrite_in_order(&results, &header)?;
         if skipped > 0 {
             return Err(Error::Cancelled(format!(
-                "stopped after {} of {owned} points; {} holds them, and running the same \
+                "stopped after {written} of {owned} points; {} holds them, and running the same \
                  sweep into it again computes only the rest",
-                table.rows.len(),
                 dir.display()
             )));
         }
-        Ok(SweepOutcome {
-            table,
-            computed,
+        Ok(SweepFile {
+            rows: written,
+            computed: missing.len(),
             wall_s: clock.elapsed().as_secs_f64(),
             dir: dir.to_path_buf(),
+            results,
         })
     }
+
+    /// Finds the rows of an earlier run in `results.csv`, checking each
+    /// one's axis values; false when the file has other columns (it is
+    /// then started again).
+    fn scan(
+        &self,
+        path: &Path,
+        header: &[String],
+        owns: &dyn Fn(usize) -> bool,
+        rows: &mut RowIndex,
+        dir: &Path,
+    ) -> Result<bool> {
+        let mut rdr = csv::ReaderBuilder::new()
+            .flexible(true)
+            .from_reader(BoundedLines::open(path)?);
+        let old: Vec<String> = match rdr.headers() {
+            Ok(h) => h.iter().map(str::to_string).collect(),
+            Err(_) => return Ok(false),
+        };
+        if old != header {
+            return Ok(false);
+        }
+        let total = rows.len();
+        let naxes = self.axes.len();
+        let mut rec = csv::StringRecord::new();
+        loop {
+            let start = rdr.position().byte();
+            match rdr.read_record(&mut rec) {
+                Ok(false) => break,
+                Ok(true) => {}
+                Err(e) => match e.kind() {
+                    csv::ErrorKind::Io(_) => {
+                        return Err(Error::Request(format!("{}: {e}", path.display())))
+                    }
+                    // Not text: not a row samara wrote; the rewrite drops it.
+                    _ => continue,
+                },
+            }
+            let stop = rdr.position().byte();
+            if rec.len() != header.len() {
+                continue;
+            }
+            let Some(i) = rec[0].parse::<usize>().ok().filter(|&i| i < total && owns(i)) else {
+                continue;
+            };
+            let expected: Vec<String> = self.point(i).iter().map(cell).collect();
+            let got: Vec<&str> = rec.iter().skip(1).take(naxes).collect();
+            if got != expected {
+                return Err(Error::Request(format!(
+                    "{}: results.csv row of point {i} has axis values {got:?}, but point {i} \
+                     is {expected:?}: the file was edited or mixed with another sweep; rerun \
+                     with --fresh to start over",
+                    dir.display(),
+                )));
+            }
+            rows.set(i, start, (stop - start) as usize);
+        }
+        Ok(true)
+    }
+}
+
+/// Points taken at a time by the workers (see `Sweep::compute`).
+const CHUNK: usize = 1024;
+
+/// Where each point's row lies in `results.csv` (start and length), for
+/// the points that have one.
+struct RowIndex {
+    start: Vec<u64>,
+    len: Vec<u32>,
+}
+
+impl RowIndex {
+    fn new(total: usize) -> RowIndex {
+        RowIndex {
+            start: vec![0; total],
+            len: vec![0; total],
+        }
+    }
+    fn len(&self) -> usize {
+        self.start.len()
+    }
+    fn has(&self, i: usize) -> bool {
+        self.len[i] > 0
+    }
+    fn set(&mut self, i: usize, start: u64, len: usize) {
+        self.start[i] = start;
+        // A row is bounded by MAX_LINE_BYTES times its cells: far below 4 GB.
+        self.len[i] = len.min(u32::MAX as usize) as u32;
+    }
+
+    /// Writes `path` again (through a temporary file) with the header and
+    /// the rows in point order; returns how many rows it holds. The rows
+    /// are copied byte for byte from where they were written: they finish
+    /// close to point order, so most copies come from the read buffer.
+    fn rewrite_in_order(&self, path: &Path, header: &[String]) -> Result<usize> {
+        use std::io::{BufReader, BufWriter, Read};
+        let io = |e: std::io::Error| Error::io(path, e);
+        let mut src = BufReader::with_capacity(1 << 20, std::fs::File::open(path).map_err(io)?);
+        let mut out = BufWriter::with_capacity(1 << 16, crate::folder::AtomicFile::create(path)?);
+        out.write_all(csv_line(header).as_bytes()).map_err(io)?;
+        let (mut pos, mut n) = (0u64, 0usize);
+        let mut line = Vec::new();
+        for i in (0..self.len()).filter(|&i| self.has(i)) {
+            let (start, len) = (self.start[i], self.len[i] as usize);
+            if start != pos {
+                src.seek_relative(start as i64 - pos as i64).map_err(io)?;
+            }
+            line.resize(len, 0);
+            src.read_exact(&mut line).map_err(io)?;
+            pos = start + len as u64;
+            if line.last() != Some(&b'\n') {
+                line.push(b'\n');
+            }
+            out.write_all(&line).map_err(io)?;
+            n += 1;
+        }
+        out.into_inner()
+            .map_err(|e| Error::io(path, e.into_error()))?
+            .commit()?;
+        Ok(n)
+    }
+}
+
+impl RowIndex {
+    /// Writes `out` (through a temporary file) with the header and every
+    /// point's row, point `i` copied from `files[i mod files.len()]`, the
+    /// file of its shard.
+    fn merge_shards(&self, files: &[PathBuf], out: &Path, header: &[String]) -> Result<usize> {
+        use std::io::{BufReader, BufWriter, Read};
+        let count = files.len().max(1);
+        let mut src: Vec<Option<(BufReader<std::fs::File>, u64)>> =
+            (0..count).map(|_| None).collect();
+        let mut w = BufWriter::with_capacity(1 << 16, crate::folder::AtomicFile::create(out)?);
+        w.write_all(csv_line(header).as_bytes())
+            .map_err(|e| Error::io(out, e))?;
+        let mut line = Vec::new();
+        let mut n = 0;
+        for i in (0..self.len()).filter(|&i| self.has(i)) {
+            let k = i % count;
+            let path = &files[k];
+            let io = |e: std::io::Error| Error::io(path, e);
+            if src[k].is_none() {
+                let f = std::fs::File::open(path).map_err(io)?;
+                src[k] = Some((BufReader::with_capacity(1 << 16, f), 0));
+            }
+            let Some((r, pos)) = src[k].as_mut() else {
+                continue;
+            };
+            let (start, len) = (self.start[i], self.len[i] as usize);
+            if start != *pos {
+                r.seek_relative(start as i64 - *pos as i64).map_err(io)?;
+            }
+            line.resize(len, 0);
+            r.read_exact(&mut line).map_err(io)?;
+            *pos = start + len as u64;
+            if line.last() != Some(&b'\n') {
+                line.push(b'\n');
+            }
+            w.write_all(&line).map_err(|e| Error::io(out, e))?;
+            n += 1;
+        }
+        w.into_inner()
+            .map_err(|e| Error::io(out, e.into_error()))?
+            .commit()?;
+        Ok(n)
+    }
+}
+
+/// Cuts a half-written last line (a killed run's) off the end of `path`.
+fn drop_partial_line(path: &Path) -> Result<()> {
+    use std::io::{Read, Seek, SeekFrom};
+    let io = |e: std::io::Error| Error::io(path, e);
+    let mut f = OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(path)
+        .map_err(io)?;
+    let size = f.metadata().map_err(io)?.len();
+    let mut end = size;
+    let mut buf = vec![0u8; 1 << 16];
+    while end > 0 {
+        let from = end.saturating_sub(buf.len() as u64);
+        let k = (end - from) as usize;
+        f.seek(SeekFrom::Start(from)).map_err(io)?;
+        f.read_exact(&mut buf[..k]).map_err(io)?;
+        if let Some(p) = buf[..k].iter().rposition(|&b| b == b'\n') {
+            let keep = from + p as u64 + 1;
+            if keep < size {
+                f.set_len(keep).map_err(io)?;
+            }
+            return Ok(());
+        }
+        end = from;
+        if size - end > crate::table::MAX_LINE_BYTES as u64 {
+            break;
+        }
+    }
+    // No newline at all near the end: not a table samara wrote; start over.
+    f.set_len(0).map_err(io)
+}
+
+/// A sweep run into its folder, its rows left in `results.csv`.
+#[derive(Debug, Clone)]
+pub struct SweepFile {
+    /// Rows in `results.csv`.
+    pub rows: usize,
+    /// Points computed now (the rest came from an earlier, interrupted run).
+    pub computed: usize,
+    /// Wall time [s].
+    pub wall_s: f64,
+    /// The folder.
+    pub dir: PathBuf,
+    /// Its `results.csv`, in point order.
+    pub results: PathBuf,
 }
 
 /// What [`merge`] made.
 #[derive(Debug, Clone)]
 pub struct MergeOutcome {
-    /// All rows, in point order (as the unsharded sweep writes them).
-    pub table: Table,
+    /// Rows of the merged `results.csv`, in point order (as the unsharded
+    /// sweep writes them).
+    pub rows: usize,
+    /// That file.
+    pub results: PathBuf,
     /// The merged folder.
     pub dir: PathBuf,
     /// How many shard folders went in.
@@ -791,52 +1124,63 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
             a.iter()
                 .map(|x| Axis {
                     key: x["key"].as_str().unwrap_or_default().to_string(),
-                    values: x["values"]
-                        .as_array()
-                        .map(|vs| vs.iter().map(json_to_toml).collect())
-                        .unwrap_or_default(),
+                    values: Values::from_json(&x["values"]),
                 })
                 .collect()
         })
         .unwrap_or_default();
-    let expected = |i: usize| -> Vec<String> {
-        let mut rest = i;
-        let mut out = vec![String::new(); axes.len()];
-        for (k, a) in axes.iter().enumerate().rev() {
-            let n = a.values.len().max(1);
-            out[k] = a.values.get(rest % n).map(cell).unwrap_or_default();
-            rest /= n;
-        }
-        out
-    };
-    let mut rows: Vec<Option<Vec<String>>> = vec![None; total];
+    let naxes = axes.len();
+    // Where every point's row lies in its shard's results.csv.
+    let mut rows = RowIndex::new(total);
+    let mut file_of: Vec<PathBuf> = vec![PathBuf::new(); count];
     for (d, v) in dirs.iter().zip(&records) {
         let sh = shard_of(v);
-        let t = Table::read(&d.join("results.csv"))?;
-        if t.header != header {
+        let path = d.join("results.csv");
+        let mut rdr = csv::ReaderBuilder::new()
+            .flexible(true)
+            .from_reader(BoundedLines::open(&path)?);
+        let got: Vec<String> = rdr
+            .headers()
+            .map_err(|e| Error::Request(format!("{}: {e}", path.display())))?
+            .iter()
+            .map(str::to_string)
+            .collect();
+        if got != header {
             return Err(Error::Request(format!(
                 "{}: results.csv columns differ from its sweep.json; rerun the shard with --fresh",
                 d.display()
             )));
         }
         let mut n = 0;
-        for r in t.rows {
-            match r[0].parse::<usize>() {
+        let mut rec = csv::StringRecord::new();
+        loop {
+            let start = rdr.position().byte();
+            match rdr.read_record(&mut rec) {
+                Ok(false) => break,
+                Ok(true) => {}
+                Err(e) => return Err(Error::Request(format!("{}: {e}", path.display()))),
+            }
+            let stop = rdr.position().byte();
+            // A truncated last line of a killed shard: it is not finished.
+            if rec.len() != header.len() {
+                continue;
+            }
+            match rec[0].parse::<usize>() {
                 Ok(i) if i < total && sh.owns(i) => {
-                    let naxes = axes.len();
-                    let want = expected(i);
-                    if !axes.is_empty() && r.get(1..=naxes) != Some(&want[..]) {
-                        return Err(Error::Request(format!(
-                            "{}: results.csv row of point {i} has axis values {:?}, but point {i} \
-                             is {:?}: the file was edited or mixed with another sweep; rerun the \
-                             shard with --fresh",
-                            d.display(),
-                            r.get(1..=naxes).unwrap_or(&[]),
-                            want
-                        )));
+                    if !axes.is_empty() {
+                        let want: Vec<String> = point_of(&axes, i).iter().map(cell).collect();
+                        let have: Vec<&str> = rec.iter().skip(1).take(naxes).collect();
+                        if have != want {
+                            return Err(Error::Request(format!(
+                                "{}: results.csv row of point {i} has axis values {have:?}, but \
+                                 point {i} is {want:?}: the file was edited or mixed with another \
+                                 sweep; rerun the shard with --fresh",
+                                d.display(),
+                            )));
+                        }
                     }
                     // A number samara writes is finite (or the cell is empty).
-                    if let Some((c, x)) = r.iter().enumerate().skip(1 + naxes).find(|(_, x)| {
+                    if let Some((c, x)) = rec.iter().enumerate().skip(1 + naxes).find(|(_, x)| {
                         matches!(
                             x.to_ascii_lowercase().as_str(),
                             "nan" | "inf" | "-inf" | "+inf" | "infinity" | "-infinity"
@@ -849,14 +1193,16 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
                             header.get(c).map_or("?", String::as_str)
                         )));
                     }
-                    rows[i] = Some(r);
-                    n += 1;
+                    if !rows.has(i) {
+                        n += 1;
+                    }
+                    rows.set(i, start, (stop - start) as usize);
                 }
                 _ => {
                     return Err(Error::Request(format!(
                         "{}: results.csv has a row `{}` that is not a point of shard {}/{count}",
                         d.display(),
-                        r[0],
+                        &rec[0],
                         sh.index
                     )))
                 }
@@ -871,6 +1217,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
                 sh.index
             )));
         }
+        file_of[sh.index] = path;
     }
     FolderKind::Sweep.check_target(out)?;
     locks.push(FolderLock::take(out)?);
@@ -886,11 +1233,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
             )));
         }
     }
-    let table = Table {
-        header,
-        rows: rows.into_iter().flatten().collect(),
-    };
-    table.write(&out.join("results.csv"))?;
+    let merged = rows.merge_shards(&file_of, &out.join("results.csv"), &header)?;
     let mut record = records[0].clone();
     if let Some(m) = record.as_object_mut() {
         m.remove("shard");
@@ -909,7 +1252,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
         serde_json::to_string_pretty(&record).expect("record serialises") + "\n",
     )?;
     Ok(MergeOutcome {
-        table,
+        rows: merged,
+        results: out.join("results.csv"),
         dir: out.to_path_buf(),
         shards: dirs.len(),
         record,
@@ -930,10 +1274,10 @@ mod tests {
     fn grid_and_list_parse() {
         let a = Axis::grid("geometry.rod.dx=0:0.3:21").unwrap();
         assert_eq!(a.values.len(), 21);
-        assert_eq!(a.values[7], toml::Value::Float(0.105));
-        assert_eq!(a.values[20], toml::Value::Float(0.3));
+        assert_eq!(a.values.get(7), Some(toml::Value::Float(0.105)));
+        assert_eq!(a.values.get(20), Some(toml::Value::Float(0.3)));
         let l = Axis::list("integrator.method=ab4, rk4").unwrap();
-        assert_eq!(l.values[1], toml::Value::String("rk4".into()));
+        assert_eq!(l.values.get(1), Some(toml::Value::String("rk4".into())));
         for bad in ["x", "x=1:2", "x=a:2:3", "x=0:1:0", "=0:1:3", "x=0:1:2.5"] {
             let e = Axis::grid(bad).unwrap_err().to_string();
             assert!(e.starts_with("--grid"), "{e}");
@@ -955,4 +1299,95 @@ mod tests {
         let p = s.point(4);
         assert_eq!((p[0].as_float(), p[1].as_float()), (Some(2.0), Some(20.0)));
     }
+
+    /// A cheap evaluator: the seed's square, and a cell with a comma and
+    /// quotes (so rows are not all alike in length and CSV quoting shows).
+    struct Square;
+    impl Evaluator for Square {
+        fn name(&self) -> String {
+            "square".into()
+        }
+        fn columns(&self) -> Vec<String> {
+            vec!["square".into(), "note".into()]
+        }
+        fn evaluate(&self, cfg: Result<Config>) -> Vec<String> {
+            let s = cfg.map(|c| c.wind.seed).unwrap_or(0);
+            vec![(s * s).to_string(), format!("\"q\",{}", "x".repeat((s % 7) as usize))]
+        }
+    }
+
+    fn seeds(n: usize) -> Sweep {
+        Sweep {
+            name: "t".into(),
+            base: Config::default(),
+            axes: vec![Axis::integers("wind.seed", 5, n)],
+            command: String::new(),
+        }
+    }
+
+    fn without_timing(path: &Path) -> Vec<Vec<String>> {
+        let t = Table::read(path).unwrap();
+        t.rows.into_iter().map(|mut r| {
+            r.pop();
+            r
+        }).collect()
+    }
+
+    #[test]
+    fn a_run_of_integers_is_recorded_by_its_ends_and_checked_at_them() {
+        let s = seeds(3_000_000);
+        assert_eq!(s.checked_len().unwrap(), 3_000_000);
+        assert_eq!(s.point(2_999_999)[0], toml::Value::Integer(3_000_004));
+        let json = serde_json::to_string(&s.axes).unwrap();
+        assert_eq!(json, r#"[{"key":"wind.seed","values":{"start":5,"count":3000000}}]"#);
+        let back = Values::from_json(&serde_json::from_str::<serde_json::Value>(&json).unwrap()[0]["values"]);
+        assert_eq!(back, s.axes[0].values);
+        s.check_keys().unwrap();
+        // The last value is checked too: past i64 it is no integer at all.
+        let far = Sweep {
+            axes: vec![Axis::integers("wind.seed", i64::MAX, 2)],
+            ..seeds(1)
+        };
+        assert_eq!(far.axes[0].values.get(1), None);
+    }
+
+    #[test]
+    fn a_resumed_file_in_any_order_with_a_torn_line_ends_in_point_order() {
+        let dir = tempfile::tempdir().unwrap();
+        let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+        let s = seeds(2500);
+        let opts = SweepOptions {
+            jobs: Some(2),
+            ..Default::default()
+        };
+        let whole = s.run_to_file(&Square, &a, &opts, &|_, _| {}).unwrap();
+        assert_eq!((whole.rows, whole.computed), (2500, 2500));
+        let reference = without_timing(&whole.results);
+        let idx: Vec<usize> = reference.iter().map(|r| r[0].parse().unwrap()).collect();
+        assert_eq!(idx, (0..2500).collect::<Vec<_>>());
+        assert_eq!(reference[7][2], "144");
+        // Keep every third row, backwards, then half a row: what a killed
+        // run with other threads could leave.
+        std::fs::create_dir_all(&b).unwrap();
+        std::fs::copy(a.join("sweep.json"), b.join("sweep.json")).unwrap();
+        std::fs::copy(a.join(".samara-folder"), b.join(".samara-folder")).ok();
+        let text = std::fs::read_to_string(&whole.results).unwrap();
+        let mut lines: Vec<&str> = text.lines().collect();
+        let head = lines.remove(0);
+        let mut kept: Vec<&str> = lines.iter().step_by(3).copied().collect();
+        kept.reverse();
+        let torn = &lines[1][..lines[1].len() / 2];
+        std::fs::write(
+            b.join("results.csv"),
+            format!("{head}\n{}\n{torn}", kept.join("\n")),
+        )
+        .unwrap();
+        let resumed = s.run_to_file(&Square, &b, &opts, &|_, _| {}).unwrap();
+        assert_eq!(resumed.computed, 2500 - kept.len());
+        assert_eq!(without_timing(&resumed.results), reference);
+        assert!(std::fs::read_dir(&b)
+            .unwrap()
+            .all(|e| !e.unwrap().file_name().to_string_lossy().ends_with(".tmp")));
+    }
 }
+

@@ -116,7 +116,7 @@ pub fn regime_map(
 fn classify(
     base: &Config,
     axes: &[Axis],
-    values: &[&toml::Value],
+    values: &[toml::Value],
     index: usize,
     x: f64,
     y: f64,

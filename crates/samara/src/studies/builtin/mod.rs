@@ -363,7 +363,10 @@ pub fn rod_position_axes() -> Vec<Axis> {
 pub fn physics_axes() -> Vec<Axis> {
     let on_off = |key: &str| Axis {
         key: key.to_string(),
-        values: vec![toml::Value::Boolean(false), toml::Value::Boolean(true)],
+        values: crate::studies::engine::Values::List(vec![
+            toml::Value::Boolean(false),
+            toml::Value::Boolean(true),
+        ]),
     };
     vec![
         Axis::words("preset", &["thesis", "thesis-geometry"]),
