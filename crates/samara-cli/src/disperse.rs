@@ -44,6 +44,12 @@ pub struct DisperseArgs {
     /// Seed of flight 0 (flight i draws from seed + i); default wind.seed.
     #[arg(long)]
     pub seed: Option<u64>,
+    /// `fast` (default): AB4 at dt = 0.04 on 16 strips of the Gauss rule,
+    /// wherever the case keeps the default step and strips, measured to
+    /// land within 0.022 % (median) of `reference`, the case's own
+    /// integrator and strips, at about a sixth of the cost.
+    #[arg(long, default_value = "fast", value_name = "fast|reference")]
+    pub accuracy: String,
     /// Fly only the K-th of N slices of the flights (0 <= K < N) into the
     /// folder; `samara merge` joins the N folders (a Slurm job array).
     #[arg(long, value_name = "K/N")]
@@ -64,6 +70,7 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
         particle: args.particle,
         seed: args.seed,
         beyond: args.beyond,
+        accuracy: disperse::Accuracy::parse(&args.accuracy)?,
     };
     let plan = request.plan(&cfg, &command)?;
     let cfg = &plan.cfg;
@@ -87,9 +94,11 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
         request: Some(request.to_request()),
         ..Default::default()
     };
-    let o = plan.sweep.run_to_file(&plan.evaluator, &dir, &opts, &|n, t| {
-        bar.set(n as u64, t as u64)
-    })?;
+    let o = plan
+        .sweep
+        .run_to_file(&plan.evaluator, &dir, &opts, &|n, t| {
+            bar.set(n as u64, t as u64)
+        })?;
     bar.finish();
     if let Some(sh) = shard {
         println!(
@@ -179,6 +188,26 @@ pub fn summary_text(
             s.p90 * m,
             s.p99 * m,
             h * m
+        );
+    }
+    if plan.request.particle {
+        // A point particle has no strips, and its step is the case's.
+    } else if plan.accuracy_sets.is_empty() {
+        say!(
+            "  accuracy: {} (the case's own integrator.dt = {} and {} strips)",
+            s.accuracy,
+            samara::table::fmt_f64(cfg.integrator.dt),
+            cfg.aero.strips
+        );
+    } else {
+        let [med, p99, _, stats] = disperse::FAST_BUDGET;
+        say!(
+            "  accuracy: fast ({}): measured against --accuracy reference, landings within {:.3} % \
+             (median) and {:.2} % (99th percentile), kernel statistics within {:.3} %",
+            plan.accuracy_sets.join(", ").replace('"', ""),
+            100.0 * med,
+            100.0 * p99,
+            100.0 * stats
         );
     }
     if let Some(t0) = s.t_end_raised_from {

@@ -301,3 +301,67 @@ fn ensembles_that_cannot_land_say_why_naming_the_input() {
     assert!(err.len() < 300, "{err}");
     assert!(!out.exists());
 }
+
+#[test]
+fn the_fast_accuracy_lands_where_the_reference_does_flight_by_flight() {
+    // The error budget of `--accuracy fast` (docs/PERFORMANCE.md measures
+    // it on 10 000 flights from 500 c): the same flights flown both ways
+    // land within 0.1 % (median) and 1 % (99th percentile) of each other,
+    // with the same outcome, and the kernel's mean within 0.5 %.
+    let root = tempfile::tempdir().unwrap();
+    let fly = |acc: &str| -> Vec<(String, f64)> {
+        let dir = root.path().join(acc);
+        let mut args = vec![
+            "disperse",
+            "--quiet",
+            "--no-plots",
+            "--n",
+            "120",
+            "--accuracy",
+            acc,
+            "--set",
+            "release.height=150",
+            "--set",
+            "wind.model=\"log\"",
+            "--set",
+            "wind.u_star=0.55",
+            "--set",
+            "wind.turbulence=\"ou\"",
+            "--out",
+        ];
+        let d = dir.to_str().unwrap().to_string();
+        args.push(&d);
+        let (code, out, err) = samara(&args);
+        assert_eq!(code, 0, "{out}{err}");
+        if acc == "fast" {
+            assert!(out.contains("accuracy: fast (integrator.dt=0.04"), "{out}");
+        } else {
+            assert!(out.contains("accuracy: reference"), "{out}");
+        }
+        let t = ::samara::table::Table::read(&dir.join("landings.csv")).unwrap();
+        (0..t.rows.len())
+            .map(|i| {
+                (
+                    t.text(i, "outcome").unwrap().to_string(),
+                    t.num(i, "distance").unwrap_or(f64::NAN),
+                )
+            })
+            .collect()
+    };
+    let (reference, fast) = (fly("reference"), fly("fast"));
+    assert_eq!(reference.len(), 120);
+    let mut rel = Vec::new();
+    for ((oa, ra), (ob, rb)) in reference.iter().zip(&fast) {
+        assert_eq!(oa, ob, "outcomes differ");
+        rel.push((rb - ra).abs() / ra);
+    }
+    rel.sort_by(f64::total_cmp);
+    let (median, p99) = (rel[60], rel[118]);
+    assert!(
+        median < 1e-3 && p99 < 1e-2,
+        "median {median:e}, 99 % {p99:e}"
+    );
+    let mean = |v: &[(String, f64)]| v.iter().map(|x| x.1).sum::<f64>() / v.len() as f64;
+    let (ma, mb) = (mean(&reference), mean(&fast));
+    assert!((mb / ma - 1.0).abs() < 5e-3, "means {ma} and {mb}");
+}

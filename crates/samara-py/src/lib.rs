@@ -701,6 +701,10 @@ fn ensemble_of(spec: &Bound<'_, PyDict>) -> PyResult<Ensemble> {
             .unwrap_or(false),
         seed: opt("seed")?.map(|v| v.extract()).transpose()?,
         beyond: opt("beyond")?.map(|v| v.extract()).transpose()?,
+        accuracy: match opt("accuracy")? {
+            Some(v) => disperse::Accuracy::parse(&v.extract::<String>()?).map_err(to_py)?,
+            None => disperse::Accuracy::Fast,
+        },
     })
 }
 
@@ -825,7 +829,13 @@ fn execute<'py>(
             if let Job::Disperse(p) = &j {
                 let landings = disperse::Landings::of_table(&o.table);
                 let s = p.summarize(&landings)?;
-                disperse::write(dir, &dir.join("results.csv"), &landings, &s, &p.sweep.command)?;
+                disperse::write(
+                    dir,
+                    &dir.join("results.csv"),
+                    &landings,
+                    &s,
+                    &p.sweep.command,
+                )?;
                 p.write_paths(dir)?;
             }
             Ok(o.table.rows)

@@ -22,6 +22,14 @@ fn bench_loads(c: &mut Criterion) {
             b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
         });
     }
+    // The fast ensembles' strips: 16 of the Gauss rule, 32 load points.
+    let mut cfg = Config::default();
+    cfg.aero.strips = 16;
+    cfg.aero.strip_rule = samara::config::StripRule::Gauss;
+    let seed = Seed::from_config(&cfg).unwrap();
+    group.bench_function("gauss_16_strips", |b| {
+        b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
+    });
     // A 1°-spaced full-circle table (uniform spacing: direct indexing).
     let dir = std::env::temp_dir().join("samara-bench-polar.csv");
     let mut text = String::new();

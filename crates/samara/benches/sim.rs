@@ -100,6 +100,14 @@ fn bench(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| simulate(black_box(&seed), &cfg, &mut NoObserver).unwrap())
         });
+        // The same flight as `samara disperse --accuracy fast` flies it.
+        let (fast, _) = samara::studies::disperse::Accuracy::Fast
+            .apply(&cfg)
+            .unwrap();
+        let seed = Seed::from_config(&fast).unwrap();
+        group.bench_function(format!("{name}_fast"), |b| {
+            b.iter(|| simulate(black_box(&seed), &fast, &mut NoObserver).unwrap())
+        });
     }
     group.bench_function("thesis_geometry_until_tumbling", |b| {
         let cfg = Config::preset("thesis-geometry").unwrap();

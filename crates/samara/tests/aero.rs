@@ -8,7 +8,7 @@
 use approx::assert_relative_eq;
 use nalgebra::Vector3;
 use proptest::prelude::*;
-use samara::config::{AeroConfig, Config, GeometryConfig, PolarKind, SinusoidalConfig};
+use samara::config::{AeroConfig, Config, GeometryConfig, PolarKind, SinusoidalConfig, StripRule};
 use samara::model::aero::{Aero, Loads};
 use samara::model::geometry::Geometry;
 use samara::model::polar::Polar;
@@ -176,6 +176,92 @@ fn generic_flow_converges_at_order_one_and_a_half() {
     let order = convergence(Vector3::new(0.4, -0.8, -2.8), Vector3::new(0.3, 1.0, 3.5));
     eprintln!("generic-flow order {order:.4}");
     assert!((1.35..1.65).contains(&order), "order {order}");
+}
+
+fn gauss(n: usize) -> Aero {
+    let cfg = AeroConfig {
+        strips: n,
+        polar: PolarKind::Sinusoidal,
+        strip_rule: StripRule::Gauss,
+        ..Default::default()
+    };
+    Aero::new(&geo(), &Vector3::new(CG[0], CG[1], 0.0), &cfg).unwrap()
+}
+
+#[test]
+fn the_gauss_rule_carries_the_planform_exactly() {
+    // Its two points per strip carry the strip's ∫c and ∫y c (the Gauss
+    // rule of the measure c dy integrates 1 and y exactly) for any N, and
+    // ∫c² shared in proportion.
+    let (i_c, i_yc, i_c2, _) = planform_integrals();
+    for n in [1, 2, 3, 5, 8, 16, 37] {
+        let s = &gauss(n).strips;
+        assert_eq!((s.n, s.count), (2 * n, n));
+        let area: f64 = (0..s.n).map(|j| s.area(j)).sum();
+        let first: f64 = (0..s.n).map(|j| s.area(j) * s.y_c[j]).sum();
+        assert_relative_eq!(area, i_c, max_relative = 1e-7);
+        assert_relative_eq!(first, i_yc, max_relative = 1e-7);
+        // Pure descent with the sinusoidal polar: ½ w² (b + c) S_p along z.
+        let w = 2.5;
+        let l = gauss(n).loads(
+            &Vector3::new(0.0, 0.0, -w),
+            &Vector3::zeros(),
+            &Vector3::z(),
+        );
+        let cd90 = SinusoidalConfig::default().b + SinusoidalConfig::default().c;
+        assert_relative_eq!(l.force.z, 0.5 * w * w * cd90 * i_c, max_relative = 1e-7);
+        let _ = i_c2;
+    }
+}
+
+fn gauss_convergence(u: Vector3<f64>, w: Vector3<f64>) -> (f64, f64) {
+    let reference = aero(51_200, PolarKind::Sinusoidal).loads(&u, &w, &Vector3::z());
+    let ns = [4, 8, 16, 32];
+    let errs: Vec<f64> = ns
+        .iter()
+        .map(|&n| {
+            let l = gauss(n).loads(&u, &w, &Vector3::z());
+            load_norm(&Loads {
+                force: l.force - reference.force,
+                moment: l.moment - reference.moment,
+            }) / load_norm(&reference)
+        })
+        .collect();
+    (fitted_order(&ns, &errs), errs[2])
+}
+
+#[test]
+fn the_gauss_rule_converges_at_fourth_order_and_beats_100_midpoint_strips_with_16() {
+    // The smooth flow that holds the midpoint rule to second order: the
+    // Gauss rule of the measure c dy takes the tip's square root and the
+    // kink at y* (a strip edge) into its weights, and what is left is
+    // smooth. The reference is the midpoint rule on 51 200 strips.
+    let ry_tip: f64 = 2.173913043478261 - CG[1];
+    let (wx, wz) = (0.7, 3.0);
+    let smooth = (
+        Vector3::new(wz * ry_tip, 0.3, -wx * ry_tip),
+        Vector3::new(wx, 0.0, wz),
+    );
+    let (order, _) = gauss_convergence(smooth.0, smooth.1);
+    eprintln!("gauss smooth-flow order {order:.4}");
+    assert!(order > 3.4, "order {order}");
+    // A generic flow crosses α = 90° somewhere along the span, a kink of
+    // the load per unit chord inside a strip: second order there, but with
+    // a small constant (what `--accuracy fast` relies on).
+    let (u, w) = (Vector3::new(0.4, -0.8, -2.8), Vector3::new(0.3, 1.0, 3.5));
+    let (order, err16) = gauss_convergence(u, w);
+    let reference = aero(51_200, PolarKind::Sinusoidal).loads(&u, &w, &Vector3::z());
+    let l = aero(100, PolarKind::Sinusoidal).loads(&u, &w, &Vector3::z());
+    let err100 = load_norm(&Loads {
+        force: l.force - reference.force,
+        moment: l.moment - reference.moment,
+    }) / load_norm(&reference);
+    eprintln!("gauss generic-flow order {order:.4}: 16 strips {err16:.3e}, 100 midpoint strips {err100:.3e}");
+    assert!(order > 1.8, "order {order}");
+    assert!(
+        err16 < 0.2 * err100,
+        "16 Gauss strips {err16:e}, 100 midpoint strips {err100:e}"
+    );
 }
 
 /// Strip loads from MODEL §5 steps 3–8 written out through α.

@@ -149,3 +149,35 @@ fn settling_particles_land_on_the_wald_kernel() {
     assert!((mean / mu - 1.0).abs() < 0.01, "mean {mean} vs {mu}");
     assert!(d < crit, "KS statistic {d} >= {crit}");
 }
+
+#[test]
+fn the_gusts_a_flight_meets_do_not_depend_on_the_step() {
+    // The Ornstein–Uhlenbeck gusts are drawn on their own grid (T_L/50)
+    // and interpolated: a finer step meets the same air, so a turbulent
+    // landing changes with the step only by the integration error, as in
+    // still air. (Drawn on the step's grid, halving the step draws
+    // another realisation, and the landing moves by several chords.)
+    let base = Config::default()
+        .with_overrides(&[
+            "release.height=100",
+            "integrator.t_end=300",
+            "wind.model=\"log\"",
+            "wind.u_star=0.55",
+            "wind.turbulence=\"ou\"",
+            "wind.seed=3",
+        ])
+        .unwrap();
+    let fine = land(&with(&base, &["integrator.dt=0.005"]));
+    let default = land(&base);
+    let coarse = land(&with(&base, &["integrator.dt=0.04"]));
+    let r = fine.distance;
+    assert!(r > 50.0, "the wind carries the seed: r = {r}");
+    assert!(
+        (default.distance - r).abs() < 1e-5 * r && (coarse.distance - r).abs() < 1e-3 * r,
+        "dt 0.005, 0.01, 0.04 land at {r}, {}, {}",
+        default.distance,
+        coarse.distance
+    );
+    // The coarser step is the further off (the error grows with dt).
+    assert!((coarse.distance - r).abs() > (default.distance - r).abs());
+}

@@ -196,6 +196,7 @@ def _ensemble_spec(
     particle: bool,
     seed: Optional[int],
     beyond: Optional[float],
+    accuracy: str = "fast",
 ) -> Dict[str, Any]:
     # A count, never a float silently truncated (1.5 flights is a mistake).
     if isinstance(n, bool) or not isinstance(n, numbers.Integral):
@@ -208,6 +209,7 @@ def _ensemble_spec(
         "particle": bool(particle),
         "seed": seed,
         "beyond": beyond,
+        "accuracy": accuracy,
     }
 
 
@@ -228,6 +230,7 @@ def disperse(
     beyond: Optional[float] = None,
     jobs: Optional[int] = None,
     out: Union[str, os.PathLike, None] = None,
+    accuracy: str = "fast",
 ):
     """Fly an ensemble of ``n`` seeds from ``release.height`` through the
     configured wind (``samara disperse``).
@@ -236,8 +239,11 @@ def disperse(
     (``normal(mean,sd)``, ``uniform(a,b)``, ``lognormal(mu,sigma)``).
     Returns the landings (the columns of ``landings.csv``) as a DataFrame;
     ``attrs["summary"]`` holds ``dispersal.json`` (quantiles, fitted kernels).
+    ``accuracy="fast"`` (default) flies AB4 at ``dt = 0.04`` on 16 strips of
+    the Gauss rule wherever the case keeps the default step and strips;
+    ``"reference"`` flies the case's own (``samara disperse --accuracy``).
     """
-    spec = _ensemble_spec(n, vary, particle, seed, beyond)
+    spec = _ensemble_spec(n, vary, particle, seed, beyond, accuracy)
     return _landings(_samara.execute(cfg, "disperse", spec, jobs, out))
 
 

@@ -74,6 +74,7 @@ def sweep(
     client=None,
     chunk: Optional[int] = None,
     jobs: Optional[int] = 1,
+    accuracy: str = "fast",
 ):
     """:func:`samara.sweep` on the workers of a ``dask.distributed`` client
     (default: the current one). ``chunk`` points per task (default: about
@@ -95,10 +96,11 @@ def disperse(
     client=None,
     chunk: Optional[int] = None,
     jobs: Optional[int] = 1,
+    accuracy: str = "fast",
 ):
     """:func:`samara.disperse` on the workers of a ``dask.distributed``
     client; the same landings and summary as the local call."""
-    spec = _ensemble_spec(n, vary, particle, seed, beyond)
+    spec = _ensemble_spec(n, vary, particle, seed, beyond, accuracy)
     header, rows = _map(cfg, "disperse", spec, client, chunk, jobs)
     summary = _samara.dispersal_summary(cfg, spec, header, rows)
     return _landings(

@@ -306,6 +306,21 @@ pub enum PolarKind {
     Dickinson1999Smooth,
 }
 
+/// How each span strip takes its share of the wing, `aero.strip_rule`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum StripRule {
+    /// The thesis's: the chord at the strip's middle, the load there.
+    #[default]
+    Midpoint,
+    /// Two load points per strip, at the nodes of the two-point Gauss
+    /// rule of the measure `c(y) dy` on the strip: exact for a load per
+    /// unit chord that is cubic along the strip, whatever the chord does
+    /// inside it (the tip, the nut). Fourth order in the strip width where
+    /// the load is smooth; costs like `2N` midpoint strips.
+    Gauss,
+}
+
 /// Induced inflow model in `aero.inflow` (MODEL §11.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -326,6 +341,9 @@ pub struct AeroConfig {
     pub enabled: bool,
     /// Number of equal span strips `N`. Default 100.
     pub strips: usize,
+    /// `"midpoint"` (default, the thesis's) or `"gauss"`: how a strip
+    /// carries its part of the wing (see [`StripRule`]).
+    pub strip_rule: StripRule,
     /// `"dickinson1999"` (default), `"dickinson1999-smooth"`, `"sinusoidal"`
     /// or `"table"`.
     pub polar: PolarKind,
@@ -364,6 +382,7 @@ impl Default for AeroConfig {
         AeroConfig {
             enabled: true,
             strips: 100,
+            strip_rule: StripRule::Midpoint,
             polar: PolarKind::Dickinson1999,
             cm: -0.01,
             sinusoidal: SinusoidalConfig::default(),

@@ -102,8 +102,10 @@ pub fn rotation(q: &[f64; 4]) -> Matrix3<f64> {
 }
 
 /// The air one flight meets: the mean wind over the height above the
-/// ground, plus the turbulent fluctuations sampled along this flight (drawn
-/// as the flight reaches each grid time, so a short flight draws few).
+/// ground, plus the turbulent fluctuations sampled along this flight on
+/// their own time grid (see [`gust_step`]), drawn as the flight reaches
+/// each grid time and interpolated linearly between them: the gusts a
+/// flight meets do not depend on the integrator or its step.
 #[derive(Debug, Clone)]
 pub struct Air {
     /// The mean profile and the turbulence statistics.
@@ -114,21 +116,55 @@ pub struct Air {
     pub ground: Option<f64>,
     /// Spacing of the fluctuations' grid.
     pub gust_dt: f64,
-    gusts: RefCell<(Vec<Vector3<f64>>, Option<OuStream>)>,
+    gusts: RefCell<Gusts>,
+}
+
+/// The recent part of a flight's gust path: grid points `first..` (older
+/// ones are dropped; no step reaches that far back).
+#[derive(Debug, Clone)]
+struct Gusts {
+    first: usize,
+    path: std::collections::VecDeque<Vector3<f64>>,
+    source: Option<OuStream>,
+}
+
+/// Grid points of the gust path kept behind the latest one asked for: more
+/// than any step spans (at the finest grid, 16 time units).
+const GUSTS_KEPT: usize = 8192;
+
+/// Fraction of the Lagrangian time `T_L` between two gust grid points.
+pub const GUST_STEPS_PER_TL: f64 = 50.0;
+
+/// Finest gust grid [sqrt(c/g)]: far below the seed's own time scales
+/// (a spin period is about 2), so a finer one would change nothing it
+/// responds to, only the cost.
+pub const MIN_GUST_STEP: f64 = 0.002;
+
+/// The spacing of the gust grid for a Lagrangian time `t_l`:
+/// `T_L / 50`, no finer than [`MIN_GUST_STEP`]. Linear interpolation of
+/// the exact Ornstein–Uhlenbeck values keeps at least 99 % of the
+/// variance between grid points (`(1 + e^{−1/50})/2` at mid-grid).
+pub fn gust_step(t_l: f64) -> f64 {
+    (t_l / GUST_STEPS_PER_TL).max(MIN_GUST_STEP)
 }
 
 impl Air {
-    /// The air of flight number `stream`, fluctuations on a grid of `dt`.
-    pub fn new(wind: Wind, ground: Option<f64>, stream: u64, dt: f64) -> Air {
+    /// The air of flight number `stream`.
+    pub fn new(wind: Wind, ground: Option<f64>, stream: u64) -> Air {
+        let gust_dt = wind.turbulence.as_ref().map_or(1.0, |t| gust_step(t.t_l));
         let source = wind
             .turbulence
             .as_ref()
-            .map(|t| OuStream::new(t, &wind.dir, stream, dt));
+            .map(|t| OuStream::new(t, &wind.dir, stream, gust_dt));
         Air {
             wind,
             ground,
-            gust_dt: dt,
-            gusts: RefCell::new((Vec::new(), source)),
+            gust_dt,
+            gusts: RefCell::new(Gusts {
+                first: 0,
+                path: std::collections::VecDeque::new(),
+                source,
+            }),
         }
     }
 
@@ -138,15 +174,28 @@ impl Air {
         let z = self.ground.map_or(0.0, |h| h - z_lab);
         let mut v = self.wind.mean(z);
         let mut g = self.gusts.borrow_mut();
-        let (path, source) = &mut *g;
+        let Gusts {
+            first,
+            path,
+            source,
+        } = &mut *g;
         if let Some(src) = source {
             let s = (t / self.gust_dt).max(0.0);
             let k = s.floor() as usize;
-            while path.len() < k + 2 {
-                path.push(src.next_gust());
+            while *first + path.len() < k + 2 {
+                path.push_back(src.next_gust());
             }
-            let f = s - k as f64;
-            v += path[k] * (1.0 - f) + path[k + 1] * f;
+            while *first + GUSTS_KEPT < k && path.len() > 2 {
+                path.pop_front();
+                *first += 1;
+            }
+            // A time older than the kept part (no integrator goes back so
+            // far) takes the oldest kept point.
+            let (j, f) = match k.checked_sub(*first) {
+                Some(j) => (j, s - k as f64),
+                None => (0, 0.0),
+            };
+            v += path[j] * (1.0 - f) + path[j + 1] * f;
         }
         v
     }

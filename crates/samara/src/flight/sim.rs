@@ -167,8 +167,7 @@ fn fly(
     let ic = &cfg.integrator;
     let height = cfg.release_height();
     let wind = crate::model::wind::Wind::from_config(&cfg.wind);
-    let air =
-        (!wind.is_still()).then(|| crate::flight::dynamics::Air::new(wind, height, member, ic.dt));
+    let air = (!wind.is_still()).then(|| crate::flight::dynamics::Air::new(wind, height, member));
     // The initial velocity is relative to the air at the release point: a
     // seed let go moves with the air, so that in a uniform wind its flight
     // is the still-air flight carried along (MODEL §12.4).

@@ -378,6 +378,27 @@ impl Specimen {
             .collect();
         (out, dy)
     }
+
+    /// The wing between `a` and `b` cut into `k` equal slabs: each slab's
+    /// area centroid `y`, chord (area over width) and leading edge, and
+    /// the width.
+    pub fn slabs(&self, a: f64, b: f64, k: usize) -> (Vec<(f64, f64, f64)>, f64) {
+        let h = (b - a) / k as f64;
+        let out = (0..k)
+            .map(|i| {
+                let (lo, hi) = (a + i as f64 * h, a + (i + 1) as f64 * h);
+                let m = PlaneMoments::of_polygon(&outline::clip_slab(&self.outline, lo, hi))
+                    - PlaneMoments::of_polygon(&outline::clip_slab(&self.nut_part, lo, hi));
+                if m.a <= 1e-14 * h {
+                    (0.5 * (lo + hi), 0.0, 0.0)
+                } else {
+                    let chord = m.a / h;
+                    (m.sy / m.a, chord, m.sx / m.a - 0.5 * chord)
+                }
+            })
+            .collect();
+        (out, h)
+    }
 }
 
 /// The vein's line: the mean of the outline's leading edge (its most

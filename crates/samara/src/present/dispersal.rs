@@ -116,6 +116,14 @@ fn landings_figure(
     Ok(info)
 }
 
+/// A log axis labelled at 1, 2 and 5 times the powers of ten (plotters'
+/// own key points can repeat one: 10 × 0.01 and 0.1 both print `0.1`).
+fn log_axis(lo: f64, hi: f64) -> crate::present::chart::LogAxis {
+    use plotters::coord::combinators::IntoLogRange;
+    let (bold, _) = crate::present::chart::log_ticks(lo, hi, 12);
+    (lo..hi).log_scale().with_key_points(bold)
+}
+
 fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
     let k = Table::read(&dir.join("kernel.csv"))?;
     let bins: Vec<(f64, f64)> = (0..k.rows.len())
@@ -158,7 +166,7 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
             .margin(14)
             .x_label_area_size(45)
             .y_label_area_size(75)
-            .build_cartesian_2d((xa..xb).log_scale(), (ya..yb).log_scale())
+            .build_cartesian_2d(log_axis(xa, xb), log_axis(ya, yb))
             .map_err(de)?;
         chart
             .configure_mesh()

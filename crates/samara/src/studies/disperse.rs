@@ -102,6 +102,11 @@ pub struct Disperse {
     pub varies: Vec<Vary>,
     /// Point-particle mode: settle at this constant speed instead of flying.
     pub particle: Option<f64>,
+    /// The case's own settings of the keys a fast accuracy replaced
+    /// (`KEY=VALUE`): a flight that diverges at the fast accuracy is flown
+    /// again with them, so that a numerical blow-up of the larger step
+    /// never becomes an outcome.
+    pub reference: Vec<String>,
 }
 
 /// Columns of an ensemble's rows (after the drawn keys).
@@ -144,7 +149,12 @@ impl Disperse {
             Some(f) => ("particle", particle_landing(&cfg, f, h)),
             None => {
                 let seed = Seed::from_config(&cfg)?;
-                let r = simulate_member(&seed, &cfg, 0, &mut NoObserver)?;
+                let mut r = simulate_member(&seed, &cfg, 0, &mut NoObserver)?;
+                if r.summary.outcome == Outcome::Diverged && !self.reference.is_empty() {
+                    let cfg = cfg.with_overrides(&self.reference)?;
+                    let seed = Seed::from_config(&cfg)?;
+                    r = simulate_member(&seed, &cfg, 0, &mut NoObserver)?;
+                }
                 let o = match r.summary.outcome {
                     Outcome::Autorotating => "autorotating",
                     Outcome::NotAutorotating => "not_autorotating",
@@ -210,11 +220,12 @@ pub fn settling_speed(cfg: &Config) -> Result<f64> {
 
 /// A point falling at `f` through the air of flight `cfg.wind.seed`, from
 /// height `h`: `dx/dt = U_a(Z, t) + f ẑ_L`, by the midpoint rule on the
-/// gusts' grid; the contact interpolated linearly in the last step.
+/// flights' step `integrator.dt`; the contact interpolated linearly in the
+/// last step.
 pub fn particle_landing(cfg: &Config, f: f64, h: f64) -> Option<(f64, f64, f64)> {
     let dt = cfg.integrator.dt;
     let t_end = cfg.integrator.t_end;
-    let air = Air::new(Wind::from_config(&cfg.wind), Some(h), 0, dt);
+    let air = Air::new(Wind::from_config(&cfg.wind), Some(h), 0);
     let v = |t: f64, z: f64| air.velocity(t, z) + nalgebra::Vector3::new(0.0, 0.0, f);
     let mut x = nalgebra::Vector3::zeros();
     let mut t = 0.0;
@@ -298,9 +309,10 @@ impl Landings {
             .from_reader(crate::table::BoundedLines::open(path)?);
         let header = rdr.headers().map_err(bad)?.clone();
         let col = |n: &str| {
-            header.iter().position(|h| h == n).ok_or_else(|| {
-                Error::Request(format!("{}: no column `{n}`", path.display()))
-            })
+            header
+                .iter()
+                .position(|h| h == n)
+                .ok_or_else(|| Error::Request(format!("{}: no column `{n}`", path.display())))
         };
         let (o, la, d) = (col("outcome")?, col("landed")?, col("distance")?);
         let mut l = Landings::default();
@@ -387,6 +399,11 @@ pub struct DispersalSummary {
     /// planned from the raised case, must write the same).
     #[serde(skip)]
     pub t_end_raised_from: Option<f64>,
+    /// The accuracy the flights were integrated at (`fast` or
+    /// `reference`), and what it laid over the case.
+    pub accuracy: String,
+    /// See `accuracy`.
+    pub accuracy_sets: Vec<String>,
     /// The same flights as point particles settling at `settling_speed`
     /// (same gusts), when the ensemble flew seeds: what the seed's own
     /// dynamics change.
@@ -497,6 +514,8 @@ pub fn summarize(
         chord_m: cfg.units.as_ref().map(|u| u.chord_m),
         t_end: cfg.integrator.t_end,
         t_end_raised_from: None,
+        accuracy: Accuracy::Reference.name().into(),
+        accuracy_sets: Vec::new(),
         particles: None,
     })
 }
@@ -576,6 +595,109 @@ fn copy_without_timing(from: &std::path::Path, to: &std::path::Path) -> Result<(
     file.commit()
 }
 
+/// How accurately an ensemble's flights are integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Accuracy {
+    /// [`FAST_SETTINGS`] on every key the case leaves at its default: the
+    /// landings of the reference within [`FAST_BUDGET`] at a sixth of the
+    /// cost (a flight that diverges with them is flown again without).
+    #[default]
+    Fast,
+    /// The case's own integrator and strips (by default those of
+    /// `samara run`: AB4 at `dt = 0.01`, 100 midpoint strips).
+    Reference,
+}
+
+/// What [`Accuracy::Fast`] sets, where the case keeps the default.
+pub const FAST_SETTINGS: &[(&str, &str)] = &[
+    ("integrator.dt", "0.04"),
+    ("aero.strip_rule", "\"gauss\""),
+    ("aero.strips", "16"),
+];
+
+/// The fast ensemble's measured agreement with the reference, flight by
+/// flight on the same draws (`docs/PERFORMANCE.md`: 10 000 flights from
+/// 500 c in a log wind, `u* = 0.55`, with Ornstein–Uhlenbeck gusts): the
+/// median and 99th percentile of `|Δr|/r`, the share of flights with
+/// another outcome, and the largest change of the mean, 90th and 99th
+/// percentile distance.
+pub const FAST_BUDGET: [f64; 4] = [2.2e-4, 1.9e-3, 0.0, 2.5e-4];
+
+impl Accuracy {
+    /// `fast` or `reference`.
+    pub fn parse(s: &str) -> Result<Accuracy> {
+        match s.trim() {
+            "fast" => Ok(Accuracy::Fast),
+            "reference" => Ok(Accuracy::Reference),
+            other => Err(Error::Request(format!(
+                "--accuracy {other}: expected `fast` or `reference`"
+            ))),
+        }
+    }
+
+    /// Its name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Accuracy::Fast => "fast",
+            Accuracy::Reference => "reference",
+        }
+    }
+
+    fn reference() -> Accuracy {
+        Accuracy::Reference
+    }
+
+    /// The case flown at this accuracy, and the settings that were laid
+    /// over it. A key the case sets itself (a step other than the
+    /// default's, another method, another strip layout) is kept.
+    pub fn apply(self, cfg: &Config) -> Result<(Config, Vec<String>)> {
+        if self == Accuracy::Reference {
+            return Ok((cfg.clone(), Vec::new()));
+        }
+        let d = Config::default();
+        let step =
+            cfg.integrator.method == d.integrator.method && cfg.integrator.dt == d.integrator.dt;
+        let strips = cfg.aero.strips == d.aero.strips && cfg.aero.strip_rule == d.aero.strip_rule;
+        let sets: Vec<String> = FAST_SETTINGS
+            .iter()
+            .filter(|(k, _)| {
+                if k.starts_with("integrator") {
+                    step
+                } else {
+                    strips
+                }
+            })
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
+        let flown = cfg.with_overrides(&sets)?;
+        // A case that holds the fast settings already (an ensemble's own
+        // record, planned again by `samara merge`) is flown at them too.
+        let all: Vec<String> = FAST_SETTINGS
+            .iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
+        if sets.is_empty() && cfg.with_overrides(&all)? == *cfg {
+            return Ok((flown, all));
+        }
+        Ok((flown, sets))
+    }
+}
+
+/// The values `cfg` has of the keys that `sets` (`KEY=VALUE`) change, as
+/// `KEY=VALUE` to set them back.
+fn own_values(cfg: &Config, sets: &[String]) -> Vec<String> {
+    let table: toml::Table = cfg.to_toml_string().parse().unwrap_or_default();
+    sets.iter()
+        .filter_map(|s| s.split_once('='))
+        .filter_map(|(key, _)| {
+            let (section, k) = key.split_once('.')?;
+            let v = table.get(section)?.get(k)?;
+            Some(format!("{key}={v}"))
+        })
+        .collect()
+}
+
 /// An ensemble as `samara disperse` and the Python API ask for it: the
 /// request beside the case, checked and planned by [`Ensemble::plan`].
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -590,6 +712,10 @@ pub struct Ensemble {
     pub seed: Option<u64>,
     /// Also report the fraction landing beyond this distance [c].
     pub beyond: Option<f64>,
+    /// How accurately the flights are integrated (a record written before
+    /// there was a choice flew the reference).
+    #[serde(default = "Accuracy::reference")]
+    pub accuracy: Accuracy,
 }
 
 /// A checked ensemble: the sweep over `wind.seed` and what each flight computes.
@@ -610,6 +736,8 @@ pub struct Plan {
     /// The user's `integrator.t_end`, when the plan raised it to give every
     /// seed room to land.
     pub t_end_raised_from: Option<f64>,
+    /// What the accuracy laid over the case (`KEY=VALUE`).
+    pub accuracy_sets: Vec<String>,
 }
 
 /// The `request` recorded in `sweep.json` of an ensemble (for `samara merge`).
@@ -667,9 +795,13 @@ impl Ensemble {
             )));
         }
         let t_end_raised_from = cfg.room_to_land()?;
+        let (flown, accuracy_sets) = self.accuracy.apply(&cfg)?;
+        let reference = own_values(&cfg, &accuracy_sets);
+        let cfg = flown;
         let mut evaluator = Disperse {
             varies,
             particle: None,
+            reference,
         };
         // Every drawn key must name a number the configuration has.
         evaluator.drawn(&cfg)?;
@@ -684,7 +816,8 @@ impl Ensemble {
             })?);
         }
         // Never listed: nothing is built per flight before the first flies.
-        let axis = crate::studies::engine::Axis::integers("wind.seed", cfg.wind.seed as i64, self.n);
+        let axis =
+            crate::studies::engine::Axis::integers("wind.seed", cfg.wind.seed as i64, self.n);
         Ok(Plan {
             sweep: crate::studies::engine::Sweep {
                 name: "disperse".into(),
@@ -698,6 +831,7 @@ impl Ensemble {
             settling,
             request: self.clone(),
             t_end_raised_from,
+            accuracy_sets,
         })
     }
 
@@ -721,6 +855,8 @@ impl Plan {
     pub fn summarize(&self, l: &Landings) -> Result<DispersalSummary> {
         let mut s = summarize(l, &self.cfg, self.settling, self.request.beyond)?;
         s.t_end_raised_from = self.t_end_raised_from;
+        s.accuracy = self.request.accuracy.name().into();
+        s.accuracy_sets = self.accuracy_sets.clone();
         if let (None, Some(f)) = (self.evaluator.particle, self.settling) {
             s.particles = particle_twin(&self.cfg, f, self.request.n);
         }

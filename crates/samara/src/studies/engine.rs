@@ -88,16 +88,18 @@ impl Values {
         match self {
             Values::List(v) => v.clone(),
             Values::Integers { count: 0, .. } => Vec::new(),
-            Values::Integers { count, .. } => [0, count - 1]
-                .iter()
-                .filter_map(|&i| self.get(i))
-                .collect(),
+            Values::Integers { count, .. } => {
+                [0, count - 1].iter().filter_map(|&i| self.get(i)).collect()
+            }
         }
     }
 
     /// The values as `sweep.json` records them (see [`Serialize`]).
     fn from_json(v: &serde_json::Value) -> Values {
-        match (v.get("start").and_then(|x| x.as_i64()), v.get("count").and_then(|x| x.as_u64())) {
+        match (
+            v.get("start").and_then(|x| x.as_i64()),
+            v.get("count").and_then(|x| x.as_u64()),
+        ) {
             (Some(start), Some(count)) => Values::Integers {
                 start,
                 count: count as usize,
@@ -713,13 +715,8 @@ impl Sweep {
             .append(true)
             .open(&results)
             .map_err(|e| Error::io(&results, e))?;
-        let end = file
-            .metadata()
-            .map_err(|e| Error::io(&results, e))?
-            .len();
-        let missing: Vec<usize> = (0..total)
-            .filter(|&i| owns(i) && !rows.has(i))
-            .collect();
+        let end = file.metadata().map_err(|e| Error::io(&results, e))?.len();
+        let missing: Vec<usize> = (0..total).filter(|&i| owns(i) && !rows.has(i)).collect();
         let owned = match opts.shard {
             Some(sh) => sh.len(total),
             None => total,
@@ -805,7 +802,11 @@ impl Sweep {
             if rec.len() != header.len() {
                 continue;
             }
-            let Some(i) = rec[0].parse::<usize>().ok().filter(|&i| i < total && owns(i)) else {
+            let Some(i) = rec[0]
+                .parse::<usize>()
+                .ok()
+                .filter(|&i| i < total && owns(i))
+            else {
                 continue;
             };
             let expected: Vec<String> = self.point(i).iter().map(cell).collect();
@@ -1312,7 +1313,10 @@ mod tests {
         }
         fn evaluate(&self, cfg: Result<Config>) -> Vec<String> {
             let s = cfg.map(|c| c.wind.seed).unwrap_or(0);
-            vec![(s * s).to_string(), format!("\"q\",{}", "x".repeat((s % 7) as usize))]
+            vec![
+                (s * s).to_string(),
+                format!("\"q\",{}", "x".repeat((s % 7) as usize)),
+            ]
         }
     }
 
@@ -1327,10 +1331,13 @@ mod tests {
 
     fn without_timing(path: &Path) -> Vec<Vec<String>> {
         let t = Table::read(path).unwrap();
-        t.rows.into_iter().map(|mut r| {
-            r.pop();
-            r
-        }).collect()
+        t.rows
+            .into_iter()
+            .map(|mut r| {
+                r.pop();
+                r
+            })
+            .collect()
     }
 
     #[test]
@@ -1339,8 +1346,13 @@ mod tests {
         assert_eq!(s.checked_len().unwrap(), 3_000_000);
         assert_eq!(s.point(2_999_999)[0], toml::Value::Integer(3_000_004));
         let json = serde_json::to_string(&s.axes).unwrap();
-        assert_eq!(json, r#"[{"key":"wind.seed","values":{"start":5,"count":3000000}}]"#);
-        let back = Values::from_json(&serde_json::from_str::<serde_json::Value>(&json).unwrap()[0]["values"]);
+        assert_eq!(
+            json,
+            r#"[{"key":"wind.seed","values":{"start":5,"count":3000000}}]"#
+        );
+        let back = Values::from_json(
+            &serde_json::from_str::<serde_json::Value>(&json).unwrap()[0]["values"],
+        );
         assert_eq!(back, s.axes[0].values);
         s.check_keys().unwrap();
         // The last value is checked too: past i64 it is no integer at all.
@@ -1385,9 +1397,10 @@ mod tests {
         let resumed = s.run_to_file(&Square, &b, &opts, &|_, _| {}).unwrap();
         assert_eq!(resumed.computed, 2500 - kept.len());
         assert_eq!(without_timing(&resumed.results), reference);
-        assert!(std::fs::read_dir(&b)
+        assert!(std::fs::read_dir(&b).unwrap().all(|e| !e
             .unwrap()
-            .all(|e| !e.unwrap().file_name().to_string_lossy().ends_with(".tmp")));
+            .file_name()
+            .to_string_lossy()
+            .ends_with(".tmp")));
     }
 }
-

@@ -23,7 +23,7 @@ impl SpanwiseFriction {
         for j in 0..strips.n {
             let c = strips.chord[j];
             points.push(Vector3::new(strips.x_le[j] + 0.5 * c, strips.y_c[j], 0.0) - cg_c);
-            k.push(cf * c * strips.dy);
+            k.push(cf * strips.area(j));
         }
         SpanwiseFriction { points, k }
     }

@@ -23,7 +23,7 @@ impl RodDrag {
         let half = 0.5 * strips.dy;
         let mut points = Vec::new();
         let mut k = Vec::new();
-        for &y in &strips.y_c {
+        for y in (0..strips.count).map(|j| strips.middle(j)) {
             let width = ((y + half).min(y1) - (y - half).max(y0)).max(0.0);
             if width > 0.0 {
                 points.push(Vector3::new(rod.x, y, 0.0) - cg_c);
