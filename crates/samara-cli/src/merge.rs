@@ -22,28 +22,30 @@ pub struct MergeArgs {
 /// Runs `samara merge`.
 pub fn merge(args: &MergeArgs) -> anyhow::Result<()> {
     // A study with one sweep per subfolder (fixed-cg) merges subfolder by
-    // subfolder.
-    let subs = if args.dirs[0].join("sweep.json").exists() {
-        vec![None]
-    } else {
-        let mut names: Vec<String> = std::fs::read_dir(&args.dirs[0])
-            .map(|rd| {
-                rd.flatten()
-                    .filter(|e| e.path().join("sweep.json").exists())
-                    .filter_map(|e| e.file_name().to_str().map(str::to_string))
-                    .collect()
-            })
-            .unwrap_or_default();
-        names.sort();
-        if names.is_empty() {
-            return Err(samara::Error::Request(format!(
-                "{}: not a shard folder (no sweep.json)",
-                args.dirs[0].display()
-            ))
-            .into());
-        }
-        names.into_iter().map(Some).collect()
-    };
+    // subfolder; one with a sweep of its own and more in subfolders
+    // (physics: its tip-loss sweep) merges both.
+    let top = args.dirs[0].join("sweep.json").exists();
+    let mut names: Vec<String> = std::fs::read_dir(&args.dirs[0])
+        .map(|rd| {
+            rd.flatten()
+                .filter(|e| e.path().join("sweep.json").exists())
+                .filter_map(|e| e.file_name().to_str().map(str::to_string))
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    if !top && names.is_empty() {
+        return Err(samara::Error::Request(format!(
+            "{}: not a shard folder (no sweep.json)",
+            args.dirs[0].display()
+        ))
+        .into());
+    }
+    let subs: Vec<Option<String>> = top
+        .then_some(None)
+        .into_iter()
+        .chain(names.into_iter().map(Some))
+        .collect();
     for sub in subs {
         let pick = |d: &Path| sub.as_ref().map_or(d.to_path_buf(), |s| d.join(s));
         let dirs: Vec<PathBuf> = args.dirs.iter().map(|d| pick(d)).collect();

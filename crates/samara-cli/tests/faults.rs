@@ -679,11 +679,38 @@ const COMMANDS: &[(&[&str], bool)] = &[
         true,
     ),
     (&["frontier", "--quiet", "--lines", "2"], true),
+    (
+        &[
+            "disperse",
+            "--quiet",
+            "--n",
+            "3",
+            "--set",
+            "release.height=20",
+        ],
+        false,
+    ),
+    (
+        &["optimize", "--vary", "geometry.rod.mass_fraction=0.1:0.3"],
+        false,
+    ),
+    (
+        &[
+            "fit",
+            "--set",
+            "aero.polar=sinusoidal",
+            "--free",
+            "aero.sinusoidal.a,aero.sinusoidal.b,aero.cm",
+            "--measured",
+            "Acer_saccharum",
+        ],
+        false,
+    ),
 ];
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 48,
+        cases: 64,
         rng_seed: proptest::test_runner::RngSeed::Fixed(0x5a3a4a),
         .. ProptestConfig::default()
     })]

@@ -324,3 +324,48 @@ fn the_slurm_example_scripts_shard_and_merge() {
         without_timing(&single.join("results.csv"))
     );
 }
+
+#[test]
+fn a_sharded_study_with_a_sweep_in_a_subfolder_merges_both() {
+    // `study physics` runs its four terms in the folder and the tip-loss
+    // combinations in `tip-loss/`: a merge of its shards keeps both.
+    let root = tempfile::tempdir().unwrap();
+    let d = |n: &str| root.path().join(n);
+    let study = |out: &Path, shard: Option<&str>| {
+        let o = out.to_str().unwrap().to_string();
+        let mut args = vec![
+            "study",
+            "physics",
+            "--quiet",
+            "--no-plots",
+            "--set",
+            "integrator.t_end=3",
+            "--out",
+            &o,
+        ];
+        if let Some(s) = shard {
+            args.extend(["--shard", s]);
+        }
+        let (code, out, err) = samara(&args);
+        assert_eq!(code, 0, "{out}{err}");
+    };
+    study(&d("whole"), None);
+    study(&d("s0"), Some("0/2"));
+    study(&d("s1"), Some("1/2"));
+    let (code, out, err) = samara(&[
+        "merge",
+        "--no-plots",
+        "--out",
+        d("merged").to_str().unwrap(),
+        d("s0").to_str().unwrap(),
+        d("s1").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{out}{err}");
+    for f in ["results.csv", "tip-loss/results.csv"] {
+        assert_eq!(
+            without_timing(&d("merged").join(f)),
+            without_timing(&d("whole").join(f)),
+            "{f}"
+        );
+    }
+}

@@ -235,6 +235,21 @@ def test_disperse_equals_the_cli(cli, tmp_path):
         samara.disperse(samara.Config(), 10)
 
 
+def test_disperse_accuracy_is_the_cli_default_and_reference_flies_the_case(cli, tmp_path):
+    # The CLI's default is `--accuracy fast`, and so is Python's; reference
+    # flies the case's own step and strips and lands within the budget.
+    fast = samara.disperse(_ensemble_cfg(), 12)
+    ref = samara.disperse(_ensemble_cfg(), 12, accuracy="reference")
+    assert fast.attrs["summary"]["accuracy"] == "fast"
+    assert "integrator.dt=0.04" in fast.attrs["summary"]["accuracy_sets"]
+    assert ref.attrs["summary"]["accuracy"] == "reference"
+    assert ref.attrs["summary"]["accuracy_sets"] == []
+    rel = ((fast["distance"] - ref["distance"]).abs() / ref["distance"]).median()
+    assert rel < 1e-3, rel
+    with pytest.raises(samara.ConfigError, match="--accuracy"):
+        samara.disperse(_ensemble_cfg(), 3, accuracy="quick")
+
+
 def test_a_measured_seed_flies_from_python_as_from_the_cli(cli, tmp_path):
     """The README's measured seed (docs/MODEL.md §13): `samara seed` writes
     seed.toml; Python reads it and gets the CLI's numbers, SI included."""

@@ -313,26 +313,28 @@ impl MassProperties {
 
     /// Replaces computed properties by the configured overrides (MODEL §4.5).
     pub fn with_overrides(mut self, cfg: &MassConfig) -> Result<MassProperties> {
+        // Every value set must be in its range, whether or not `inertia`
+        // selects it: a bad value the case ignores is still a mistake.
+        let p = &cfg.principal;
+        for (k, v) in [("I_px", p.i_px), ("I_py", p.i_py), ("I_pz", p.i_pz)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::invalid(
+                    format!("mass.principal.{k}"),
+                    v,
+                    "must be a finite number > 0",
+                ));
+            }
+        }
+        if !p.gamma_deg.is_finite() {
+            return Err(Error::invalid(
+                "mass.principal.gamma_deg",
+                p.gamma_deg,
+                "must be a finite number",
+            ));
+        }
         match cfg.inertia {
             InertiaSource::Geometry => {}
             InertiaSource::Principal => {
-                let p = &cfg.principal;
-                for (k, v) in [("I_px", p.i_px), ("I_py", p.i_py), ("I_pz", p.i_pz)] {
-                    if !(v.is_finite() && v > 0.0) {
-                        return Err(Error::invalid(
-                            format!("mass.principal.{k}"),
-                            v,
-                            "must be a finite number > 0",
-                        ));
-                    }
-                }
-                if !p.gamma_deg.is_finite() {
-                    return Err(Error::invalid(
-                        "mass.principal.gamma_deg",
-                        p.gamma_deg,
-                        "must be a finite number",
-                    ));
-                }
                 check_triangle("mass.principal", [p.i_px, p.i_py, p.i_pz])?;
                 self.inertia_b = Principal::tensor_from(p.i_px, p.i_py, p.i_pz, p.gamma_deg);
                 self.inertia_source = Source::Override;
