@@ -62,6 +62,7 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     if args.jobs == Some(0) {
         return Err(Error::Request("--jobs 0: need at least one thread".into()).into());
     }
+    crate::sweep::warn_above_cores(args.jobs);
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let command = std::env::args().collect::<Vec<_>>().join(" ");
     let request = Ensemble {
@@ -138,6 +139,17 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// A kernel parameter with five significant digits: in decimals from
+/// 0.001 to 100 000, in powers of ten beyond (a 2Dt fit at the edge of
+/// its search has `u` near 1e12, whose decimals mean nothing).
+fn sig(x: f64) -> String {
+    if x != 0.0 && !(1e-3..1e5).contains(&x.abs()) {
+        format!("{x:.4e}")
+    } else {
+        format!("{x:.4}")
+    }
+}
+
 /// The printed summary of an ensemble.
 pub fn summary_text(
     plan: &disperse::Plan,
@@ -171,13 +183,18 @@ pub fn summary_text(
             None => "merged from shards".to_string(),
         }
     );
+    // A point particle has no spin to lose.
+    let tumbled = if particle {
+        String::new()
+    } else {
+        format!("; {:.1} % did not autorotate", 100.0 * s.not_autorotating)
+    };
     say!(
-        "  distance: mean {:.3}, median {:.3}, 90 % {:.3}, 99 % {:.3} [c]; {:.1} % did not autorotate",
+        "  distance: mean {:.3}, median {:.3}, 90 % {:.3}, 99 % {:.3} [c]{tumbled}",
         s.mean,
         s.median,
         s.p90,
         s.p99,
-        100.0 * s.not_autorotating
     );
     if let Some(u) = &cfg.units {
         let m = u.chord_m;
@@ -226,8 +243,8 @@ pub fn summary_text(
     }
     match (&s.wald, &s.lognormal, &s.two_dt) {
         (Some(w), Some(l), Some(d)) => say!(
-            "  fitted: WALD mu {:.4} lambda {:.4} (log L {:.2}); lognormal m {:.4} s {:.4} ({:.2}); 2Dt p {:.4} u {:.4} ({:.2}{})",
-            w.a, w.b, w.log_likelihood, l.a, l.b, l.log_likelihood, d.a, d.b, d.log_likelihood,
+            "  fitted: WALD mu {} lambda {} (log L {:.2}); lognormal m {} s {} ({:.2}); 2Dt p {} u {} ({:.2}{})",
+            sig(w.a), sig(w.b), w.log_likelihood, sig(l.a), sig(l.b), l.log_likelihood, sig(d.a), sig(d.b), d.log_likelihood,
             if d.at_search_bound {
                 "; at the edge of its search: no 2Dt kernel is this narrow"
             } else {
@@ -251,13 +268,28 @@ pub fn summary_text(
     }
     match &s.predicted_wald {
         Some(p) => say!(
-            "  predicted WALD from w_d = {:.4} and the wind: mu {:.4} lambda {:.4} (log L {:.2})",
+            "  predicted WALD from w_d = {:.4} and the wind: mu {} lambda {} (log L {:.2})",
             s.settling_speed.unwrap_or(f64::NAN),
-            p.a,
-            p.b,
+            sig(p.a),
+            sig(p.b),
             p.log_likelihood
         ),
         None => say!("  no WALD prediction (needs turbulence and a steady descent speed)"),
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sig;
+
+    #[test]
+    fn kernel_parameters_print_with_the_digits_they_have() {
+        assert_eq!(sig(1_636_471_160_317.75), "1.6365e12");
+        assert_eq!(sig(1_000_000.5), "1.0000e6");
+        assert_eq!(sig(24_620.773_6), "24620.7736");
+        assert_eq!(sig(0.2031), "0.2031");
+        assert_eq!(sig(0.0), "0.0000");
+        assert_eq!(sig(-2.5e-5), "-2.5000e-5");
+    }
 }

@@ -79,19 +79,25 @@ fn options(r: &SweepRunArgs) -> anyhow::Result<SweepOptions> {
     if r.jobs == Some(0) {
         return Err(samara::Error::Request("--jobs 0: need at least one thread".into()).into());
     }
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    if let Some(j) = r.jobs.filter(|&j| j > cores) {
-        eprintln!(
-            "warning: --jobs {j} is more than the {cores} cores of this machine; \
-             the extra threads only share them"
-        );
-    }
+    warn_above_cores(r.jobs);
     Ok(SweepOptions {
         jobs: r.jobs,
         fresh: r.fresh,
         shard: r.shard.as_deref().map(Shard::parse).transpose()?,
         ..Default::default()
     })
+}
+
+/// Warns (on stderr) when `--jobs` asks for more threads than there are
+/// cores: they would only share them.
+pub fn warn_above_cores(jobs: Option<usize>) {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if let Some(j) = jobs.filter(|&j| j > cores) {
+        eprintln!(
+            "warning: --jobs {j} is more than the {cores} cores of this machine; \
+             the extra threads only share them"
+        );
+    }
 }
 
 /// `-shard-K-of-N` for the default folder of a shard (empty without one).
