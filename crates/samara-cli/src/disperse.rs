@@ -45,7 +45,8 @@ pub struct DisperseArgs {
     #[arg(long)]
     pub seed: Option<u64>,
     /// `fast` (default): AB4 at dt = 0.04 on 16 strips of the Gauss rule,
-    /// wherever the case keeps the default step and strips, measured to
+    /// wherever the case keeps the default step and strips (a measured
+    /// seed keeps its strips), measured to
     /// land within 0.022 % (median) of `reference`, the case's own
     /// integrator and strips, at about a sixth of the cost.
     #[arg(long, default_value = "fast", value_name = "fast|reference")]

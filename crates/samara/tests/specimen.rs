@@ -617,3 +617,19 @@ fn added_mass_and_a_trimmed_wing_follow_the_lever_rule_and_the_area() {
         assert!(e.contains(key), "{e}");
     }
 }
+
+#[test]
+fn the_fast_accuracy_keeps_a_measured_seeds_strips() {
+    // On a polygon the Gauss rule is not (yet) closer to the converged
+    // loads than 100 midpoint strips (Sycamore A: 16 Gauss strips 1.7e-4
+    // from 400 midpoint ones, 100 midpoint strips 6e-5): `--accuracy fast`
+    // takes only the larger step for a measured seed.
+    use samara::studies::disperse::Accuracy;
+    let base = samara::model::library::SEEDS[0].config().unwrap();
+    let (flown, sets) = Accuracy::Fast.apply(&base).unwrap();
+    assert_eq!(sets, vec!["integrator.dt=0.04".to_string()]);
+    assert_eq!((flown.aero.strips, flown.integrator.dt), (100, 0.04));
+    let (flown, sets) = Accuracy::Fast.apply(&samara::Config::default()).unwrap();
+    assert_eq!(sets.len(), 3);
+    assert_eq!(flown.aero.strips, 16);
+}

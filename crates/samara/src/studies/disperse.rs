@@ -609,7 +609,8 @@ pub enum Accuracy {
     Reference,
 }
 
-/// What [`Accuracy::Fast`] sets, where the case keeps the default.
+/// What [`Accuracy::Fast`] sets, where the case keeps the default (the
+/// strips only on the parametric seed).
 pub const FAST_SETTINGS: &[(&str, &str)] = &[
     ("integrator.dt", "0.04"),
     ("aero.strip_rule", "\"gauss\""),
@@ -658,7 +659,12 @@ impl Accuracy {
         let d = Config::default();
         let step =
             cfg.integrator.method == d.integrator.method && cfg.integrator.dt == d.integrator.dt;
-        let strips = cfg.aero.strips == d.aero.strips && cfg.aero.strip_rule == d.aero.strip_rule;
+        // On a measured outline the Gauss rule is not yet better than 100
+        // midpoint strips (the polygon's chord kinks at every vertex and
+        // jumps at the nut's edge): such a seed keeps its strips.
+        let strips = cfg.aero.strips == d.aero.strips
+            && cfg.aero.strip_rule == d.aero.strip_rule
+            && cfg.measured.is_none();
         let sets: Vec<String> = FAST_SETTINGS
             .iter()
             .filter(|(k, _)| {
