@@ -361,19 +361,13 @@ impl Specimen {
     /// the chord. Returns `(y_mid, chord, x_le)` per strip and the width.
     pub fn strips(&self, n: usize) -> (Vec<(f64, f64, f64)>, f64) {
         let (y0, y1) = self.y_range;
-        let dy = (y1 - y0) / n as f64;
-        let out = (0..n)
-            .map(|j| {
+        let (slabs, dy) = self.slabs(y0, y1, n);
+        let out = slabs
+            .into_iter()
+            .enumerate()
+            .map(|(j, (_, chord, x_le))| {
                 let (a, b) = (y0 + j as f64 * dy, y0 + (j + 1) as f64 * dy);
-                let m = PlaneMoments::of_polygon(&outline::clip_slab(&self.outline, a, b))
-                    - PlaneMoments::of_polygon(&outline::clip_slab(&self.nut_part, a, b));
-                let y = 0.5 * (a + b);
-                if m.a <= 1e-14 * dy {
-                    (y, 0.0, 0.0)
-                } else {
-                    let chord = m.a / dy;
-                    (y, chord, m.sx / m.a - 0.5 * chord)
-                }
+                (0.5 * (a + b), chord, x_le)
             })
             .collect();
         (out, dy)

@@ -2,7 +2,7 @@
 //! sweep would have written.
 
 use super::axis::{Axis, Values};
-use super::rows::RowIndex;
+use super::rows::{each_row, RowIndex};
 use super::{point_of, Shard};
 use crate::error::{Error, Result};
 use crate::folder::{FolderKind, FolderLock};
@@ -171,19 +171,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
             )));
         }
         let mut n = 0;
-        let mut rec = csv::StringRecord::new();
-        loop {
-            let start = rdr.position().byte();
-            match rdr.read_record(&mut rec) {
-                Ok(false) => break,
-                Ok(true) => {}
-                Err(e) => return Err(Error::Request(format!("{}: {e}", path.display()))),
-            }
-            let stop = rdr.position().byte();
-            // A truncated last line of a killed shard: it is not finished.
-            if rec.len() != header.len() {
-                continue;
-            }
+        // A truncated last line of a killed shard: it is not finished.
+        each_row(&mut rdr, &path, header.len(), false, |rec, start, len| {
             match rec[0].parse::<usize>() {
                 Ok(i) if i < total && sh.owns(i) => {
                     if !axes.is_empty() {
@@ -215,18 +204,17 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
                     if !rows.has(i) {
                         n += 1;
                     }
-                    rows.set(i, start, (stop - start) as usize);
+                    rows.set(i, start, len);
+                    Ok(())
                 }
-                _ => {
-                    return Err(Error::Request(format!(
-                        "{}: results.csv has a row `{}` that is not a point of shard {}/{count}",
-                        d.display(),
-                        &rec[0],
-                        sh.index
-                    )))
-                }
+                _ => Err(Error::Request(format!(
+                    "{}: results.csv has a row `{}` that is not a point of shard {}/{count}",
+                    d.display(),
+                    &rec[0],
+                    sh.index
+                ))),
             }
-        }
+        })?;
         let owned = sh.len(total);
         if n < owned {
             return Err(Error::Request(format!(

@@ -36,7 +36,7 @@ mod rows;
 
 pub use axis::{Axis, Values};
 pub use merge::{merge, MergeOutcome};
-use rows::{drop_partial_line, RowIndex, CHUNK};
+use rows::{drop_partial_line, each_row, RowIndex, CHUNK};
 
 /// The configuration of one point: the base with the point's values set.
 /// Whole numbers for integer keys are written as integers.
@@ -566,30 +566,14 @@ impl Sweep {
         }
         let total = rows.len();
         let naxes = self.axes.len();
-        let mut rec = csv::StringRecord::new();
-        loop {
-            let start = rdr.position().byte();
-            match rdr.read_record(&mut rec) {
-                Ok(false) => break,
-                Ok(true) => {}
-                Err(e) => match e.kind() {
-                    csv::ErrorKind::Io(_) => {
-                        return Err(Error::Request(format!("{}: {e}", path.display())))
-                    }
-                    // Not text: not a row samara wrote; the rewrite drops it.
-                    _ => continue,
-                },
-            }
-            let stop = rdr.position().byte();
-            if rec.len() != header.len() {
-                continue;
-            }
+        // A row that is not text is not one samara wrote: the rewrite drops it.
+        each_row(&mut rdr, path, header.len(), true, |rec, start, len| {
             let Some(i) = rec[0]
                 .parse::<usize>()
                 .ok()
                 .filter(|&i| i < total && owns(i))
             else {
-                continue;
+                return Ok(());
             };
             let expected: Vec<String> = self.point(i).iter().map(cell).collect();
             let got: Vec<&str> = rec.iter().skip(1).take(naxes).collect();
@@ -601,8 +585,9 @@ impl Sweep {
                     dir.display(),
                 )));
             }
-            rows.set(i, start, (stop - start) as usize);
-        }
+            rows.set(i, start, len);
+            Ok(())
+        })?;
         Ok(true)
     }
 }

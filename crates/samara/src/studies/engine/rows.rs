@@ -120,6 +120,33 @@ impl RowIndex {
     }
 }
 
+/// Calls `f(row, start, length)` for every row of a CSV reader after its
+/// header, with the bytes the row spans in the file. A row with another
+/// number of cells than `width` (the torn last line of a killed run) is
+/// passed over; so, with `skip_unreadable`, is one that is not text.
+pub(super) fn each_row<R: std::io::Read>(
+    rdr: &mut csv::Reader<R>,
+    path: &Path,
+    width: usize,
+    skip_unreadable: bool,
+    mut f: impl FnMut(&csv::StringRecord, u64, usize) -> Result<()>,
+) -> Result<()> {
+    let mut rec = csv::StringRecord::new();
+    loop {
+        let start = rdr.position().byte();
+        match rdr.read_record(&mut rec) {
+            Ok(false) => return Ok(()),
+            Ok(true) => {}
+            Err(e) if skip_unreadable && !matches!(e.kind(), csv::ErrorKind::Io(_)) => continue,
+            Err(e) => return Err(Error::Request(format!("{}: {e}", path.display()))),
+        }
+        let stop = rdr.position().byte();
+        if rec.len() == width {
+            f(&rec, start, (stop - start) as usize)?;
+        }
+    }
+}
+
 /// Cuts a half-written last line (a killed run's) off the end of `path`.
 pub(super) fn drop_partial_line(path: &Path) -> Result<()> {
     use std::io::{Read, Seek, SeekFrom};
