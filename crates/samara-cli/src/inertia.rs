@@ -37,7 +37,9 @@ pub fn run(case: &CaseArgs, json: bool) -> anyhow::Result<()> {
 pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
     use std::fmt::Write;
     let m = &seed.mass;
-    let thesis = cfg.geometry == GeometryConfig::default() && cfg.measured.is_none();
+    let rotor = &seed.geometry.rotor;
+    let thesis =
+        cfg.geometry == GeometryConfig::default() && cfg.measured.is_none() && rotor.is_single();
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -55,8 +57,18 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
         source_name(m.inertia_source),
         source_name(m.cg_source)
     );
+    if !rotor.is_single() {
+        let _ = writeln!(
+            s,
+            "rotor: {} wing(s), dihedral {} deg (MODEL §14): the nut once, the rest of the seed once per wing",
+            rotor.wings,
+            samara::table::fmt_f64(rotor.dihedral.to_degrees())
+        );
+    }
     let _ = writeln!(s);
     let row = |s: &mut String, name: &str, ours: f64, theirs: Option<f64>| {
+        // A value that rounds to zero prints as 0, not -0.
+        let ours = if ours.abs() < 5e-8 { 0.0 } else { ours };
         let _ = match theirs {
             Some(t) if thesis => {
                 writeln!(s, "  {name:<22} {ours:>12.7} {t:>12.4} {:>+12.7}", ours - t)
@@ -97,6 +109,9 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
     row(&mut s, "V_s (volume)", m.volume, None);
     row(&mut s, "x_G", m.cg_c.x, Some(table_2_1::CG[0]));
     row(&mut s, "y_G", m.cg_c.y, Some(table_2_1::CG[1]));
+    if m.cg_c.z != 0.0 {
+        row(&mut s, "z_G", m.cg_c.z, None);
+    }
     row(
         &mut s,
         "I_px (chordwise)",
@@ -121,7 +136,7 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
         m.principal.gamma_deg,
         Some(table_2_2::GAMMA_DEG),
     );
-    if seed.geometry.specimen.is_none() {
+    if seed.geometry.specimen.is_none() && rotor.is_single() {
         row(
             &mut s,
             "Norberg (x_G + r_n)/c",
@@ -134,13 +149,14 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
         s,
         "  inertia tensor about G, B axes (I_xy = -integral of x y dm):"
     );
+    let z = |v: f64| if v.abs() < 5e-9 { 0.0 } else { v };
     for i in 0..3 {
         let _ = writeln!(
             s,
             "    [{:>12.8} {:>12.8} {:>12.8}]",
-            m.inertia_b[(i, 0)],
-            m.inertia_b[(i, 1)],
-            m.inertia_b[(i, 2)]
+            z(m.inertia_b[(i, 0)]),
+            z(m.inertia_b[(i, 1)]),
+            z(m.inertia_b[(i, 2)])
         );
     }
     if thesis {

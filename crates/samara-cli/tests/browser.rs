@@ -267,7 +267,20 @@ fn the_flight_viewer_plays_offline_in_headless_chromium() {
     // The autorotating default and the tumbling thesis-geometry seed both
     // play to the end (10x, on virtual time).
     let tumbling = run_folder(dir.path(), "tumbling", &["--preset", "thesis-geometry"]);
-    for r in [&run, &tumbling] {
+    // A rotor of two coned wings: every wing drawn, turned into place.
+    let rotor = run_folder(
+        dir.path(),
+        "rotor",
+        &[
+            "--preset",
+            "thesis-geometry",
+            "--set",
+            "rotor.wings=2",
+            "--set",
+            "rotor.dihedral_deg=15",
+        ],
+    );
+    for r in [&run, &tumbling, &rotor] {
         let dom = browser(
             &exe,
             &profile,

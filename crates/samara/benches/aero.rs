@@ -78,7 +78,30 @@ fn bench_loads(c: &mut Criterion) {
         });
     }
     group.finish();
+    // Rotors (MODEL §14): the same 100-strip wing, narrow at the root, once,
+    // twice and three times about the nut; a load should cost N wings.
+    let mut group = c.benchmark_group("rotor_loads_n100");
+    for n in 1..=3 {
+        let cfg =
+            Config::from_toml_str(&format!("{NARROW}\n[rotor]\nwings = {n}\n"), None).unwrap();
+        let seed = Seed::from_config(&cfg).unwrap();
+        group.bench_function(format!("wings_{n}"), |b| {
+            b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
+        });
+    }
+    group.finish();
 }
+
+/// A synthetic wing narrow at the root (tests/rotor.rs): up to four fit.
+const NARROW: &str = r#"
+[measured]
+outline_mm = [[-1.5, 0], [1.5, 0], [1.5, 2], [1, 3.5], [4, 12], [4, 25], [2, 30], [-1, 30], [-1, 3.5], [-1.5, 2]]
+mass_mg = 50
+nut_length_mm = 3
+nut_width_mm = 3
+nut_thickness_mm = 2
+nut_mass_mg = 30
+"#;
 
 criterion_group!(benches, bench_loads);
 criterion_main!(benches);

@@ -86,7 +86,30 @@ fn the_exported_seed_is_the_runs_geometry() {
         );
         assert_eq!(g["rod"]["x"].as_f64(), Some(rod.x));
         assert_eq!(g["cg_c"][0].as_f64(), Some(seed.mass.cg_c.x));
+        assert!(g.get("wings").is_none(), "one wing needs no rotations");
     }
+}
+
+#[test]
+fn a_rotor_exports_each_wing_turned_about_the_nut() {
+    let cfg = Config::preset("thesis-geometry")
+        .unwrap()
+        .with_overrides(&["rotor.wings=2", "rotor.dihedral_deg=15"])
+        .unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    run_into(&dir, &cfg);
+    let data = viewer::run_data(&dir).unwrap();
+    let wings = data["geometry"]["wings"].as_array().unwrap();
+    assert_eq!(wings.len(), 2);
+    // Each wing's span (the rotation's second column) rises by the
+    // dihedral; the second points the other way about the nut's axis.
+    let span = |w: &Value| [0, 1, 2].map(|i| w[i][1].as_f64().unwrap());
+    let d = 15f64.to_radians();
+    let (s0, s1) = (span(&wings[0]), span(&wings[1]));
+    assert!((s0[1] - d.cos()).abs() < 1e-15 && (s0[2] - d.sin()).abs() < 1e-15);
+    assert!((s1[1] + d.cos()).abs() < 1e-15 && (s1[2] - d.sin()).abs() < 1e-15);
+    assert!(s0[0].abs() < 1e-15 && s1[0].abs() < 1e-15);
 }
 
 #[test]

@@ -15,6 +15,7 @@ pub fn is_integer_key(key: &str) -> bool {
             | "analysis.average_revolutions"
             | "analysis.judge_revolutions"
             | "wind.seed"
+            | "rotor.wings"
     )
 }
 

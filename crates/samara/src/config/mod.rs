@@ -75,6 +75,10 @@ pub struct Config {
     pub fluid: FluidConfig,
     /// Blade-element aerodynamics (`[aero]`).
     pub aero: AeroConfig,
+    /// Several wings about the nut (`[rotor]`); one flat wing by default,
+    /// and then not written out.
+    #[serde(skip_serializing_if = "RotorConfig::is_single")]
+    pub rotor: RotorConfig,
     /// Initial conditions (`[initial]`).
     pub initial: InitialConfig,
     /// Time integration (`[integrator]`).
@@ -109,6 +113,7 @@ impl Config {
             mass: MassConfig::default(),
             fluid: FluidConfig::default(),
             aero: AeroConfig::default(),
+            rotor: RotorConfig::default(),
             initial: InitialConfig::default(),
             integrator: IntegratorConfig::default(),
             analysis: AnalysisConfig::default(),

@@ -720,3 +720,32 @@ pub struct ReleaseConfig {
     /// ensemble member, from `wind.seed`. Default false.
     pub random_attitude: bool,
 }
+
+/// `[rotor]`: several wings about the nut (MODEL §14). The default, one
+/// flat wing, is the seed of MODEL §3–§13 and is not written out.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RotorConfig {
+    /// Number of identical wings `N`, spaced evenly about the nut's axis
+    /// (1–8). Default 1.
+    pub wings: u64,
+    /// Dihedral of every wing about its root line [deg], positive with the
+    /// tips raised toward `+z_C` (the wing's upper side). Default 0.
+    pub dihedral_deg: f64,
+}
+
+impl Default for RotorConfig {
+    fn default() -> Self {
+        RotorConfig {
+            wings: 1,
+            dihedral_deg: 0.0,
+        }
+    }
+}
+
+impl RotorConfig {
+    /// One flat wing: the default, left out of a written configuration.
+    pub fn is_single(&self) -> bool {
+        self.wings == 1 && self.dihedral_deg == 0.0
+    }
+}

@@ -25,6 +25,12 @@ pub fn grid_step_count(t0: f64, t_end: f64, dt: f64) -> f64 {
 /// Most strips a seed may have (a guard against typos; 100 is the default).
 pub const MAX_STRIPS: usize = 100_000;
 
+/// Most wings a rotor may have (MODEL §14).
+pub const MAX_WINGS: usize = 8;
+
+/// Largest dihedral accepted [deg]: at ±90° every wing stands on the axis.
+pub const MAX_DIHEDRAL_DEG: f64 = 80.0;
+
 fn finite(key: &str, v: f64) -> Result<()> {
     if v.is_finite() {
         Ok(())
@@ -219,6 +225,7 @@ impl Config {
         }
         positive("fluid.density_ratio", self.fluid.density_ratio)?;
         self.aero.validate()?;
+        self.rotor.validate()?;
         self.initial.validate()?;
         self.integrator.validate()?;
         self.analysis.validate()?;
@@ -335,6 +342,31 @@ impl Config {
                     "needs wind.u_star > 0 or all of wind.sigma_u, sigma_v, sigma_w",
                 ));
             }
+        }
+        Ok(())
+    }
+}
+
+impl RotorConfig {
+    /// `rotor.wings` in 1..=8, `rotor.dihedral_deg` within ±80.
+    pub fn validate(&self) -> Result<()> {
+        let max = MAX_WINGS as u64;
+        if !(1..=max).contains(&self.wings) {
+            return Err(Error::invalid(
+                "rotor.wings",
+                self.wings,
+                format!("must be in 1..={max}"),
+            ));
+        }
+        let d = MAX_DIHEDRAL_DEG;
+        if !(self.dihedral_deg.is_finite() && self.dihedral_deg.abs() <= d) {
+            return Err(Error::invalid(
+                "rotor.dihedral_deg",
+                self.dihedral_deg,
+                format!(
+                    "must be a finite number in -{d}..={d} (at 90 every wing stands on the axis)"
+                ),
+            ));
         }
         Ok(())
     }

@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::model::geometry::Geometry;
 use crate::model::polar::{Polar, PolarEval};
 use crate::model::terms::{InflowState, Terms, TipLoss};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// Largest strip count accepted.
 pub use crate::config::MAX_STRIPS;
@@ -365,6 +365,18 @@ pub struct Aero {
     pub wing: bool,
     /// The optional terms of MODEL §11.
     pub terms: Terms,
+    /// A rotor's wings (MODEL §14), whose strips are then measured from the
+    /// nut centre in each wing's own frame; `None` for one flat wing.
+    pub wings: Option<Wings>,
+}
+
+/// Where the copies of the wing sit, as the loads need it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wings {
+    /// Each wing's axes (chord, span, normal) as columns, in B.
+    pub axes: Vec<Matrix3<f64>>,
+    /// The nut centre relative to G, in B [c].
+    pub hub: Vector3<f64>,
 }
 
 /// Dispatches a strip loop on the polar type, so each is monomorphised.
@@ -382,7 +394,16 @@ macro_rules! with_polar {
 impl Aero {
     /// Builds strips, polar and terms from the configuration.
     pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, cfg: &AeroConfig) -> Result<Aero> {
-        let strips = Strips::with_rule(geo, cg_c, cfg.strips, cfg.strip_rule)?;
+        let (wings, origin) = if geo.rotor.is_single() {
+            (None, *cg_c)
+        } else {
+            let w = Wings {
+                axes: geo.rotor.axes.clone(),
+                hub: -cg_c,
+            };
+            (Some(w), Vector3::zeros())
+        };
+        let strips = Strips::with_rule(geo, &origin, cfg.strips, cfg.strip_rule)?;
         let terms = Terms::new(geo, cg_c, &strips, cfg);
         Ok(Aero {
             strips,
@@ -390,6 +411,7 @@ impl Aero {
             enabled: cfg.enabled,
             wing: true,
             terms,
+            wings,
         })
     }
 
@@ -405,6 +427,9 @@ impl Aero {
     ) -> Loads {
         if !self.enabled {
             return Loads::default();
+        }
+        if let Some(wings) = &self.wings {
+            return self.rotor_loads(wings, u_b, omega_b, None);
         }
         if !self.terms.any() {
             return if self.wing {
@@ -430,7 +455,51 @@ impl Aero {
             self.blank_details(out);
             return (Loads::default(), None);
         }
+        if let Some(wings) = &self.wings {
+            return (self.rotor_loads(wings, u_b, omega_b, Some(out)), None);
+        }
         self.with_terms(u_b, omega_b, down_b, Some(out))
+    }
+
+    /// The loads of a rotor (MODEL §14.3): each wing's strips in its own
+    /// frame, at the motion of the nut centre turned into it, summed about
+    /// G in B; the nut's drag once. Details are wing 0's.
+    fn rotor_loads(
+        &self,
+        wings: &Wings,
+        u: &Vector3<f64>,
+        w: &Vector3<f64>,
+        mut detail: Option<&mut Vec<StripDetail>>,
+    ) -> Loads {
+        let mut total = Loads::default();
+        if self.wing {
+            let u_hub = u + w.cross(&wings.hub);
+            for (k, r) in wings.axes.iter().enumerate() {
+                let (uk, wk) = (r.tr_mul(&u_hub), r.tr_mul(w));
+                let l = match (k, detail.as_deref_mut()) {
+                    (0, Some(d)) => {
+                        d.clear();
+                        with_polar!(&self.polar, p => accumulate(&self.strips, p, &uk, &wk, None, Some(d)))
+                    }
+                    _ => self.wing_loads(&uk, &wk, None),
+                };
+                let f = r * l.force;
+                total.force += f;
+                total.moment += r * l.moment + wings.hub.cross(&f);
+            }
+            if let Some(d) = detail {
+                for s in d.iter_mut() {
+                    s.force = wings.axes[0] * s.force;
+                }
+            }
+        } else if let Some(d) = detail {
+            d.clear();
+            self.blank_details(d);
+        }
+        if let Some(n) = &self.terms.nut {
+            n.add(u, w, &mut total);
+        }
+        total
     }
 
     /// Details of strips that carry no load.

@@ -62,6 +62,9 @@ pub struct Geometry {
     /// The measured seed whose outline this planform is, if it is one
     /// (MODEL §13); the fields above are then its nut, span and vein.
     pub specimen: Option<std::sync::Arc<Specimen>>,
+    /// How many copies of this wing the seed has and where each sits
+    /// (MODEL §14); one flat wing unless `[rotor]` says otherwise.
+    pub rotor: crate::model::rotor::Rotor,
 }
 
 fn check_finite(key: &str, v: f64) -> Result<()> {
@@ -141,6 +144,7 @@ impl Geometry {
             nut_density_ratio: cfg.nut_density_ratio,
             rod: None,
             specimen: None,
+            rotor: Default::default(),
         };
         let rc = &cfg.rod;
         if rc.enabled {
@@ -204,6 +208,7 @@ impl Geometry {
             nut_density_ratio: sp.masses_kg[1] / nut_volume / rho_s,
             rod,
             specimen: Some(std::sync::Arc::new(sp)),
+            rotor: Default::default(),
         }
     }
 

@@ -3,7 +3,8 @@
 //! [`geometry`] (the parametric planform, validated) → [`mass`] (exact mass
 //! properties) → [`aero`] (blade-element strips over a [`polar`], plus the
 //! optional [`terms`] of MODEL §11) are built once, in that order, into a
-//! [`seed::Seed`]. [`smooth_polar`] is the full-circle polar without jumps;
+//! [`seed::Seed`]; [`rotor`] repeats the wing about the nut for seeds of
+//! several wings (MODEL §14). [`smooth_polar`] is the full-circle polar without jumps;
 //! [`lanes`] is the group of strips the hot loop computes on at once;
 //! [`thesis`] and [`measured`] hold the published values the reports
 //! compare against; [`library`] the seeds of known morphology, with what
@@ -19,6 +20,7 @@ pub mod library;
 pub mod mass;
 pub mod measured;
 pub mod polar;
+pub mod rotor;
 pub mod seed;
 pub mod smooth_polar;
 pub mod specimen;

@@ -31,9 +31,10 @@ pub struct Seed {
     pub inertia_dyn: Matrix3<f64>,
     /// Its inverse.
     pub inertia_dyn_inv: Matrix3<f64>,
-    /// Distance from G to the wing tip `r_t` [c].
+    /// Distance from G to the wing tip `r_t` [c] (wing 0's, on a rotor).
     pub tip_radius: f64,
-    /// Reference area of the coefficients, the wing area `S` [c²].
+    /// Reference area of the coefficients, the wing area `S` [c²] (of
+    /// every wing, on a rotor).
     pub ref_area: f64,
 }
 
@@ -69,6 +70,11 @@ impl Seed {
                 (geometry, mass, cfg.fluid.density_ratio)
             }
         };
+        // MODEL §14: the wing repeated about the nut, its mass with it.
+        let mut geometry = geometry;
+        geometry.rotor = crate::model::rotor::Rotor::new(&cfg.rotor)?;
+        geometry.rotor.check_fit(&geometry, &cfg.aero)?;
+        let mass = geometry.rotor.mass(&geometry, mass)?;
         let aero = Aero::new(&geometry, &mass.cg_c, &cfg.aero)?;
         // Each value may be in range and their product still overflow (a
         // density of 1e300): a seed whose mass properties are not finite
@@ -111,9 +117,17 @@ impl Seed {
         let inertia_dyn = rho * mass.inertia_b;
         // Overrides are validated positive definite, so the inverse exists.
         let inertia_dyn_inv = inertia_dyn.try_inverse().unwrap_or_else(Matrix3::zeros);
-        let (tx, ty) = geometry.tip();
-        let tip_radius = (Vector3::new(tx, ty, 0.0) - mass.cg_c).norm();
-        let ref_area = geometry.wing_area();
+        let tip_radius = if geometry.rotor.is_single() {
+            let (tx, ty) = geometry.tip();
+            (Vector3::new(tx, ty, 0.0) - mass.cg_c).norm()
+        } else {
+            geometry
+                .rotor
+                .tip_from_cg(geometry.tip(), &mass.cg_c)
+                .norm()
+        };
+        // The coefficients of a rotor are on the area of all its wings.
+        let ref_area = geometry.wing_area() * geometry.rotor.wings as f64;
         Seed {
             geometry,
             mass,
@@ -134,6 +148,13 @@ impl Seed {
     pub fn inertia_json(&self, cfg: &Config) -> serde_json::Value {
         let mut v = serde_json::to_value(self.mass.report(self.geometry.r_n))
             .expect("the mass report serialises");
+        let r = &self.geometry.rotor;
+        if !r.is_single() {
+            v["rotor"] = serde_json::json!({
+                "wings": r.wings,
+                "dihedral_deg": r.dihedral.to_degrees(),
+            });
+        }
         if let Some(sp) = &self.geometry.specimen {
             let u = cfg.units.clone().unwrap_or_default();
             v["si"] = serde_json::to_value(sp.morphology(u.fluid_density, u.g))

@@ -57,8 +57,24 @@ const EXACT: &[&str] = &["t", "w_d", "omega", "beta_deg", "theta_deg"];
 
 /// The seed's geometry as the page draws it, in the seed frame C [c]:
 /// the planform outline (leading edge, then the trailing edge back to the
-/// root), the nut's centre and semi-axes, the rod, and the CG.
+/// root), the nut's centre and semi-axes, the rod, the CG, and for a
+/// rotor the rotation of each wing.
 pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
+    let mut v = one_wing_geometry(g, cg_c);
+    if !g.rotor.is_single() {
+        // A rotor (MODEL §14): the page turns the wing and its rod into
+        // place for each of these rotations (rows, C axes).
+        let rows = |m: &nalgebra::Matrix3<f64>| {
+            (0..3)
+                .map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
+                .collect::<Vec<_>>()
+        };
+        v["wings"] = json!(g.rotor.axes.iter().map(rows).collect::<Vec<_>>());
+    }
+    v
+}
+
+fn one_wing_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
     if let Some(sp) = &g.specimen {
         // A measured seed: its own outline (nut included) and nut.
         return json!({

@@ -163,12 +163,22 @@ impl Equilibrium {
         let u = Vector3::new(x[0], x[1], x[2]);
         let w = -x[3] * g;
         let w_d = g.dot(&u);
+        // A rotor's coning and pitch are wing 0's (MODEL §14).
+        let (beta, theta) = match seed.geometry.rotor.reading_axes() {
+            Some(a) => crate::model::rotor::coning_and_pitch(
+                &a.column(0).into(),
+                &a.column(1).into(),
+                &a.column(2).into(),
+                &g,
+            ),
+            None => (x[4], x[5]),
+        };
         Quantities {
             w_d,
             omega: x[3],
             lambda: seed.tip_radius * x[3] / w_d,
-            beta_deg: x[4].to_degrees(),
-            theta_deg: x[5].to_degrees(),
+            beta_deg: beta.to_degrees(),
+            theta_deg: theta.to_degrees(),
             r_gyration: w.cross(&u).norm() / w.norm_squared().max(1e-300),
             u_body: [u.x, u.y, u.z],
         }

@@ -89,7 +89,12 @@ impl Flight {
         psi: &mut PsiUnwrap,
     ) -> Flight {
         let r = state.rotation();
-        let (i_b, j_b, k_b) = (r.column(0), r.column(1), r.column(2));
+        // A rotor's coning, pitch and precession are wing 0's (MODEL §14).
+        let wing = seed.geometry.rotor.reading_axes().map(|a| r * a);
+        let (i_b, j_b, k_b) = match &wing {
+            Some(m) => (m.column(0), m.column(1), m.column(2)),
+            None => (r.column(0), r.column(1), r.column(2)),
+        };
         let omega_lab = r * state.omega_body;
         let w_d = state.u_lab.z;
         let omega = -omega_lab.z;
@@ -107,8 +112,13 @@ impl Flight {
         } else {
             (None, None)
         };
-        let (tx, ty) = seed.geometry.tip();
-        let tip_lab = state.x_lab + r * (Vector3::new(tx, ty, 0.0) - seed.mass.cg_c);
+        let tip = seed.geometry.tip();
+        let tip_lab = state.x_lab
+            + r * if wing.is_some() {
+                seed.geometry.rotor.tip_from_cg(tip, &seed.mass.cg_c)
+            } else {
+                Vector3::new(tip.0, tip.1, 0.0) - seed.mass.cg_c
+            };
         Flight {
             t,
             state: *state,

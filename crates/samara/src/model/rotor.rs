@@ -1,0 +1,317 @@
+//! Rotors of several wings (MODEL §14): `N` identical copies of one wing
+//! turned about the nut's axis `z_C` by `2πk/N`, each raised out of the
+//! wing plane by a dihedral `δ` about its own root line (`x_C` turned with
+//! it). The wing itself — its outline, strips and polar — stays the
+//! single-wing seed's in the wing's own frame; a rotor is only the set of
+//! rigid turns that place the copies, so its mass and its loads are sums of
+//! one wing's, turned. `N = 1, δ = 0` is the single wing, and every path
+//! then takes the single-wing code unchanged (bit for bit).
+//!
+//! All turns are about lines through the nut centre (the C origin), so a
+//! wing's mass moments about the origin turn as `R I Rᵀ` with no shift.
+
+use crate::config::{AeroConfig, InflowKind, RotorConfig};
+use crate::error::{Error, Result};
+use crate::model::geometry::Geometry;
+use crate::model::mass::{MassProperties, Part, Principal};
+use nalgebra::{Matrix3, Vector3};
+use std::f64::consts::PI;
+
+pub use crate::config::{MAX_DIHEDRAL_DEG, MAX_WINGS};
+
+/// The wings of a seed and where each sits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rotor {
+    /// Number of wings `N`.
+    pub wings: usize,
+    /// Dihedral `δ` [rad], positive with the tips raised toward `+z_C`.
+    pub dihedral: f64,
+    /// Each wing's axes (chord, span, normal) as the columns of a rotation,
+    /// in C axes (which are B's).
+    pub axes: Vec<Matrix3<f64>>,
+}
+
+impl Default for Rotor {
+    fn default() -> Self {
+        Rotor::single()
+    }
+}
+
+impl Rotor {
+    /// The single flat wing of MODEL §3.
+    pub fn single() -> Rotor {
+        Rotor {
+            wings: 1,
+            dihedral: 0.0,
+            axes: vec![Matrix3::identity()],
+        }
+    }
+
+    /// The rotor of a configuration (its own ranges; how it fits the wing
+    /// is [`Rotor::check_fit`]).
+    pub fn new(cfg: &RotorConfig) -> Result<Rotor> {
+        cfg.validate()?;
+        let n = cfg.wings as usize;
+        let d = cfg.dihedral_deg.to_radians();
+        let (sd, cd) = d.sin_cos();
+        let raise = Matrix3::new(1.0, 0.0, 0.0, 0.0, cd, -sd, 0.0, sd, cd);
+        let axes = (0..n)
+            .map(|k| {
+                if k == 0 {
+                    return raise;
+                }
+                let (s, c) = (2.0 * PI * k as f64 / n as f64).sin_cos();
+                Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0) * raise
+            })
+            .collect();
+        Ok(Rotor {
+            wings: n,
+            dihedral: d,
+            axes,
+        })
+    }
+
+    /// Whether this is the single flat wing, which every path flies with
+    /// the single-wing code.
+    pub fn is_single(&self) -> bool {
+        self.wings == 1 && self.dihedral == 0.0
+    }
+
+    /// The axes of wing 0 in B when they are not B's own: the frame in
+    /// which MODEL §7's coning and pitch are read for a rotor.
+    pub fn reading_axes(&self) -> Option<Matrix3<f64>> {
+        (!self.is_single()).then(|| self.axes[0])
+    }
+
+    /// Refuses wings that overlap each other, and the optional terms of
+    /// MODEL §11 that are laid out for one flat wing.
+    pub fn check_fit(&self, geo: &Geometry, aero: &AeroConfig) -> Result<()> {
+        if self.is_single() {
+            return Ok(());
+        }
+        let refuse = |key: &str, value: String| {
+            Err(Error::invalid(
+                key,
+                value,
+                format!(
+                    "is laid out for one flat wing and is not yet available for a rotor \
+                     (rotor.wings = {}, rotor.dihedral_deg = {}); set it off, or fly one flat wing",
+                    self.wings,
+                    crate::table::fmt_f64(self.dihedral.to_degrees())
+                ),
+            ))
+        };
+        if aero.inflow == InflowKind::Momentum {
+            return refuse("aero.inflow", "\"momentum\"".into());
+        }
+        if aero.spanwise_friction {
+            return refuse("aero.spanwise_friction", "true".into());
+        }
+        if aero.rod_drag && geo.rod.is_some() {
+            return refuse("aero.rod_drag", "true".into());
+        }
+        if self.wings >= 2 {
+            let width = angular_width(geo);
+            let room = 2.0 * PI / self.wings as f64;
+            if width > room + 1e-9 {
+                return Err(Error::invalid(
+                    "rotor.wings",
+                    self.wings,
+                    format!(
+                        "the wings overlap: outside the nut each wing spans {:.1} deg about the \
+                         nut's axis, and {} wings leave {:.1} deg each (at most {} fit; a wing \
+                         narrower at the root, from [measured], fits more)",
+                        width.to_degrees(),
+                        self.wings,
+                        room.to_degrees(),
+                        ((2.0 * PI / width) + 1e-9).floor().max(1.0)
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The mass properties of the whole rotor from those of the single-wing
+    /// seed (with its overrides): the nut once, the rest — the wing, its
+    /// rod or vein — once per wing, turned (MODEL §14.2).
+    pub fn mass(&self, geo: &Geometry, one: MassProperties) -> Result<MassProperties> {
+        if self.is_single() {
+            return Ok(one);
+        }
+        let nut = nut_part(geo, one.m_nut);
+        let wing = Part {
+            mass: one.m_total - one.m_nut,
+            first: one.m_total * one.cg_c,
+            inertia_o: one.inertia_c - nut.inertia_o,
+        };
+        if wing.mass.is_nan() || wing.mass <= 0.0 {
+            return Err(Error::invalid(
+                "mass.total",
+                one.m_total,
+                format!(
+                    "leaves no mass for the wings of the rotor (the nut alone is {})",
+                    crate::table::fmt_f64(one.m_nut)
+                ),
+            ));
+        }
+        let mut parts = vec![nut];
+        parts.extend(self.axes.iter().map(|r| Part {
+            mass: wing.mass,
+            first: r * wing.first,
+            inertia_o: r * wing.inertia_o * r.transpose(),
+        }));
+        let (m_total, cg, inertia_c, inertia_b) = Part::assemble(&parts);
+        let n = self.wings as f64;
+        Ok(MassProperties {
+            m_wing_quarter: n * one.m_wing_quarter,
+            m_wing_trapezium: n * one.m_wing_trapezium,
+            m_rod: n * one.m_rod,
+            // The seed's material is uniform in density: its volume grows
+            // with its mass.
+            volume: one.volume * m_total / one.m_total,
+            m_total,
+            cg_c: cg,
+            inertia_b,
+            inertia_c,
+            principal: Principal::of(&inertia_b),
+            ..one
+        })
+    }
+
+    /// Wing 0's tip in B, from the tip `(tx, ty)` of the wing in its own
+    /// frame and the CG `cg_c`.
+    pub fn tip_from_cg(&self, tip: (f64, f64), cg_c: &Vector3<f64>) -> Vector3<f64> {
+        self.axes[0] * Vector3::new(tip.0, tip.1, 0.0) - cg_c
+    }
+}
+
+/// The nut as a part: an ellipsoid at the C origin with the geometry's
+/// semi-axes.
+fn nut_part(geo: &Geometry, m: f64) -> Part {
+    let [a, b, c] = geo.nut_axes();
+    Part {
+        mass: m,
+        first: Vector3::zeros(),
+        inertia_o: Matrix3::from_diagonal(&Vector3::new(
+            m * (b * b + c * c) / 5.0,
+            m * (a * a + c * c) / 5.0,
+            m * (a * a + b * b) / 5.0,
+        )),
+    }
+}
+
+/// The angle one wing spans about the nut's axis outside the nut (the
+/// box of its in-plane semi-axes): on each straight edge of the outline the
+/// azimuth is monotonic, so its extremes are at the ends of the parts of
+/// the edge outside the box.
+fn angular_width(geo: &Geometry) -> f64 {
+    let [a, b, _] = geo.nut_axes();
+    let outline: Vec<[f64; 2]> = match &geo.specimen {
+        Some(sp) => sp.outline.clone(),
+        None => {
+            let k = 400;
+            let ys = (0..=k).map(|i| geo.b * i as f64 / k as f64);
+            let le = ys.clone().map(|y| [geo.x_le(), y]);
+            let te: Vec<[f64; 2]> = ys.map(|y| [geo.x_te(y), y]).collect();
+            le.chain(te.into_iter().rev()).collect()
+        }
+    };
+    // The box's own edges belong to the nut (an outline traced round it).
+    let inside = |x: f64, y: f64| x.abs() <= a * (1.0 + 1e-12) && y.abs() <= b * (1.0 + 1e-12);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let m = outline.len();
+    for i in 0..m {
+        let (p, q) = (outline[i], outline[(i + 1) % m]);
+        let at = |t: f64| (p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]));
+        // Where the edge crosses the box's four lines.
+        let mut ts = vec![0.0, 1.0];
+        for (p0, d, c) in [
+            (p[0], q[0] - p[0], a),
+            (p[0], q[0] - p[0], -a),
+            (p[1], q[1] - p[1], b),
+            (p[1], q[1] - p[1], -b),
+        ] {
+            if d != 0.0 {
+                let t = (c - p0) / d;
+                if t > 0.0 && t < 1.0 {
+                    ts.push(t);
+                }
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        for w in ts.windows(2) {
+            let (mx, my) = at(0.5 * (w[0] + w[1]));
+            if inside(mx, my) {
+                continue;
+            }
+            for t in [w[0], w[1]] {
+                let (x, y) = at(t);
+                let phi = x.atan2(y);
+                lo = lo.min(phi);
+                hi = hi.max(phi);
+            }
+        }
+    }
+    if hi >= lo {
+        hi - lo
+    } else {
+        0.0
+    }
+}
+
+/// MODEL §7's coning and pitch read on the axes `i, j, k` (chord, span,
+/// normal) of one wing, with `down` the unit vertical, all in one frame.
+pub fn coning_and_pitch(
+    i: &Vector3<f64>,
+    j: &Vector3<f64>,
+    k: &Vector3<f64>,
+    down: &Vector3<f64>,
+) -> (f64, f64) {
+    let beta = (-j.dot(down)).clamp(-1.0, 1.0).asin();
+    let e = down.cross(j);
+    let theta = e.dot(k).atan2(e.dot(i));
+    (beta, theta)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_wing_is_a_rotation_and_wing_zero_carries_the_dihedral() {
+        let r = Rotor::new(&RotorConfig {
+            wings: 3,
+            dihedral_deg: 20.0,
+        })
+        .unwrap();
+        for a in &r.axes {
+            assert!((a.transpose() * a - Matrix3::identity()).norm() < 1e-14);
+            assert!((a.determinant() - 1.0).abs() < 1e-14);
+            // Every span is raised by the same dihedral.
+            assert!((a.column(1).z - 20f64.to_radians().sin()).abs() < 1e-15);
+        }
+        // Wing 1's span is wing 0's turned by 120° about z.
+        let s0 = r.axes[0].column(1);
+        let s1 = r.axes[1].column(1);
+        let cos = (s0.x * s1.x + s0.y * s1.y) / (s0.xy().norm() * s1.xy().norm());
+        assert!((cos - (2.0 * PI / 3.0).cos()).abs() < 1e-14);
+        assert!(Rotor::single().is_single());
+    }
+
+    #[test]
+    fn coning_and_pitch_agree_with_the_single_wing_reading() {
+        // A wing tilted tip-up by 10° and nose-up by 5°, read in a lab frame
+        // with z down.
+        let (b, t) = (10f64.to_radians(), 5f64.to_radians());
+        let j = Vector3::new(0.0, b.cos(), -b.sin());
+        let i0 = Vector3::new(1.0, 0.0, 0.0);
+        let k0 = i0.cross(&j);
+        // Nose-up: the chord turned about the span, TE below LE.
+        let i = i0 * t.cos() + k0 * t.sin();
+        let k = i.cross(&j);
+        let (beta, theta) = coning_and_pitch(&i, &j, &k, &Vector3::z());
+        assert!((beta - b).abs() < 1e-14, "{beta}");
+        assert!((theta.abs() - t).abs() < 1e-14, "{theta}");
+    }
+}

@@ -1,0 +1,346 @@
+//! Rotors of several wings (MODEL §14) against exact checks and a second
+//! computation written here.
+//!
+//! Sources: MODEL §14.4's exact checks — the CG on the nut's axis for
+//! `N ≥ 2`, transverse isotropy `I_xx = I_yy` for `N ≥ 3`, a non-spinning
+//! fall under a drag-only polar, and `N = 1` the single wing; the mass
+//! properties summed again over the outline's triangles with every vertex
+//! turned into place (so no tensor is rotated as the library does); the
+//! loads of one wing through the rotor's frame transform against the
+//! single-wing loop; the terminal speed `W = ½ w² C_D S` of a drag-only
+//! fall.
+
+use nalgebra::{Matrix3, Vector3};
+use samara::config::Config;
+use samara::flight::sim::{run, NoObserver};
+use samara::model::aero::{Aero, Strips, Wings};
+use samara::stability::steady;
+use samara::Seed;
+
+/// A wing narrow at the root (so up to four fit about the nut), with a
+/// vein and a nut round in the wing plane (so that three wings make an
+/// isotropic rotor): synthetic numbers, not a real seed.
+const NARROW: &str = r#"
+[measured]
+source = "synthetic: a wing narrow at the root, for the rotor checks"
+outline_mm = [[-1.5, 0], [1.5, 0], [1.5, 2], [1, 3.5], [4, 12], [4, 25], [2, 30], [-1, 30], [-1, 3.5], [-1.5, 2]]
+mass_mg = 50
+nut_length_mm = 3
+nut_width_mm = 3
+nut_thickness_mm = 2
+nut_mass_mg = 30
+vein_diameter_mm = 0.3
+vein_share = 0.3
+wing_thickness_mm = 0.1
+"#;
+
+fn narrow(wings: u32, dihedral_deg: f64) -> Config {
+    Config::from_toml_str(
+        &format!("{NARROW}\n[rotor]\nwings = {wings}\ndihedral_deg = {dihedral_deg}\n"),
+        None,
+    )
+    .unwrap()
+}
+
+/// `∫ r rᵀ dm` of a uniform triangle of mass `m` with vertices `v`.
+fn triangle_second_moment(m: f64, v: [Vector3<f64>; 3]) -> Matrix3<f64> {
+    let s = v[0] + v[1] + v[2];
+    let sum: Matrix3<f64> = v.iter().map(|p| p * p.transpose()).sum();
+    m / 12.0 * (sum + s * s.transpose())
+}
+
+/// Mass, first moment and `∫ r rᵀ dm` of a polygon lamina of areal
+/// density `sigma` (signed fan from the origin), every vertex turned by
+/// `r` first.
+fn lamina(poly: &[[f64; 2]], sigma: f64, r: &Matrix3<f64>) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let (mut m, mut first, mut j) = (0.0, Vector3::zeros(), Matrix3::zeros());
+    let o = Vector3::zeros();
+    for i in 0..poly.len() {
+        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
+        let a = 0.5 * (p[0] * q[1] - q[0] * p[1]);
+        let (pv, qv) = (
+            r * Vector3::new(p[0], p[1], 0.0),
+            r * Vector3::new(q[0], q[1], 0.0),
+        );
+        let mt = sigma * a;
+        m += mt;
+        first += mt * (pv + qv) / 3.0;
+        j += triangle_second_moment(mt, [o, pv, qv]);
+    }
+    (m, first, j)
+}
+
+/// The rotor's mass properties summed independently: the lamina by
+/// triangles, the nut ellipsoid and the vein rod by their closed forms,
+/// each wing's vertices and vein ends turned into place.
+fn by_triangles(cfg: &Config, seed: &Seed) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let one = Seed::from_config(&Config {
+        rotor: Default::default(),
+        ..cfg.clone()
+    })
+    .unwrap();
+    let sp = seed.geometry.specimen.as_ref().unwrap();
+    let mp = &one.mass;
+    let (m_lam, m_vein) = (mp.m_wing_quarter, mp.m_rod);
+    let area = |poly: &[[f64; 2]]| {
+        (0..poly.len())
+            .map(|i| {
+                let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
+                0.5 * (p[0] * q[1] - q[0] * p[1])
+            })
+            .sum::<f64>()
+    };
+    let sigma = m_lam / (area(&sp.outline) - area(&sp.nut_part));
+    let [ax, ay, az] = sp.nut_axes;
+    let m_nut = mp.m_nut;
+    // The nut: J of an ellipsoid is m/5 diag(a², b², c²).
+    let mut m = m_nut;
+    let mut first = Vector3::zeros();
+    let mut j = Matrix3::from_diagonal(&Vector3::new(ax * ax, ay * ay, az * az)) * m_nut / 5.0;
+    let rotor = &seed.geometry.rotor;
+    for r in &rotor.axes {
+        for (poly, s) in [(&sp.outline, sigma), (&sp.nut_part, -sigma)] {
+            let (mw, fw, jw) = lamina(poly, s, r);
+            m += mw;
+            first += fw;
+            j += jw;
+        }
+        if let Some(v) = sp.vein {
+            // A solid rod along its wing's span: J = m/12 L² s sᵀ about its
+            // centre plus the cross-section's m d²/16 in the two normal
+            // directions, then shifted to its centre.
+            let c = r * Vector3::new(v.x, v.y, 0.0);
+            let s = r * Vector3::y();
+            let jc = m_vein * v.length * v.length / 12.0 * s * s.transpose()
+                + m_vein * v.diameter * v.diameter / 16.0
+                    * (Matrix3::identity() - s * s.transpose());
+            m += m_vein;
+            first += m_vein * c;
+            j += jc + m_vein * c * c.transpose();
+        }
+    }
+    let inertia_o = Matrix3::identity() * j.trace() - j;
+    (m, first / m, inertia_o)
+}
+
+#[test]
+fn mass_properties_of_two_and_three_wings_match_a_sum_over_triangles() {
+    for (n, d) in [(2, 0.0), (2, 25.0), (3, 0.0), (3, 20.0), (4, -10.0)] {
+        let cfg = narrow(n, d);
+        let seed = Seed::from_config(&cfg).unwrap();
+        let (m, cg, inertia_o) = by_triangles(&cfg, &seed);
+        let mp = &seed.mass;
+        assert!(
+            (mp.m_total / m - 1.0).abs() < 1e-13,
+            "N {n}: {} vs {m}",
+            mp.m_total
+        );
+        assert!((mp.cg_c - cg).norm() < 1e-13, "N {n}: {} vs {cg}", mp.cg_c);
+        let scale = inertia_o.norm();
+        assert!(
+            (mp.inertia_c - inertia_o).norm() < 1e-12 * scale,
+            "N {n} dihedral {d}: {} vs {inertia_o}",
+            mp.inertia_c
+        );
+    }
+}
+
+#[test]
+fn the_cg_is_on_the_axis_and_three_or_more_wings_are_isotropic() {
+    for (n, d) in [(2, 0.0), (2, 30.0), (3, 0.0), (3, 15.0), (4, 40.0)] {
+        let seed = Seed::from_config(&narrow(n, d)).unwrap();
+        let (cg, i) = (seed.mass.cg_c, seed.mass.inertia_b);
+        let l = seed.overall_length();
+        assert!(
+            cg.x.abs() < 1e-14 * l && cg.y.abs() < 1e-14 * l,
+            "N {n}: CG {cg}"
+        );
+        // A dihedral lifts the CG off the plane, along the axis.
+        assert_eq!(cg.z == 0.0, d == 0.0, "N {n} dihedral {d}: CG {cg}");
+        if n >= 3 {
+            let s = i.norm();
+            let (a, b) = (i[(0, 0)], i[(1, 1)]);
+            assert!(
+                (a - b).abs() < 1e-13 * s,
+                "N {n} dihedral {d}: I_xx {a} I_yy {b}"
+            );
+            assert!(i[(0, 1)].abs() < 1e-13 * s, "N {n}: {i}");
+            assert!(i[(0, 2)].abs() < 1e-13 * s && i[(1, 2)].abs() < 1e-13 * s);
+        } else {
+            // Two wings are not isotropic: the span direction is the easy axis.
+            assert!(i[(1, 1)] < 0.5 * i[(0, 0)], "N 2: {i}");
+        }
+    }
+}
+
+#[test]
+fn one_wing_through_the_rotor_transform_carries_the_single_wing_loads() {
+    // The single-wing loop at G, against the same wing measured from the
+    // nut centre and carried to G by the rotor's transform (one wing,
+    // identity axes): a second route to the same sums.
+    let cfg = Config::preset("thesis-geometry").unwrap();
+    let seed = Seed::from_config(&cfg).unwrap();
+    let cg = seed.mass.cg_c;
+    let mut rotor = seed.aero.clone();
+    rotor.strips = Strips::with_rule(
+        &seed.geometry,
+        &Vector3::zeros(),
+        cfg.aero.strips,
+        cfg.aero.strip_rule,
+    )
+    .unwrap();
+    rotor.wings = Some(Wings {
+        axes: vec![Matrix3::identity()],
+        hub: -cg,
+    });
+    assert!(Aero::new(&seed.geometry, &cg, &cfg.aero)
+        .unwrap()
+        .wings
+        .is_none());
+    for (u, w) in [
+        (Vector3::new(0.3, -0.2, -2.6), Vector3::new(0.4, -0.3, 3.2)),
+        (Vector3::new(-1.0, 0.5, 1.0), Vector3::new(0.0, 0.0, -1.5)),
+    ] {
+        let a = seed.aero.loads(&u, &w, &Vector3::z());
+        let b = rotor.loads(&u, &w, &Vector3::z());
+        let s = a.force.norm() + a.moment.norm();
+        assert!((a.force - b.force).norm() < 1e-13 * s, "{a:?} vs {b:?}");
+        assert!((a.moment - b.moment).norm() < 1e-13 * s, "{a:?} vs {b:?}");
+    }
+}
+
+#[test]
+fn one_flat_wing_in_a_rotor_section_flies_bit_for_bit_as_without_it() {
+    let plain = Config::preset("thesis").unwrap();
+    let with = Config::from_toml_str("[rotor]\nwings = 1\ndihedral_deg = 0.0\n", None).unwrap();
+    assert_eq!(plain, with);
+    // Written out, the default rotor leaves no trace: runs written before
+    // rotors existed keep their configuration.
+    assert!(!plain.to_toml_string().contains("rotor"));
+    let (_, a) = run(&plain, &mut NoObserver).unwrap();
+    let (_, b) = run(&with, &mut NoObserver).unwrap();
+    assert_eq!(a.final_state, b.final_state);
+}
+
+#[test]
+fn a_rotor_under_a_drag_only_polar_falls_without_spin_at_its_terminal_speed() {
+    // C_L = 0 and C_D = 1.2 at every angle: flat wings cannot drive a spin.
+    // (Coned wings can: the spanwise wind is dropped, so a coned wing's
+    // drag is normal to it, with a radial part acting off the axis at the
+    // quarter-chord line — not an exact zero, so not checked here.)
+    let sets = [
+        "aero.polar=sinusoidal",
+        "aero.sinusoidal.a=0",
+        "aero.sinusoidal.b=1.2",
+        "aero.sinusoidal.c=0",
+        "initial.omega0=0",
+        "integrator.t_end=40",
+    ];
+    for cfg in [
+        Config::preset("thesis-geometry")
+            .unwrap()
+            .with_overrides(&["rotor.wings=2"])
+            .unwrap(),
+        narrow(3, 0.0),
+    ] {
+        let cfg = cfg.with_overrides(&sets).unwrap();
+        let (seed, r) = run(&cfg, &mut NoObserver).unwrap();
+        let f = &r.final_flight;
+        assert!(
+            f.omega_abs < 1e-9,
+            "{} wings spin {}",
+            seed.geometry.rotor.wings,
+            f.omega_abs
+        );
+        // W = ½ w² C_D S with S the area the strips carry, all wings.
+        let s: f64 = (0..seed.aero.strips.n)
+            .map(|j| seed.aero.strips.area(j))
+            .sum::<f64>()
+            * seed.geometry.rotor.wings as f64;
+        // From rest, m dw/dt = W − ½ C_D S w²: w = w_t tanh((W/m) t / w_t).
+        let w_t = (2.0 * seed.net_weight / (1.2 * s)).sqrt();
+        let w = w_t * (seed.net_weight / seed.dyn_mass * f.t / w_t).tanh();
+        assert!((f.w_d / w - 1.0).abs() < 1e-7, "w_d {} vs {w}", f.w_d);
+        // Level: the axis stays vertical.
+        assert!(
+            f.beta.abs() < 1e-9 && f.theta.abs() < 1e-9,
+            "{} {}",
+            f.beta,
+            f.theta
+        );
+    }
+}
+
+#[test]
+fn a_symmetric_rotor_autorotates_on_its_axis_without_lateral_motion() {
+    for d in [0.0, 15.0] {
+        let cfg = Config::preset("thesis-geometry")
+            .unwrap()
+            .with_overrides(&[
+                "rotor.wings=2".to_string(),
+                format!("rotor.dihedral_deg={d}"),
+            ])
+            .unwrap();
+        let seed = Seed::from_config(&cfg).unwrap();
+        let eq = steady::solve_case(&seed, &cfg, 30.0).unwrap();
+        let q = eq.quantities(&seed);
+        assert!(q.omega > 0.5 && q.w_d > 0.5, "{q:?}");
+        // The spin axis is the nut's axis: no sideways motion of the CG
+        // (no radius of gyration), the wings cone at their dihedral.
+        assert!(
+            q.u_body[0].abs() < 1e-9 && q.u_body[1].abs() < 1e-9,
+            "{q:?}"
+        );
+        assert!(q.r_gyration < 1e-9, "{q:?}");
+        assert!(
+            (q.beta_deg - d).abs() < 1e-7 && q.theta_deg.abs() < 1e-7,
+            "{q:?}"
+        );
+        // λ is read at wing 0's tip, raised with its wing about the nut.
+        let (tx, ty) = seed.geometry.tip();
+        let dr = d.to_radians();
+        let tip = Vector3::new(tx, ty * dr.cos(), ty * dr.sin());
+        assert!((seed.tip_radius - (tip - seed.mass.cg_c).norm()).abs() < 1e-14);
+    }
+}
+
+#[test]
+fn wings_that_do_not_fit_and_terms_for_one_wing_are_refused_by_key() {
+    let base = Config::preset("thesis-geometry").unwrap();
+    let err = |sets: &[&str]| match base.with_overrides(sets) {
+        Err(e) => e.to_string(),
+        Ok(c) => Seed::from_config(&c)
+            .map(|_| String::new())
+            .unwrap_or_else(|e| e.to_string()),
+    };
+    for (sets, key) in [
+        (&["rotor.wings=0"][..], "rotor.wings = 0"),
+        (&["rotor.wings=100"], "rotor.wings = 100"),
+        (&["rotor.dihedral_deg=95"], "rotor.dihedral_deg = 95"),
+        (&["rotor.dihedral_deg=nan"], "rotor.dihedral_deg"),
+        // The thesis wing spans 180° about the nut at its root.
+        (&["rotor.wings=3"], "rotor.wings = 3: the wings overlap"),
+        (&["rotor.wings=2", "aero.inflow=momentum"], "aero.inflow"),
+        (
+            &["rotor.wings=2", "aero.spanwise_friction=true"],
+            "aero.spanwise_friction",
+        ),
+    ] {
+        let e = err(sets);
+        assert!(e.starts_with(key), "{sets:?}: {e}");
+    }
+    // Five narrow wings do not fit; four do.
+    assert!(Seed::from_config(&narrow(4, 0.0)).is_ok());
+    let e = Config::from_toml_str(&format!("{NARROW}\n[rotor]\nwings = 5\n"), None)
+        .and_then(|c| Seed::from_config(&c))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("at most 4 fit"), "{e}");
+    // Nut drag acts on the one nut and stays available.
+    assert!(Seed::from_config(
+        &base
+            .with_overrides(&["rotor.wings=2", "aero.nut_drag=true"])
+            .unwrap()
+    )
+    .is_ok());
+}
