@@ -60,9 +60,14 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
     if !rotor.is_single() {
         let _ = writeln!(
             s,
-            "rotor: {} wing(s), dihedral {} deg (MODEL §14): the nut once, the rest of the seed once per wing",
+            "rotor: {} wing(s), dihedral {} deg{} (MODEL §14): the nut once, the rest of the seed once per wing",
             rotor.wings,
-            samara::table::fmt_f64(rotor.dihedral.to_degrees())
+            samara::table::fmt_f64(rotor.dihedral.to_degrees()),
+            rotor.fold.as_ref().map_or(String::new(), |f| format!(
+                ", folded by {} deg at y = {} c",
+                samara::table::fmt_f64(f.angle.to_degrees()),
+                samara::table::fmt_f64(f.y)
+            ))
         );
     }
     let _ = writeln!(s);

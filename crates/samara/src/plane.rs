@@ -45,6 +45,20 @@ impl std::ops::Sub for PlaneMoments {
     }
 }
 
+impl std::ops::Add for PlaneMoments {
+    type Output = PlaneMoments;
+    fn add(self, o: PlaneMoments) -> PlaneMoments {
+        PlaneMoments {
+            a: self.a + o.a,
+            sx: self.sx + o.sx,
+            sy: self.sy + o.sy,
+            sxx: self.sxx + o.sxx,
+            syy: self.syy + o.syy,
+            sxy: self.sxy + o.sxy,
+        }
+    }
+}
+
 impl PlaneMoments {
     /// The exact moments of a polygon (either orientation; the signed
     /// result is made positive).

@@ -13,7 +13,7 @@
 use nalgebra::{Matrix3, Vector3};
 use samara::config::Config;
 use samara::flight::sim::{run, NoObserver};
-use samara::model::aero::{Aero, Strips, Wings};
+use samara::model::aero::{Aero, Strips, WingPanel, Wings};
 use samara::stability::steady;
 use samara::Seed;
 
@@ -50,24 +50,47 @@ fn triangle_second_moment(m: f64, v: [Vector3<f64>; 3]) -> Matrix3<f64> {
 }
 
 /// Mass, first moment and `∫ r rᵀ dm` of a polygon lamina of areal
-/// density `sigma` (signed fan from the origin), every vertex turned by
-/// `r` first.
-fn lamina(poly: &[[f64; 2]], sigma: f64, r: &Matrix3<f64>) -> (f64, Vector3<f64>, Matrix3<f64>) {
+/// density `sigma` (signed fan from the polygon's first vertex), every
+/// vertex put in place by the rigid motion `at` first.
+fn lamina(
+    poly: &[[f64; 2]],
+    sigma: f64,
+    at: &dyn Fn(Vector3<f64>) -> Vector3<f64>,
+) -> (f64, Vector3<f64>, Matrix3<f64>) {
     let (mut m, mut first, mut j) = (0.0, Vector3::zeros(), Matrix3::zeros());
-    let o = Vector3::zeros();
-    for i in 0..poly.len() {
-        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
-        let a = 0.5 * (p[0] * q[1] - q[0] * p[1]);
-        let (pv, qv) = (
-            r * Vector3::new(p[0], p[1], 0.0),
-            r * Vector3::new(q[0], q[1], 0.0),
-        );
+    if poly.len() < 3 {
+        return (m, first, j);
+    }
+    let v = |p: [f64; 2]| Vector3::new(p[0], p[1], 0.0);
+    let o = poly[0];
+    for i in 1..poly.len() - 1 {
+        let (p, q) = (poly[i], poly[i + 1]);
+        let a = 0.5 * ((p[0] - o[0]) * (q[1] - o[1]) - (q[0] - o[0]) * (p[1] - o[1]));
+        let (ov, pv, qv) = (at(v(o)), at(v(p)), at(v(q)));
         let mt = sigma * a;
         m += mt;
-        first += mt * (pv + qv) / 3.0;
-        j += triangle_second_moment(mt, [o, pv, qv]);
+        first += mt * (ov + pv + qv) / 3.0;
+        j += triangle_second_moment(mt, [ov, pv, qv]);
     }
     (m, first, j)
+}
+
+/// The part of a polygon with `keep(p) >= 0` for the affine `keep`
+/// (Sutherland–Hodgman against one line).
+fn clip(poly: &[[f64; 2]], keep: &dyn Fn([f64; 2]) -> f64) -> Vec<[f64; 2]> {
+    let mut out = Vec::new();
+    for i in 0..poly.len() {
+        let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
+        let (a, b) = (keep(p), keep(q));
+        if a >= 0.0 {
+            out.push(p);
+        }
+        if (a >= 0.0) != (b >= 0.0) {
+            let t = a / (a - b);
+            out.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
+        }
+    }
+    out
 }
 
 /// The rotor's mass properties summed independently: the lamina by
@@ -98,9 +121,27 @@ fn by_triangles(cfg: &Config, seed: &Seed) -> (f64, Vector3<f64>, Matrix3<f64>) 
     let mut first = Vector3::zeros();
     let mut j = Matrix3::from_diagonal(&Vector3::new(ax * ax, ay * ay, az * az)) * m_nut / 5.0;
     let rotor = &seed.geometry.rotor;
+    // The fold: the part beyond y_f turned by its angle about the line
+    // y = y_f across the wing (none: beyond the tip).
+    let (y_f, fold) = match &rotor.fold {
+        Some(f) => (f.y, f.angle),
+        None => (f64::INFINITY, 0.0),
+    };
+    let (sf, cf) = fold.sin_cos();
+    let bend = |p: Vector3<f64>| {
+        if p.y <= y_f {
+            p
+        } else {
+            let (dy, z) = (p.y - y_f, p.z);
+            Vector3::new(p.x, y_f + cf * dy - sf * z, sf * dy + cf * z)
+        }
+    };
     for r in &rotor.axes {
-        for (poly, s) in [(&sp.outline, sigma), (&sp.nut_part, -sigma)] {
-            let (mw, fw, jw) = lamina(poly, s, r);
+        let at = |p: Vector3<f64>| r * bend(p);
+        let inner = clip(&sp.outline, &|p| y_f - p[1]);
+        let outer = clip(&sp.outline, &|p| p[1] - y_f);
+        for (poly, s) in [(&inner, sigma), (&outer, sigma), (&sp.nut_part, -sigma)] {
+            let (mw, fw, jw) = lamina(poly, s, &at);
             m += mw;
             first += fw;
             j += jw;
@@ -108,15 +149,27 @@ fn by_triangles(cfg: &Config, seed: &Seed) -> (f64, Vector3<f64>, Matrix3<f64>) 
         if let Some(v) = sp.vein {
             // A solid rod along its wing's span: J = m/12 L² s sᵀ about its
             // centre plus the cross-section's m d²/16 in the two normal
-            // directions, then shifted to its centre.
-            let c = r * Vector3::new(v.x, v.y, 0.0);
-            let s = r * Vector3::y();
-            let jc = m_vein * v.length * v.length / 12.0 * s * s.transpose()
-                + m_vein * v.diameter * v.diameter / 16.0
-                    * (Matrix3::identity() - s * s.transpose());
-            m += m_vein;
-            first += m_vein * c;
-            j += jc + m_vein * c * c.transpose();
+            // directions, then shifted to its centre; in two pieces about
+            // the fold.
+            let (lo, hi) = (v.y - 0.5 * v.length, v.y + 0.5 * v.length);
+            let mut pieces = vec![(lo, hi.min(y_f))];
+            if hi > y_f {
+                pieces.push((y_f, hi));
+            }
+            for (a, b) in pieces {
+                let mp = m_vein * (b - a) / v.length;
+                let mid = Vector3::new(v.x, 0.5 * (a + b), 0.0);
+                let c = at(mid);
+                let s = at(mid + Vector3::y() * 1e-3 * (b - a)) - c;
+                let s = s / s.norm();
+                let l = b - a;
+                let jc = mp * l * l / 12.0 * s * s.transpose()
+                    + mp * v.diameter * v.diameter / 16.0
+                        * (Matrix3::identity() - s * s.transpose());
+                m += mp;
+                first += mp * c;
+                j += jc + mp * c * c.transpose();
+            }
         }
     }
     let inertia_o = Matrix3::identity() * j.trace() - j;
@@ -125,8 +178,27 @@ fn by_triangles(cfg: &Config, seed: &Seed) -> (f64, Vector3<f64>, Matrix3<f64>) 
 
 #[test]
 fn mass_properties_of_two_and_three_wings_match_a_sum_over_triangles() {
-    for (n, d) in [(2, 0.0), (2, 25.0), (3, 0.0), (3, 20.0), (4, -10.0)] {
-        let cfg = narrow(n, d);
+    let folded = |n: u32, d: f64, station: f64, fold: f64| {
+        Config::from_toml_str(
+            &format!(
+                "{NARROW}\n[rotor]\nwings = {n}\ndihedral_deg = {d}\nfold_station = {station}\nfold_deg = {fold}\n"
+            ),
+            None,
+        )
+        .unwrap()
+    };
+    for (n, d, station, fold) in [
+        (2, 0.0, 0.5, 0.0),
+        (2, 25.0, 0.5, 0.0),
+        (3, 0.0, 0.5, 0.0),
+        (3, 20.0, 0.5, 0.0),
+        (4, -10.0, 0.5, 0.0),
+        (1, 0.0, 0.6, 30.0),
+        // The fold line crossing the vein and cutting the lamina's edges.
+        (2, 10.0, 0.45, 35.0),
+        (3, 0.0, 0.8, -20.0),
+    ] {
+        let cfg = folded(n, d, station, fold);
         let seed = Seed::from_config(&cfg).unwrap();
         let (m, cg, inertia_o) = by_triangles(&cfg, &seed);
         let mp = &seed.mass;
@@ -190,8 +262,13 @@ fn one_wing_through_the_rotor_transform_carries_the_single_wing_loads() {
     )
     .unwrap();
     rotor.wings = Some(Wings {
-        axes: vec![Matrix3::identity()],
-        hub: -cg,
+        panels: vec![WingPanel {
+            wing: 0,
+            axes: Matrix3::identity(),
+            origin: -cg,
+            part: 0,
+        }],
+        parts: vec![rotor.strips.clone()],
     });
     assert!(Aero::new(&seed.geometry, &cg, &cfg.aero)
         .unwrap()
@@ -273,12 +350,13 @@ fn a_rotor_under_a_drag_only_polar_falls_without_spin_at_its_terminal_speed() {
 
 #[test]
 fn a_symmetric_rotor_autorotates_on_its_axis_without_lateral_motion() {
-    for d in [0.0, 15.0] {
+    for (d, fold) in [(0.0, 0.0), (15.0, 0.0), (10.0f64, 20.0f64)] {
         let cfg = Config::preset("thesis-geometry")
             .unwrap()
             .with_overrides(&[
                 "rotor.wings=2".to_string(),
                 format!("rotor.dihedral_deg={d}"),
+                format!("rotor.fold_deg={fold}"),
             ])
             .unwrap();
         let seed = Seed::from_config(&cfg).unwrap();
@@ -298,8 +376,16 @@ fn a_symmetric_rotor_autorotates_on_its_axis_without_lateral_motion() {
         );
         // λ is read at wing 0's tip, raised with its wing about the nut.
         let (tx, ty) = seed.geometry.tip();
-        let dr = d.to_radians();
-        let tip = Vector3::new(tx, ty * dr.cos(), ty * dr.sin());
+        let (dr, fr) = (d.to_radians(), fold.to_radians());
+        // Folded at mid-span: the tip's segment beyond the fold line bent
+        // by the fold angle, then the wing raised by the dihedral.
+        let y_f = 0.5 * seed.geometry.b;
+        let (yy, zz) = (y_f + (ty - y_f) * fr.cos(), (ty - y_f) * fr.sin());
+        let tip = Vector3::new(
+            tx,
+            yy * dr.cos() - zz * dr.sin(),
+            yy * dr.sin() + zz * dr.cos(),
+        );
         assert!((seed.tip_radius - (tip - seed.mass.cg_c).norm()).abs() < 1e-14);
     }
 }
@@ -321,6 +407,17 @@ fn wings_that_do_not_fit_and_terms_for_one_wing_are_refused_by_key() {
         // The thesis wing spans 180° about the nut at its root.
         (&["rotor.wings=3"], "rotor.wings = 3: the wings overlap"),
         (&["rotor.wings=2", "aero.inflow=momentum"], "aero.inflow"),
+        (
+            &["rotor.fold_station=0", "rotor.fold_deg=20"],
+            "rotor.fold_station = 0",
+        ),
+        (&["rotor.fold_station=1.5"], "rotor.fold_station = 1.5"),
+        (&["rotor.fold_deg=120"], "rotor.fold_deg = 120"),
+        // 0.1 of the span is inside the nut's radius.
+        (
+            &["rotor.fold_station=0.1", "rotor.fold_deg=20"],
+            "rotor.fold_station = 0.1: puts the fold line",
+        ),
         (
             &["rotor.wings=2", "aero.spanwise_friction=true"],
             "aero.spanwise_friction",

@@ -732,6 +732,14 @@ pub struct RotorConfig {
     /// Dihedral of every wing about its root line [deg], positive with the
     /// tips raised toward `+z_C` (the wing's upper side). Default 0.
     pub dihedral_deg: f64,
+    /// Where each wing is folded, as a fraction of its span from the root
+    /// end, in (0, 1); the fold line runs across the wing, along `x_C`.
+    /// Default 0.5 (used only with a fold angle).
+    pub fold_station: f64,
+    /// The angle the part of each wing beyond the fold is bent about the
+    /// fold line [deg], positive toward `+z_C` (further up, as the sepals of
+    /// Rabault et al. 2019). Default 0: no fold.
+    pub fold_deg: f64,
 }
 
 impl Default for RotorConfig {
@@ -739,6 +747,8 @@ impl Default for RotorConfig {
         RotorConfig {
             wings: 1,
             dihedral_deg: 0.0,
+            fold_station: 0.5,
+            fold_deg: 0.0,
         }
     }
 }
@@ -746,6 +756,6 @@ impl Default for RotorConfig {
 impl RotorConfig {
     /// One flat wing: the default, left out of a written configuration.
     pub fn is_single(&self) -> bool {
-        self.wings == 1 && self.dihedral_deg == 0.0
+        *self == RotorConfig::default()
     }
 }

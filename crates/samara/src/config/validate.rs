@@ -348,7 +348,8 @@ impl Config {
 }
 
 impl RotorConfig {
-    /// `rotor.wings` in 1..=8, `rotor.dihedral_deg` within ±80.
+    /// `rotor.wings` in 1..=8, `rotor.dihedral_deg` within ±80, the fold
+    /// inside the span and within ±90°.
     pub fn validate(&self) -> Result<()> {
         let max = MAX_WINGS as u64;
         if !(1..=max).contains(&self.wings) {
@@ -366,6 +367,21 @@ impl RotorConfig {
                 format!(
                     "must be a finite number in -{d}..={d} (at 90 every wing stands on the axis)"
                 ),
+            ));
+        }
+        let f = self.fold_station;
+        if !(f.is_finite() && f > 0.0 && f < 1.0) {
+            return Err(Error::invalid(
+                "rotor.fold_station",
+                f,
+                "must be a fraction of the span strictly between 0 and 1",
+            ));
+        }
+        if !(self.fold_deg.is_finite() && self.fold_deg.abs() <= 90.0) {
+            return Err(Error::invalid(
+                "rotor.fold_deg",
+                self.fold_deg,
+                "must be a finite number in -90..=90",
             ));
         }
         Ok(())

@@ -126,6 +126,47 @@ impl Strips {
         Ok(s)
     }
 
+    /// The load points at stations below `y` and those at or beyond it;
+    /// the latter measured from the point `(0, y)` (a fold line's).
+    pub fn split_at(&self, y: f64) -> (Strips, Strips) {
+        let empty = |s: &Strips| Strips {
+            y_c: Vec::new(),
+            chord: Vec::new(),
+            x_le: Vec::new(),
+            rx: Vec::new(),
+            ry: Vec::new(),
+            kf: Vec::new(),
+            km: Vec::new(),
+            n: 0,
+            ..s.clone()
+        };
+        let (mut inner, mut outer) = (empty(self), empty(self));
+        for j in 0..self.n {
+            let (t, dy) = if self.y_c[j] < y {
+                (&mut inner, 0.0)
+            } else {
+                (&mut outer, y)
+            };
+            t.n += 1;
+            t.y_c.push(self.y_c[j]);
+            t.chord.push(self.chord[j]);
+            t.x_le.push(self.x_le[j]);
+            t.rx.push(self.rx[j]);
+            t.ry.push(self.ry[j] - dy);
+            t.kf.push(self.kf[j]);
+            t.km.push(self.km[j]);
+        }
+        for t in [&mut inner, &mut outer] {
+            while !t.kf.len().is_multiple_of(LANES) || t.kf.is_empty() {
+                t.rx.push(0.0);
+                t.ry.push(0.0);
+                t.kf.push(0.0);
+                t.km.push(0.0);
+            }
+        }
+        (inner, outer)
+    }
+
     /// Quarter-chord point of strip `j` relative to G in B [c].
     pub fn r(&self, j: usize) -> Vector3<f64> {
         Vector3::new(self.rx[j], self.ry[j], 0.0)
@@ -370,13 +411,29 @@ pub struct Aero {
     pub wings: Option<Wings>,
 }
 
-/// Where the copies of the wing sit, as the loads need it.
+/// Where the copies of the wing sit, as the loads need it: every rigid
+/// piece of every wing (MODEL §14) and the strips each carries.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Wings {
-    /// Each wing's axes (chord, span, normal) as columns, in B.
-    pub axes: Vec<Matrix3<f64>>,
-    /// The nut centre relative to G, in B [c].
-    pub hub: Vector3<f64>,
+    /// The pieces, wing by wing (a folded wing's part beyond the fold after
+    /// the rest of it).
+    pub panels: Vec<WingPanel>,
+    /// The strips of a piece, measured from its origin in its own frame:
+    /// the whole wing, or the parts before and beyond the fold.
+    pub parts: Vec<Strips>,
+}
+
+/// One rigid piece of a rotor as the loads see it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WingPanel {
+    /// The wing it belongs to.
+    pub wing: usize,
+    /// Its axes (chord, span, normal) as columns, in B.
+    pub axes: Matrix3<f64>,
+    /// Its origin relative to G, in B [c].
+    pub origin: Vector3<f64>,
+    /// Which of [`Wings::parts`] it carries.
+    pub part: usize,
 }
 
 /// Dispatches a strip loop on the polar type, so each is monomorphised.
@@ -394,16 +451,33 @@ macro_rules! with_polar {
 impl Aero {
     /// Builds strips, polar and terms from the configuration.
     pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, cfg: &AeroConfig) -> Result<Aero> {
-        let (wings, origin) = if geo.rotor.is_single() {
-            (None, *cg_c)
+        let rotor = &geo.rotor;
+        let origin = if rotor.is_single() {
+            *cg_c
         } else {
-            let w = Wings {
-                axes: geo.rotor.axes.clone(),
-                hub: -cg_c,
-            };
-            (Some(w), Vector3::zeros())
+            Vector3::zeros()
         };
         let strips = Strips::with_rule(geo, &origin, cfg.strips, cfg.strip_rule)?;
+        let wings = (!rotor.is_single()).then(|| {
+            let parts = match &rotor.fold {
+                Some(f) => {
+                    let (inner, outer) = strips.split_at(f.y);
+                    vec![inner, outer]
+                }
+                None => vec![strips.clone()],
+            };
+            let panels = rotor
+                .panels()
+                .into_iter()
+                .map(|p| WingPanel {
+                    wing: p.wing,
+                    axes: p.axes,
+                    origin: p.origin - cg_c,
+                    part: usize::from(p.outer),
+                })
+                .collect();
+            Wings { panels, parts }
+        });
         let terms = Terms::new(geo, cg_c, &strips, cfg);
         Ok(Aero {
             strips,
@@ -473,24 +547,28 @@ impl Aero {
     ) -> Loads {
         let mut total = Loads::default();
         if self.wing {
-            let u_hub = u + w.cross(&wings.hub);
-            for (k, r) in wings.axes.iter().enumerate() {
-                let (uk, wk) = (r.tr_mul(&u_hub), r.tr_mul(w));
-                let l = match (k, detail.as_deref_mut()) {
+            if let Some(d) = detail.as_deref_mut() {
+                d.clear();
+            }
+            for pn in &wings.panels {
+                let r = &pn.axes;
+                let u_o = u + w.cross(&pn.origin);
+                let (uk, wk) = (r.tr_mul(&u_o), r.tr_mul(w));
+                let s = &wings.parts[pn.part];
+                let l = match (pn.wing, detail.as_deref_mut()) {
                     (0, Some(d)) => {
-                        d.clear();
-                        with_polar!(&self.polar, p => accumulate(&self.strips, p, &uk, &wk, None, Some(d)))
+                        let from = d.len();
+                        let l = with_polar!(&self.polar, p => accumulate(s, p, &uk, &wk, None, Some(d)));
+                        for sd in &mut d[from..] {
+                            sd.force = r * sd.force;
+                        }
+                        l
                     }
-                    _ => self.wing_loads(&uk, &wk, None),
+                    _ => with_polar!(&self.polar, p => accumulate_lanes(s, p, &uk, &wk)),
                 };
                 let f = r * l.force;
                 total.force += f;
-                total.moment += r * l.moment + wings.hub.cross(&f);
-            }
-            if let Some(d) = detail {
-                for s in d.iter_mut() {
-                    s.force = wings.axes[0] * s.force;
-                }
+                total.moment += r * l.moment + pn.origin.cross(&f);
             }
         } else if let Some(d) = detail {
             d.clear();

@@ -64,7 +64,7 @@ impl PlaneMoments {
 
     /// A thin plate of thickness `t` and unit density over this region,
     /// symmetric about `z = 0`: mass, first moment, inertia about the origin.
-    fn plate(&self, t: f64) -> Part {
+    pub(crate) fn plate(&self, t: f64) -> Part {
         let m = t * self.a;
         // Second-moment matrix J = ∫ r rᵀ dm; the z² term is t³/12 per area.
         let j = Matrix3::new(

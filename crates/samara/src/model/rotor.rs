@@ -4,7 +4,9 @@
 //! it). The wing itself — its outline, strips and polar — stays the
 //! single-wing seed's in the wing's own frame; a rotor is only the set of
 //! rigid turns that place the copies, so its mass and its loads are sums of
-//! one wing's, turned. `N = 1, δ = 0` is the single wing, and every path
+//! one wing's, turned. A fold bends the part of every wing beyond a span
+//! station about a line across it: that part is one more rigid turn, about
+//! the fold line. `N = 1, δ = 0` is the single wing, and every path
 //! then takes the single-wing code unchanged (bit for bit).
 //!
 //! All turns are about lines through the nut centre (the C origin), so a
@@ -13,7 +15,7 @@
 use crate::config::{AeroConfig, InflowKind, RotorConfig};
 use crate::error::{Error, Result};
 use crate::model::geometry::Geometry;
-use crate::model::mass::{MassProperties, Part, Principal};
+use crate::model::mass::{parallel_axis, MassProperties, Part, PlaneMoments, Principal};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;
 
@@ -29,6 +31,42 @@ pub struct Rotor {
     /// Each wing's axes (chord, span, normal) as the columns of a rotation,
     /// in C axes (which are B's).
     pub axes: Vec<Matrix3<f64>>,
+    /// The fold every wing has, if any.
+    pub fold: Option<Fold>,
+}
+
+/// A fold across the wing (MODEL §14.1): the part beyond `y` turned by
+/// `angle` about the line `y = y`, `z = 0` of the wing's own frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fold {
+    /// Span station of the fold line in the wing's frame (C of the single
+    /// wing) [c].
+    pub y: f64,
+    /// Fold angle [rad], positive toward `+z`.
+    pub angle: f64,
+    /// The turn of the outer part about the fold line's direction `x`.
+    pub axes: Matrix3<f64>,
+}
+
+/// One rigid piece of a rotor's wings as the loads see it: a wing, or the
+/// part of a folded wing on one side of its fold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Panel {
+    /// Which wing it belongs to.
+    pub wing: usize,
+    /// Whether it is the part beyond the fold.
+    pub outer: bool,
+    /// Its axes in C.
+    pub axes: Matrix3<f64>,
+    /// The origin of its frame in C: the nut centre, or the fold line's
+    /// point on the span axis [c].
+    pub origin: Vector3<f64>,
+}
+
+/// A turn by `a` about `x`: `y` toward `z`.
+fn about_x(a: f64) -> Matrix3<f64> {
+    let (s, c) = a.sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
 impl Default for Rotor {
@@ -44,17 +82,42 @@ impl Rotor {
             wings: 1,
             dihedral: 0.0,
             axes: vec![Matrix3::identity()],
+            fold: None,
         }
     }
 
-    /// The rotor of a configuration (its own ranges; how it fits the wing
-    /// is [`Rotor::check_fit`]).
-    pub fn new(cfg: &RotorConfig) -> Result<Rotor> {
+    /// The rotor of a configuration for the wing `geo` (the fold station is
+    /// a share of its span; how the wings fit is [`Rotor::check_fit`]).
+    pub fn new(cfg: &RotorConfig, geo: &Geometry) -> Result<Rotor> {
         cfg.validate()?;
         let n = cfg.wings as usize;
         let d = cfg.dihedral_deg.to_radians();
-        let (sd, cd) = d.sin_cos();
-        let raise = Matrix3::new(1.0, 0.0, 0.0, 0.0, cd, -sd, 0.0, sd, cd);
+        let raise = about_x(d);
+        let fold = if cfg.fold_deg == 0.0 {
+            None
+        } else {
+            let (y0, y1) = span_range(geo);
+            let y = y0 + cfg.fold_station * (y1 - y0);
+            let nut = geo.nut_axes()[1];
+            if y <= nut {
+                return Err(Error::invalid(
+                    "rotor.fold_station",
+                    cfg.fold_station,
+                    format!(
+                        "puts the fold line at y = {} c, on the nut (which reaches y = {} c): \
+                         fold the wing beyond it",
+                        crate::table::fmt_f64(y),
+                        crate::table::fmt_f64(nut)
+                    ),
+                ));
+            }
+            let angle = cfg.fold_deg.to_radians();
+            Some(Fold {
+                y,
+                angle,
+                axes: about_x(angle),
+            })
+        };
         let axes = (0..n)
             .map(|k| {
                 if k == 0 {
@@ -68,13 +131,50 @@ impl Rotor {
             wings: n,
             dihedral: d,
             axes,
+            fold,
         })
+    }
+
+    /// The rigid pieces of the wings: each wing, and with a fold its part
+    /// beyond the fold after it.
+    pub fn panels(&self) -> Vec<Panel> {
+        let mut out = Vec::new();
+        for (k, r) in self.axes.iter().enumerate() {
+            out.push(Panel {
+                wing: k,
+                outer: false,
+                axes: *r,
+                origin: Vector3::zeros(),
+            });
+            if let Some(f) = &self.fold {
+                out.push(Panel {
+                    wing: k,
+                    outer: true,
+                    axes: r * f.axes,
+                    origin: r * Vector3::new(0.0, f.y, 0.0),
+                });
+            }
+        }
+        out
+    }
+
+    /// A point `p` of the flat wing (its own frame) where wing `k` holds it
+    /// in C: folded, then turned into place.
+    pub fn place(&self, k: usize, p: Vector3<f64>) -> Vector3<f64> {
+        let q = match &self.fold {
+            Some(f) if p.y > f.y => {
+                let o = Vector3::new(0.0, f.y, 0.0);
+                o + f.axes * (p - o)
+            }
+            _ => p,
+        };
+        self.axes[k] * q
     }
 
     /// Whether this is the single flat wing, which every path flies with
     /// the single-wing code.
     pub fn is_single(&self) -> bool {
-        self.wings == 1 && self.dihedral == 0.0
+        self.wings == 1 && self.dihedral == 0.0 && self.fold.is_none()
     }
 
     /// The axes of wing 0 in B when they are not B's own: the frame in
@@ -140,11 +240,26 @@ impl Rotor {
             return Ok(one);
         }
         let nut = nut_part(geo, one.m_nut);
-        let wing = Part {
+        let mut wing = Part {
             mass: one.m_total - one.m_nut,
             first: one.m_total * one.cg_c,
             inertia_o: one.inertia_c - nut.inertia_o,
         };
+        if let Some(f) = &self.fold {
+            // The part beyond the fold leaves its place and takes the folded
+            // one.
+            let outer = beyond(geo, &one, f.y);
+            wing = minus(&wing, &outer);
+            let c = outer.first / outer.mass;
+            let central = outer.inertia_o - parallel_axis(outer.mass, &c);
+            let o = Vector3::new(0.0, f.y, 0.0);
+            let moved = Part::from_central(
+                outer.mass,
+                o + f.axes * (c - o),
+                f.axes * central * f.axes.transpose(),
+            );
+            wing = plus(&wing, &moved);
+        }
         if wing.mass.is_nan() || wing.mass <= 0.0 {
             return Err(Error::invalid(
                 "mass.total",
@@ -182,8 +297,104 @@ impl Rotor {
     /// Wing 0's tip in B, from the tip `(tx, ty)` of the wing in its own
     /// frame and the CG `cg_c`.
     pub fn tip_from_cg(&self, tip: (f64, f64), cg_c: &Vector3<f64>) -> Vector3<f64> {
-        self.axes[0] * Vector3::new(tip.0, tip.1, 0.0) - cg_c
+        self.place(0, Vector3::new(tip.0, tip.1, 0.0)) - cg_c
     }
+}
+
+/// The wing's span range in its own frame [c]: root end to tip.
+fn span_range(geo: &Geometry) -> (f64, f64) {
+    match &geo.specimen {
+        Some(sp) => sp.y_range,
+        None => (0.0, geo.b),
+    }
+}
+
+fn minus(a: &Part, b: &Part) -> Part {
+    Part {
+        mass: a.mass - b.mass,
+        first: a.first - b.first,
+        inertia_o: a.inertia_o - b.inertia_o,
+    }
+}
+
+fn plus(a: &Part, b: &Part) -> Part {
+    Part {
+        mass: a.mass + b.mass,
+        first: a.first + b.first,
+        inertia_o: a.inertia_o + b.inertia_o,
+    }
+}
+
+/// The part of one wing beyond the span station `y` (outside the nut):
+/// its lamina and the piece of its rod or vein there, exactly.
+fn beyond(geo: &Geometry, one: &MassProperties, y: f64) -> Part {
+    let lamina = match &geo.specimen {
+        Some(sp) => {
+            let piece = crate::plane::clip_slab(&sp.outline, y, f64::MAX);
+            let w = PlaneMoments::of_polygon(&piece);
+            // The lamina's areal density; it has no thickness (MODEL §13.3).
+            let sigma = one.m_wing_quarter / sp.wing.a;
+            let j = Matrix3::new(w.sxx, w.sxy, 0.0, w.sxy, w.syy, 0.0, 0.0, 0.0, 0.0) * sigma;
+            Part {
+                mass: sigma * w.a,
+                first: Vector3::new(sigma * w.sx, sigma * w.sy, 0.0),
+                inertia_o: Matrix3::identity() * j.trace() - j,
+            }
+        }
+        None => parametric_beyond(geo, y).plate(geo.t_w),
+    };
+    match geo.rod {
+        Some(r) if one.m_rod > 0.0 => {
+            let (lo, hi) = (r.y - 0.5 * r.length, r.y + 0.5 * r.length);
+            if hi <= y {
+                return lamina;
+            }
+            let a = lo.max(y);
+            let m = one.m_rod * (hi - a) / r.length;
+            plus(
+                &lamina,
+                &Part::rod(m, r.x, 0.5 * (a + hi), r.diameter, hi - a),
+            )
+        }
+        _ => lamina,
+    }
+}
+
+/// Area moments of the parametric planform beyond `y` (`y > r_n`, so the
+/// nut's half disk is behind it): Gauss–Legendre in `y` on the trapezium's
+/// piece (polynomial: exact) and on the quarter circle's in `s` with
+/// `y = b − s²`, where its chord `s √(2 − s²)` is smooth — rounding-exact.
+fn parametric_beyond(geo: &Geometry, y: f64) -> PlaneMoments {
+    let (nodes, weights) = crate::model::aero::gauss_legendre(24);
+    let mut pts: Vec<(f64, f64)> = Vec::new();
+    if y < geo.y_star {
+        for (u, w) in nodes.iter().zip(&weights) {
+            let h = geo.y_star - y;
+            pts.push((y + 0.5 * h * (u + 1.0), 0.5 * h * w));
+        }
+    }
+    let top = (geo.b - y.max(geo.y_star)).max(0.0).sqrt();
+    for (u, w) in nodes.iter().zip(&weights) {
+        let sv = 0.5 * top * (u + 1.0);
+        pts.push((geo.b - sv * sv, 0.5 * top * w * 2.0 * sv));
+    }
+    let x0 = geo.x_le();
+    let mut m = PlaneMoments::default();
+    for (yy, w) in pts {
+        let x1 = geo.x_te(yy);
+        let (c, sx, sxx) = (
+            x1 - x0,
+            0.5 * (x1 * x1 - x0 * x0),
+            (x1.powi(3) - x0.powi(3)) / 3.0,
+        );
+        m.a += w * c;
+        m.sx += w * sx;
+        m.sy += w * yy * c;
+        m.sxx += w * sxx;
+        m.syy += w * yy * yy * c;
+        m.sxy += w * yy * sx;
+    }
+    m
 }
 
 /// The nut as a part: an ellipsoid at the C origin with the geometry's
@@ -280,10 +491,15 @@ mod tests {
 
     #[test]
     fn each_wing_is_a_rotation_and_wing_zero_carries_the_dihedral() {
-        let r = Rotor::new(&RotorConfig {
-            wings: 3,
-            dihedral_deg: 20.0,
-        })
+        let geo = Geometry::new(&Default::default()).unwrap();
+        let r = Rotor::new(
+            &RotorConfig {
+                wings: 3,
+                dihedral_deg: 20.0,
+                ..Default::default()
+            },
+            &geo,
+        )
         .unwrap();
         for a in &r.axes {
             assert!((a.transpose() * a - Matrix3::identity()).norm() < 1e-14);
@@ -297,6 +513,33 @@ mod tests {
         let cos = (s0.x * s1.x + s0.y * s1.y) / (s0.xy().norm() * s1.xy().norm());
         assert!((cos - (2.0 * PI / 3.0).cos()).abs() < 1e-14);
         assert!(Rotor::single().is_single());
+    }
+
+    #[test]
+    fn the_planform_beyond_the_maximum_chord_is_the_quarter_disk() {
+        let geo = Geometry::new(&Default::default()).unwrap();
+        let got = parametric_beyond(&geo, geo.y_star);
+        let want = PlaneMoments::quarter_disk(1.0, geo.x_le(), geo.y_star);
+        for (g, w) in [
+            (got.a, want.a),
+            (got.sx, want.sx),
+            (got.sy, want.sy),
+            (got.sxx, want.sxx),
+            (got.syy, want.syy),
+            (got.sxy, want.sxy),
+        ] {
+            assert!((g - w).abs() < 1e-14 * w.abs().max(1.0), "{g} vs {w}");
+        }
+        // And beyond y = r_n it is the whole wing less the trapezium's first
+        // r_n of span (closed forms of MODEL §3.2, the nut's half disk lying
+        // wholly before it).
+        let y = geo.r_n;
+        let whole = PlaneMoments::quarter_disk(1.0, geo.x_le(), geo.y_star)
+            + PlaneMoments::trapezium(geo.r_n, geo.h / geo.y_star, geo.y_star)
+            - PlaneMoments::trapezium(geo.r_n, geo.h / geo.y_star, y);
+        let got = parametric_beyond(&geo, y);
+        assert!((got.a - whole.a).abs() < 1e-14 && (got.syy - whole.syy).abs() < 1e-13);
+        assert!((got.sxy - whole.sxy).abs() < 1e-14 && (got.sxx - whole.sxx).abs() < 1e-14);
     }
 
     #[test]

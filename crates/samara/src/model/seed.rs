@@ -72,7 +72,7 @@ impl Seed {
         };
         // MODEL §14: the wing repeated about the nut, its mass with it.
         let mut geometry = geometry;
-        geometry.rotor = crate::model::rotor::Rotor::new(&cfg.rotor)?;
+        geometry.rotor = crate::model::rotor::Rotor::new(&cfg.rotor, &geometry)?;
         geometry.rotor.check_fit(&geometry, &cfg.aero)?;
         let mass = geometry.rotor.mass(&geometry, mass)?;
         let aero = Aero::new(&geometry, &mass.cg_c, &cfg.aero)?;
@@ -153,6 +153,8 @@ impl Seed {
             v["rotor"] = serde_json::json!({
                 "wings": r.wings,
                 "dihedral_deg": r.dihedral.to_degrees(),
+                "fold_y": r.fold.as_ref().map(|f| f.y),
+                "fold_deg": r.fold.as_ref().map_or(0.0, |f| f.angle.to_degrees()),
             });
         }
         if let Some(sp) = &self.geometry.specimen {

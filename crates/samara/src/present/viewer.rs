@@ -70,6 +70,17 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
                 .collect::<Vec<_>>()
         };
         v["wings"] = json!(g.rotor.axes.iter().map(rows).collect::<Vec<_>>());
+        if let Some(f) = &g.rotor.fold {
+            // The outline in two pieces, before and beyond the fold line,
+            // each drawn flat, so that the bend is drawn where it is.
+            let p: Vec<[f64; 2]> =
+                serde_json::from_value(v["planform"].clone()).unwrap_or_default();
+            v["pieces"] = json!([
+                crate::plane::clip_slab(&p, f64::MIN, f.y),
+                crate::plane::clip_slab(&p, f.y, f64::MAX)
+            ]);
+            v["fold"] = json!({ "y": f.y, "axes": rows(&f.axes) });
+        }
     }
     v
 }
