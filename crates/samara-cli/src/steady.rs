@@ -149,7 +149,11 @@ fn table(case: &str, r: &SteadyReport, wall: f64) -> String {
     let _ = writeln!(
         s,
         "  u_B = ({:.5}, {:.5}, {:.5})",
-        r.steady.u_body[0], r.steady.u_body[1], r.steady.u_body[2]
+        // A component that rounds to zero prints as 0, not -0 (a symmetric
+        // rotor's are zero to rounding).
+        z(r.steady.u_body[0]),
+        z(r.steady.u_body[1]),
+        z(r.steady.u_body[2])
     );
     if !r.upright {
         let _ = writeln!(
@@ -364,4 +368,13 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
         None => println!("output: {}", dir.display()),
     }
     Ok(())
+}
+
+/// `v`, or 0 when it rounds to zero at five decimals.
+fn z(v: f64) -> f64 {
+    if v.abs() < 5e-6 {
+        0.0
+    } else {
+        v
+    }
 }

@@ -544,17 +544,19 @@ mod tests {
 
     #[test]
     fn coning_and_pitch_agree_with_the_single_wing_reading() {
-        // A wing tilted tip-up by 10° and nose-up by 5°, read in a lab frame
-        // with z down.
+        // In a lab frame with z down, the flat seed lies with k_B up:
+        // i = x, j = −y, k = −z. Tilted tip-up by 10° about the chord, then
+        // nose-up (trailing edge down) by 5° about the span.
         let (b, t) = (10f64.to_radians(), 5f64.to_radians());
-        let j = Vector3::new(0.0, b.cos(), -b.sin());
         let i0 = Vector3::new(1.0, 0.0, 0.0);
+        let j = Vector3::new(0.0, -b.cos(), -b.sin());
         let k0 = i0.cross(&j);
-        // Nose-up: the chord turned about the span, TE below LE.
-        let i = i0 * t.cos() + k0 * t.sin();
+        assert!(k0.z < 0.0, "k points up");
+        let i = i0 * t.cos() - k0 * t.sin();
         let k = i.cross(&j);
+        assert!(i.z > 0.0, "the trailing edge is below the leading edge");
         let (beta, theta) = coning_and_pitch(&i, &j, &k, &Vector3::z());
         assert!((beta - b).abs() < 1e-14, "{beta}");
-        assert!((theta.abs() - t).abs() < 1e-14, "{theta}");
+        assert!((theta - t).abs() < 1e-14, "{theta}");
     }
 }

@@ -36,6 +36,9 @@ pub enum Study {
     /// ones: mass added at the nut, the wing cut from the tip, the whole
     /// seed scaled, the balance point moved along the span.
     Robustness,
+    /// A rotor of several wings (MODEL §14): descent, spin and stability
+    /// against the number of wings, the dihedral and the fold angle.
+    Rotor,
 }
 
 /// Names, in the order they are listed.
@@ -48,6 +51,7 @@ pub const STUDIES: &[&str] = &[
     "gamma",
     "physics",
     "robustness",
+    "rotor",
 ];
 
 impl Study {
@@ -62,6 +66,7 @@ impl Study {
             "gamma" => Study::Gamma,
             "physics" => Study::Physics,
             "robustness" => Study::Robustness,
+            "rotor" => Study::Rotor,
             other => {
                 return Err(Error::Request(format!(
                     "unknown study `{other}` (known: {})",
@@ -82,6 +87,7 @@ impl Study {
             Study::Gamma => "gamma",
             Study::Physics => "physics",
             Study::Robustness => "robustness",
+            Study::Rotor => "rotor",
         }
     }
 
@@ -333,6 +339,31 @@ fn run_inner(
             }
             Ok(StudyReport { text, sweeps })
         }
+        Study::Rotor => {
+            let base = rotor_base(base)?;
+            let sim = Simulate { steady: true };
+            let r = &base.rotor;
+            let f = crate::table::fmt_f64;
+            let mut text = format!(
+                "rotor of `{}`: {} wings, dihedral {} deg, fold {} deg at {} of the span; \
+                 each sweep varies one of them (MODEL §14)\n",
+                base.case_name(),
+                r.wings,
+                f(r.dihedral_deg),
+                f(r.fold_deg),
+                f(r.fold_station)
+            );
+            let mut sweeps = Vec::new();
+            for (sub, axis, label) in rotor_axes(&base) {
+                let s = sweep(&format!("rotor/{sub}"), base.clone(), vec![axis]);
+                let o = s.run(&sim, &dir.join(sub), opts, progress)?;
+                let key = s.axes[0].key.clone();
+                let _ = writeln!(text, "\n{label}:");
+                text += &summarize_rotor(&o.table, &key);
+                sweeps.push(o);
+            }
+            Ok(StudyReport { text, sweeps })
+        }
         Study::Timestep => {
             let ev = TimestepEval::new(base)?;
             let axes = vec![
@@ -393,6 +424,46 @@ pub fn with_fixed_cg(base: &Config) -> Result<Config> {
         format!("mass.cg_x={}", seed.mass.cg_c.x),
         format!("mass.cg_y={}", seed.mass.cg_c.y),
     ])
+}
+
+/// The seed of the rotor study: the user's rotor, or two of the user's
+/// wings when the configuration has one.
+pub fn rotor_base(base: &Config) -> Result<Config> {
+    if base.rotor.wings > 1 {
+        return Ok(base.clone());
+    }
+    base.with_overrides(&["rotor.wings=2"])
+}
+
+/// The three sweeps of the rotor study, each in its own sub-folder: every
+/// number of wings that fits about the nut, the dihedral from 0 to 40°,
+/// and the fold angle from 0 to 60° at the configured fold station.
+pub fn rotor_axes(base: &Config) -> Vec<(&'static str, Axis, &'static str)> {
+    let fits: Vec<f64> = (1..=crate::config::MAX_WINGS)
+        .filter(|n| {
+            base.with_overrides(&[format!("rotor.wings={n}")])
+                .and_then(|c| Seed::from_config(&c))
+                .is_ok()
+        })
+        .map(|n| n as f64)
+        .collect();
+    vec![
+        (
+            "wings",
+            Axis::numbers("rotor.wings", fits),
+            "number of wings (every count that fits about the nut)",
+        ),
+        (
+            "dihedral",
+            Axis::numbers("rotor.dihedral_deg", (0..=8).map(|i| 5.0 * i as f64)),
+            "dihedral [deg]",
+        ),
+        (
+            "fold",
+            Axis::numbers("rotor.fold_deg", (0..=12).map(|i| 5.0 * i as f64)),
+            "fold angle [deg]",
+        ),
+    ]
 }
 
 /// The seed of the robustness study: the measured seed of the user's

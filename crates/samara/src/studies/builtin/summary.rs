@@ -403,3 +403,46 @@ pub fn summarize_robustness(t: &Table, key: &str, base: &Config) -> String {
     }
     s
 }
+
+/// One rotor sweep: every point's flight and equilibrium, then the
+/// autorotating range, optima and stability of [`summarize_1d`].
+pub fn summarize_rotor(t: &Table, key: &str) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "  {:>8}  {:<17} {:>8} {:>8} {:>7} {:>7} {:>7}  equilibrium",
+        "value", "outcome", "w_d", "Omega", "lambda", "beta", "|theta|"
+    );
+    for r in 0..t.rows.len() {
+        let auto = is_auto(t, r);
+        let v = |k: &str, d: usize| match t.num(r, k) {
+            Some(x) if auto => format!("{x:.d$}"),
+            _ => "-".into(),
+        };
+        let eq = match t.text(r, "eq_status").unwrap_or("") {
+            "converged" if t.text(r, "eq_stable") == Some("true") => "stable",
+            "converged" => "unstable",
+            _ => "none",
+        };
+        let _ = writeln!(
+            s,
+            "  {:>8}  {:<17} {:>8} {:>8} {:>7} {:>7} {:>7}  {eq}",
+            t.num(r, key)
+                .map_or("?".into(), |x| if crate::config::is_integer_key(key) {
+                    format!("{x:.0}")
+                } else {
+                    crate::table::fmt_f64(x)
+                }),
+            t.text(r, "outcome").unwrap_or(""),
+            v("w_d", 4),
+            v("omega", 4),
+            v("lambda", 3),
+            v("beta_deg", 2),
+            match t.num(r, "theta_deg") {
+                Some(x) if auto => format!("{:.2}", x.abs()),
+                _ => "-".into(),
+            },
+        );
+    }
+    s + &summarize_1d(t, key, key)
+}
