@@ -21,6 +21,26 @@ pub fn run(case: &CaseArgs, json: bool) -> anyhow::Result<()> {
         sp.morphology(u.fluid_density, u.g)
     });
     print!("{}", table(&cfg, &seed));
+    let rotor = &seed.geometry.rotor;
+    if let (Some(sp), false) = (&seed.geometry.specimen, rotor.is_single()) {
+        // [measured] weighs one wing and the nut; the rotor has the nut and
+        // every wing.
+        let (rho, c) = (sp.density(), sp.chord_m);
+        let p = &seed.mass.principal;
+        let i = rho * c.powi(5);
+        println!(
+            "\n  in SI, the rotor (the nut once, {} wings as weighed): mass {:.3} mg, CG {:.3} mm \
+             above the nut centre on its axis, principal moments {:.4e}, {:.4e}, {:.4e} kg m² (c = {:.3} mm)",
+            rotor.wings,
+            seed.mass.m_total * rho * c.powi(3) * 1e6,
+            seed.mass.cg_c.z * c * 1e3,
+            p.i_px * i,
+            p.i_py * i,
+            p.i_pz * i,
+            c * 1e3
+        );
+        return Ok(());
+    }
     if let Some(m) = si {
         let p = m.principal_kg_m2;
         println!(

@@ -288,3 +288,18 @@ def test_disperse_refuses_a_fractional_count_and_a_seed_past_2_63_without_hangin
     with pytest.raises(samara.ConfigError, match="2\\^63"):
         samara.disperse(cfg, 3, seed=2**63)
     assert time.monotonic() - started < 30
+
+
+def test_a_rotor_flies_from_python_as_from_the_cli(cli):
+    """Two coned thesis wings (docs/MODEL.md §14): the same mass properties
+    and equilibrium as the command line, spinning about the nut's axis."""
+    sets = ["rotor.wings=2", "rotor.dihedral_deg=15"]
+    cfg = samara.Config("thesis-geometry").set("rotor.wings", 2).set("rotor.dihedral_deg", 15.0)
+    args = ["--preset", "thesis-geometry"] + [a for s in sets for a in ("--set", s)]
+    assert samara.inertia(cfg) == json.loads(run_cli(cli, "inertia", *args, "--json"))
+    ours = samara.steady(cfg)
+    theirs = json.loads(run_cli(cli, "steady", *args, "--json"))
+    assert ours["found"] and ours["w_d"] == theirs["w_d"]
+    assert abs(ours["beta_deg"] - 15.0) < 1e-7 and abs(ours["theta_deg"]) < 1e-7
+    with pytest.raises(samara.ConfigError, match="rotor.wings = 3"):
+        samara.run(samara.Config("thesis-geometry").set("rotor.wings", 3))

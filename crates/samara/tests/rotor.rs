@@ -441,3 +441,67 @@ fn wings_that_do_not_fit_and_terms_for_one_wing_are_refused_by_key() {
     )
     .is_ok());
 }
+
+/// The symmetry of a rotor of `N` equal wings, in its linearisation: the
+/// body-frame system `(u, ω, g)` commutes with the turn `S = R_z(2π/N)`
+/// applied to each vector, so at an equilibrium on the axis its Jacobian
+/// does too. For `N = 2` (`S = diag(−1, −1, 1)`) that decouples the axial
+/// motion (`u_z`, `r`) from the lateral; for `N ≥ 3` it makes the lateral
+/// block complex-linear as well (it commutes with a quarter turn). The
+/// Jacobian is by central differences: checked to 1e-6 of its size.
+#[test]
+fn a_symmetric_rotors_linearisation_commutes_with_its_turns() {
+    let cases = [
+        (
+            Config::preset("thesis-geometry")
+                .unwrap()
+                .with_overrides(&["rotor.wings=2", "rotor.dihedral_deg=15"])
+                .unwrap(),
+            2,
+        ),
+        (narrow(3, 10.0), 3),
+        (narrow(4, 10.0), 4),
+    ];
+    for (cfg, n) in cases {
+        let seed = Seed::from_config(&cfg).unwrap();
+        let eq = steady::solve_case(&seed, &cfg, 30.0).unwrap();
+        let z = steady::z_of(&eq.x);
+        let a = steady::reduced_jacobian(&seed, &z);
+        let turn = |angle: f64| {
+            let (s, c) = angle.sin_cos();
+            let r = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+            let mut m = nalgebra::SMatrix::<f64, 9, 9>::zeros();
+            for b in 0..3 {
+                m.fixed_view_mut::<3, 3>(3 * b, 3 * b).copy_from(&r);
+            }
+            m
+        };
+        let s = turn(2.0 * std::f64::consts::PI / n as f64);
+        // The equilibrium itself is on the axis: S z = z.
+        assert!((s * z - z).norm() < 1e-9 * z.norm(), "N {n}: {z}");
+        let scale = a.norm();
+        let c = a * s - s * a;
+        assert!(
+            c.norm() < 1e-6 * scale,
+            "N {n}: |AS - SA| = {} of {scale}",
+            c.norm()
+        );
+        if n >= 3 {
+            let q = turn(std::f64::consts::FRAC_PI_2);
+            let c = a * q - q * a;
+            assert!(
+                c.norm() < 1e-6 * scale,
+                "N {n}: |AQ - QA| = {} of {scale}",
+                c.norm()
+            );
+        } else {
+            // A single wing is not symmetric: its Jacobian does not commute
+            // with the half turn (the check can fail).
+            let one = Config::preset("thesis").unwrap();
+            let s1 = Seed::from_config(&one).unwrap();
+            let e1 = steady::solve_case(&s1, &one, 30.0).unwrap();
+            let a1 = steady::reduced_jacobian(&s1, &steady::z_of(&e1.x));
+            assert!((a1 * s - s * a1).norm() > 1e-2 * a1.norm());
+        }
+    }
+}
