@@ -14,6 +14,7 @@
 //! here knows about time, flights, sweeps or files of results.
 
 pub mod aero;
+pub mod dickinson;
 pub mod geometry;
 pub mod lanes;
 pub mod library;
@@ -24,6 +25,7 @@ pub mod rotor;
 pub mod seed;
 pub mod smooth_polar;
 pub mod specimen;
+pub mod strips;
 pub mod terms;
 pub mod thesis;
 pub mod trace;

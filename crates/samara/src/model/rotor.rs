@@ -245,9 +245,13 @@ impl Rotor {
             first: one.m_total * one.cg_c,
             inertia_o: one.inertia_c - nut.inertia_o,
         };
-        if let Some(f) = &self.fold {
+        if let Some(f) = self
+            .fold
+            .as_ref()
+            .filter(|f| beyond(geo, &one, f.y).mass > 0.0)
+        {
             // The part beyond the fold leaves its place and takes the folded
-            // one.
+            // one (a wing cut short of the fold line has none).
             let outer = beyond(geo, &one, f.y);
             wing = minus(&wing, &outer);
             let c = outer.first / outer.mass;
@@ -365,7 +369,7 @@ fn beyond(geo: &Geometry, one: &MassProperties, y: f64) -> Part {
 /// piece (polynomial: exact) and on the quarter circle's in `s` with
 /// `y = b − s²`, where its chord `s √(2 − s²)` is smooth — rounding-exact.
 fn parametric_beyond(geo: &Geometry, y: f64) -> PlaneMoments {
-    let (nodes, weights) = crate::model::aero::gauss_legendre(24);
+    let (nodes, weights) = crate::model::strips::gauss_legendre(24);
     let mut pts: Vec<(f64, f64)> = Vec::new();
     if y < geo.y_star {
         for (u, w) in nodes.iter().zip(&weights) {

@@ -19,10 +19,10 @@
 //! vanish at both ends (so the plate's symmetries carry over) and the
 //! fits are used unchanged in [10°, 80°].
 
-use crate::model::lanes::{Lanes, Real};
-use crate::model::polar::{
+use crate::model::dickinson::{
     atan2_first_quadrant, dickinson_core, sign_of_alpha, Dickinson1999, PolarEval,
 };
+use crate::model::lanes::{Lanes, Real};
 
 /// Width of each blend zone [deg].
 pub const BLEND_DEG: f64 = 10.0;
@@ -105,7 +105,6 @@ impl PolarEval for Dickinson1999Smooth {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::polar::Polar;
 
     fn at(p: &Dickinson1999Smooth, deg: f64) -> [f64; 3] {
         let (s, c) = deg.to_radians().sin_cos();
@@ -115,9 +114,10 @@ mod tests {
     #[test]
     fn equals_the_fits_between_the_blends_and_the_plate_at_the_ends() {
         let p = Dickinson1999Smooth::new(-0.01);
-        let d = Polar::Dickinson1999(Dickinson1999 { cm: -0.01 });
+        let d = Dickinson1999 { cm: -0.01 };
         for deg in [10.0, 30.0, 45.0, 60.0, 80.0, 100.0, 135.0, -45.0, -120.0] {
-            let (a, b) = (at(&p, deg), d.at_alpha(f64::to_radians(deg)));
+            let (s, c) = f64::to_radians(deg).sin_cos();
+            let (a, b) = (at(&p, deg), d.eval(c, s, 1.0));
             assert!(
                 (a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12,
                 "{deg}"

@@ -3,7 +3,7 @@
 //! each strip, `f_y = −½ |v_y| v_y C_f (2 c_j Δy)`, at the strip's
 //! mid-chord point. It is what resists a span-first slide.
 
-use crate::model::aero::{Loads, Strips};
+use crate::model::strips::{Loads, Strips};
 use nalgebra::Vector3;
 
 /// The wing's wetted strips.

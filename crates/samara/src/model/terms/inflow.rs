@@ -9,8 +9,8 @@
 //! through [`induced_velocity`]; a safeguarded secant iteration on that
 //! scalar equation converges in about four strip passes.
 
-use crate::model::aero::Loads;
 use crate::model::geometry::Geometry;
+use crate::model::strips::Loads;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 

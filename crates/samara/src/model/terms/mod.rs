@@ -15,8 +15,8 @@ pub mod nut;
 pub mod rod;
 
 use crate::config::{AeroConfig, InflowKind};
-use crate::model::aero::Strips;
 use crate::model::geometry::Geometry;
+use crate::model::strips::Strips;
 use nalgebra::Vector3;
 
 pub use friction::SpanwiseFriction;

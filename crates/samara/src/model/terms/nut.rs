@@ -1,8 +1,8 @@
 //! Drag on the nut (MODEL §11.1): a quadratic drag on the oblate spheroid's
 //! area projected normal to its relative wind, applied at its centre.
 
-use crate::model::aero::Loads;
 use crate::model::geometry::Geometry;
+use crate::model::strips::Loads;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 

@@ -3,8 +3,8 @@
 //! velocity normal to the rod axis (`y_B`), the axial part being dropped
 //! (the cross-flow principle for a slender cylinder).
 
-use crate::model::aero::{Loads, Strips};
 use crate::model::geometry::Rod;
+use crate::model::strips::{Loads, Strips};
 use nalgebra::Vector3;
 
 /// The rod's pieces.

@@ -1,0 +1,365 @@
+//! The span strips of a seed (MODEL §5, §13.4): where the blade-element
+//! loads are taken — by the midpoint rule, or two load points per strip
+//! at the Gauss nodes of `c dy` — laid out once as flat arrays; and the
+//! loads they sum to. Below both the wing loop (`aero`) and the optional
+//! terms (`terms/`), which use these and nothing else of each other's.
+
+use crate::config::StripRule;
+use crate::error::{Error, Result};
+use crate::model::geometry::Geometry;
+use crate::model::lanes::LANES;
+use nalgebra::Vector3;
+
+/// Largest strip count accepted.
+pub use crate::config::MAX_STRIPS;
+
+/// The span strips of one seed, stored as parallel arrays.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Strips {
+    /// Number of load points: the strips `N`, or `2N` with the Gauss rule.
+    pub n: usize,
+    /// Number of strips `N`.
+    pub count: usize,
+    /// Strip width `Δy = b/N` [c].
+    pub dy: f64,
+    /// Root end of the first strip in C [c].
+    pub y0: f64,
+    /// Strip mid-span station `y_j` in C [c].
+    pub y_c: Vec<f64>,
+    /// Local chord `c_j` [c].
+    pub chord: Vec<f64>,
+    /// Leading edge `x` of strip `j` in C [c] (constant on the parametric
+    /// seed, from the outline on a measured one).
+    pub x_le: Vec<f64>,
+    /// Quarter-chord point relative to G, x component in B [c].
+    pub rx: Vec<f64>,
+    /// Quarter-chord point relative to G, y component in B [c].
+    pub ry: Vec<f64>,
+    /// `½ c_j Δy`: force per `|W| × (coefficient-weighted wind)`; the
+    /// arrays `rx, ry, kf, km` are padded to a multiple of [`LANES`]
+    /// with zero-chord strips that carry no load.
+    pub(crate) kf: Vec<f64>,
+    /// `½ c_j² Δy`: pitching moment per `|W|² C_m`.
+    pub(crate) km: Vec<f64>,
+}
+
+impl Strips {
+    /// Lays out `n` equal strips over `0 ≤ y ≤ b` with quarter-chord points
+    /// relative to the CG `cg_c` (C frame; its z component is 0 for this
+    /// planar-symmetric seed).
+    pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, n: usize) -> Result<Strips> {
+        Strips::with_rule(geo, cg_c, n, StripRule::Midpoint)
+    }
+
+    /// The same, each strip taking its chord by `rule`.
+    pub fn with_rule(
+        geo: &Geometry,
+        cg_c: &Vector3<f64>,
+        n: usize,
+        rule: StripRule,
+    ) -> Result<Strips> {
+        if n == 0 || n > MAX_STRIPS {
+            return Err(Error::invalid(
+                "aero.strips",
+                n,
+                format!("must be in 1..={MAX_STRIPS}"),
+            ));
+        }
+        let (points, dy): (Vec<LoadPoint>, f64) = match rule {
+            StripRule::Midpoint => match &geo.specimen {
+                Some(sp) => {
+                    let (cuts, dy) = sp.strips(n);
+                    let p = cuts
+                        .into_iter()
+                        .map(|(y, c, x)| (y, c, x, c * dy, c * c * dy))
+                        .collect();
+                    (p, dy)
+                }
+                None => {
+                    let dy = geo.b / n as f64;
+                    let p = (0..n)
+                        .map(|j| {
+                            let y = (j as f64 + 0.5) * dy;
+                            let c = geo.chord(y);
+                            (y, c, geo.x_le(), c * dy, c * c * dy)
+                        })
+                        .collect();
+                    (p, dy)
+                }
+            },
+            StripRule::Gauss => gauss_points(geo, n),
+        };
+        let count = n;
+        let n = points.len();
+        let y0 = geo.specimen.as_ref().map_or(0.0, |sp| sp.y_range.0);
+        let mut s = Strips {
+            n,
+            count,
+            dy,
+            y0,
+            y_c: Vec::with_capacity(n),
+            chord: Vec::with_capacity(n),
+            x_le: Vec::with_capacity(n),
+            rx: Vec::with_capacity(n),
+            ry: Vec::with_capacity(n),
+            kf: Vec::with_capacity(n),
+            km: Vec::with_capacity(n),
+        };
+        for (y, c, x_le, area, cc) in points {
+            s.y_c.push(y);
+            s.chord.push(c);
+            s.x_le.push(x_le);
+            s.rx.push(x_le + 0.25 * c - cg_c.x);
+            s.ry.push(y - cg_c.y);
+            s.kf.push(0.5 * area);
+            s.km.push(0.5 * cc);
+        }
+        while !s.kf.len().is_multiple_of(LANES) {
+            s.rx.push(0.0);
+            s.ry.push(0.0);
+            s.kf.push(0.0);
+            s.km.push(0.0);
+        }
+        Ok(s)
+    }
+
+    /// The load points at stations below `y` and those at or beyond it;
+    /// the latter measured from the point `(0, y)` (a fold line's).
+    pub fn split_at(&self, y: f64) -> (Strips, Strips) {
+        let empty = |s: &Strips| Strips {
+            y_c: Vec::new(),
+            chord: Vec::new(),
+            x_le: Vec::new(),
+            rx: Vec::new(),
+            ry: Vec::new(),
+            kf: Vec::new(),
+            km: Vec::new(),
+            n: 0,
+            ..s.clone()
+        };
+        let (mut inner, mut outer) = (empty(self), empty(self));
+        for j in 0..self.n {
+            let (t, dy) = if self.y_c[j] < y {
+                (&mut inner, 0.0)
+            } else {
+                (&mut outer, y)
+            };
+            t.n += 1;
+            t.y_c.push(self.y_c[j]);
+            t.chord.push(self.chord[j]);
+            t.x_le.push(self.x_le[j]);
+            t.rx.push(self.rx[j]);
+            t.ry.push(self.ry[j] - dy);
+            t.kf.push(self.kf[j]);
+            t.km.push(self.km[j]);
+        }
+        for t in [&mut inner, &mut outer] {
+            while !t.kf.len().is_multiple_of(LANES) || t.kf.is_empty() {
+                t.rx.push(0.0);
+                t.ry.push(0.0);
+                t.kf.push(0.0);
+                t.km.push(0.0);
+            }
+        }
+        (inner, outer)
+    }
+
+    /// Quarter-chord point of strip `j` relative to G in B [c].
+    pub fn r(&self, j: usize) -> Vector3<f64> {
+        Vector3::new(self.rx[j], self.ry[j], 0.0)
+    }
+
+    /// The wing area load point `j` carries [c²].
+    pub fn area(&self, j: usize) -> f64 {
+        2.0 * self.kf[j]
+    }
+}
+
+/// A load point: span station, chord, leading edge, the area it carries,
+/// and the `∫ c² dy` it carries.
+type LoadPoint = (f64, f64, f64, f64, f64);
+
+/// Sub-samples of a strip for its moments.
+const STRIP_SAMPLES: usize = 16;
+
+/// Quadrature nodes and weights for `∫ f dy` over `[a, b]` of the
+/// parametric planform: Gauss–Legendre on each piece between the chord's
+/// kink at `y*`, and on the piece that ends at the tip in `s` with
+/// `y = b_tip − s²`, which makes the quarter circle's `sqrt(b_tip − y)`
+/// smooth. Exact to rounding for the chord's own integrals.
+fn parametric_nodes(
+    geo: &Geometry,
+    a: f64,
+    b: f64,
+    nodes: &[f64],
+    weights: &[f64],
+) -> Vec<(f64, f64)> {
+    let mut cuts = vec![a];
+    if geo.y_star > a && geo.y_star < b {
+        cuts.push(geo.y_star);
+    }
+    cuts.push(b);
+    let mut out = Vec::new();
+    for p in cuts.windows(2) {
+        let (lo, hi) = (p[0], p[1]);
+        if hi >= geo.b * (1.0 - 1e-12) && lo >= geo.y_star {
+            // s from 0 (the tip) to sqrt(b_tip − lo).
+            let top = (geo.b - lo).max(0.0).sqrt();
+            for (u, w) in nodes.iter().zip(weights) {
+                let sv = 0.5 * top * (u + 1.0);
+                out.push((geo.b - sv * sv, 0.5 * top * w * 2.0 * sv));
+            }
+        } else {
+            for (u, w) in nodes.iter().zip(weights) {
+                out.push((0.5 * (lo + hi) + 0.5 * (hi - lo) * u, 0.5 * (hi - lo) * w));
+            }
+        }
+    }
+    out
+}
+
+/// The load points of the Gauss rule: two per strip, at the nodes and
+/// with the weights of the two-point Gauss rule of the measure `c(y) dy`
+/// on the strip, so that `∫ c(y) h(y) dy` over the strip is exact for
+/// every cubic `h`, whatever the chord does inside it (the nut, the tip's
+/// square root). The strip's moments come from 16 Gauss–Legendre points
+/// of the parametric chord, or from 16 exact slabs of a measured outline.
+fn gauss_points(geo: &Geometry, n: usize) -> (Vec<LoadPoint>, f64) {
+    let (y0, y1) = match &geo.specimen {
+        Some(sp) => sp.y_range,
+        None => (0.0, geo.b),
+    };
+    let dy = (y1 - y0) / n as f64;
+    let (nodes, weights) = gauss_legendre(STRIP_SAMPLES);
+    // Strip edges: equal widths, except that the parametric planform's
+    // kink at y* is an edge (the load per unit chord has a kink there, which
+    // inside a strip would hold the rule to second order).
+    let edges: Vec<f64> = match &geo.specimen {
+        None if n >= 2 && geo.y_star > 0.0 && geo.y_star < geo.b => {
+            let n1 = ((n as f64 * geo.y_star / geo.b).round() as usize).clamp(1, n - 1);
+            let n2 = n - n1;
+            (0..=n1)
+                .map(|i| geo.y_star * i as f64 / n1 as f64)
+                .chain((1..=n2).map(|i| geo.y_star + (geo.b - geo.y_star) * i as f64 / n2 as f64))
+                .collect()
+        }
+        _ => (0..=n).map(|i| y0 + dy * i as f64).collect(),
+    };
+    let mut out = Vec::with_capacity(2 * n);
+    for e in edges.windows(2) {
+        let (lo, hi) = (e[0], e[1]);
+        let (mid, dy) = (0.5 * (lo + hi), hi - lo);
+        // (t in −1..1, area, chord, leading edge) of each sub-sample.
+        let samples: Vec<(f64, f64, f64, f64)> = match &geo.specimen {
+            None => parametric_nodes(geo, lo, hi, &nodes, &weights)
+                .into_iter()
+                .map(|(y, w)| {
+                    let c = geo.chord(y).max(0.0);
+                    ((y - mid) / (0.5 * dy), w * c, c, geo.x_le())
+                })
+                .collect(),
+            Some(sp) => {
+                let (cuts, h) = sp.slabs(lo, hi, STRIP_SAMPLES);
+                cuts.into_iter()
+                    .map(|(y, c, x)| ((y - mid) / (0.5 * dy), c * h, c, x))
+                    .collect()
+            }
+        };
+        let m = |k: i32| samples.iter().map(|s| s.1 * s.0.powi(k)).sum::<f64>();
+        let (m0, m1, m2, m3) = (m(0), m(1), m(2), m(3));
+        let near = |t: f64| {
+            samples
+                .iter()
+                .min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs()))
+                .map_or((0.0, 0.0), |s| (s.2, s.3))
+        };
+        let chord_at = |t: f64| match &geo.specimen {
+            None => (geo.chord(mid + 0.5 * dy * t).max(0.0), geo.x_le()),
+            Some(_) => near(t),
+        };
+        let cc = samples.iter().map(|s| s.1 * s.2).sum::<f64>();
+        let det = m0 * m2 - m1 * m1;
+        let nodes2 = (m0 > 1e-14 * dy && det > 1e-14 * m0 * m0)
+            .then(|| {
+                // The monic orthogonal polynomial t² + α t + β of the measure.
+                let beta = (m1 * m3 - m2 * m2) / det;
+                let alpha = (m1 * m2 - m0 * m3) / det;
+                let disc = alpha * alpha - 4.0 * beta;
+                (disc > 0.0).then(|| {
+                    let r = disc.sqrt();
+                    ((-alpha - r) / 2.0, (-alpha + r) / 2.0)
+                })
+            })
+            .flatten()
+            .filter(|(a, b)| (-1.0..=1.0).contains(a) && (-1.0..=1.0).contains(b) && a < b);
+        match nodes2 {
+            Some((ta, tb)) => {
+                let wa = (m1 - m0 * tb) / (ta - tb);
+                let wb = m0 - wa;
+                for (t, w) in [(ta, wa), (tb, wb)] {
+                    let (c, x) = chord_at(t);
+                    // `∫ c² h dy` by the same rule: the weight times the
+                    // chord at the node.
+                    out.push((mid + 0.5 * dy * t, c, x, w, w * c));
+                }
+            }
+            None => {
+                // A strip with (almost) no wing, or all of it at one
+                // station: one point at its centroid, and an empty one.
+                let t = if m0 > 0.0 { m1 / m0 } else { 0.0 };
+                let (c, x) = chord_at(t);
+                out.push((mid + 0.5 * dy * t, c, x, m0.max(0.0), cc.max(0.0)));
+                out.push((mid, 0.0, x, 0.0, 0.0));
+            }
+        }
+    }
+    (out, dy)
+}
+
+impl Strips {
+    /// The middle of strip `j` (of [`Strips::count`]) in C [c].
+    pub fn middle(&self, j: usize) -> f64 {
+        self.y0 + (j as f64 + 0.5) * self.dy
+    }
+}
+
+/// The `n`-point Gauss–Legendre rule on `[−1, 1]`: nodes and weights, by
+/// Newton's method on the Legendre polynomial (Golub & Welsch's values to
+/// rounding).
+pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut x = vec![0.0; n];
+    let mut w = vec![0.0; n];
+    for i in 0..n {
+        let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            // P_n(z) and its derivative by the three-term recurrence.
+            let (mut p0, mut p1) = (1.0, z);
+            for k in 2..=n {
+                let k = k as f64;
+                let p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = n as f64 * (z * p1 - p0) / (z * z - 1.0);
+            let dz = p1 / dp;
+            z -= dz;
+            if dz.abs() < 1e-16 {
+                break;
+            }
+        }
+        x[i] = z;
+        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
+    }
+    (x, w)
+}
+
+/// Total aerodynamic force and moment about G, in B
+/// (force in `rho_f g c³`, moment in `rho_f g c⁴`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Loads {
+    /// Force in B.
+    pub force: Vector3<f64>,
+    /// Moment about G in B.
+    pub moment: Vector3<f64>,
+}
