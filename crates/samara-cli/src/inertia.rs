@@ -92,8 +92,7 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
     }
     let _ = writeln!(s);
     let row = |s: &mut String, name: &str, ours: f64, theirs: Option<f64>| {
-        // A value that rounds to zero prints as 0, not -0.
-        let ours = if ours.abs() < 5e-8 { 0.0 } else { ours };
+        let ours = samara::table::zero_at(ours, 7);
         let _ = match theirs {
             Some(t) if thesis => {
                 writeln!(s, "  {name:<22} {ours:>12.7} {t:>12.4} {:>+12.7}", ours - t)
@@ -174,7 +173,7 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
         s,
         "  inertia tensor about G, B axes (I_xy = -integral of x y dm):"
     );
-    let z = |v: f64| if v.abs() < 5e-9 { 0.0 } else { v };
+    let z = |v: f64| samara::table::zero_at(v, 8);
     for i in 0..3 {
         let _ = writeln!(
             s,

@@ -4,6 +4,7 @@ use crate::CaseArgs;
 use samara::folder::{FolderKind, Staged};
 use samara::stability::continuation::{self, Options, Param, SeedProblem};
 use samara::stability::steady::{self, SteadyReport};
+use samara::table::zero_at;
 use samara::Error;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -149,11 +150,9 @@ fn table(case: &str, r: &SteadyReport, wall: f64) -> String {
     let _ = writeln!(
         s,
         "  u_B = ({:.5}, {:.5}, {:.5})",
-        // A component that rounds to zero prints as 0, not -0 (a symmetric
-        // rotor's are zero to rounding).
-        z(r.steady.u_body[0]),
-        z(r.steady.u_body[1]),
-        z(r.steady.u_body[2])
+        zero_at(r.steady.u_body[0], 5),
+        zero_at(r.steady.u_body[1], 5),
+        zero_at(r.steady.u_body[2], 5)
     );
     if !r.upright {
         let _ = writeln!(
@@ -368,13 +367,4 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
         None => println!("output: {}", dir.display()),
     }
     Ok(())
-}
-
-/// `v`, or 0 when it rounds to zero at five decimals.
-fn z(v: f64) -> f64 {
-    if v.abs() < 5e-6 {
-        0.0
-    } else {
-        v
-    }
 }

@@ -27,6 +27,16 @@ pub fn fmt_f64(x: f64) -> String {
     }
 }
 
+/// `v`, or 0 when it prints as zero at `decimals` places: a value zero to
+/// rounding (a symmetric rotor's sideways speed) prints as 0, not -0.
+pub fn zero_at(v: f64, decimals: i32) -> f64 {
+    if v.abs() < 0.5 * 10f64.powi(-decimals) {
+        0.0
+    } else {
+        v
+    }
+}
+
 /// [`fmt_f64`] of a value that may be missing.
 pub fn fmt_opt(x: Option<f64>) -> String {
     x.map_or_else(String::new, fmt_f64)

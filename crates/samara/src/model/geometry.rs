@@ -212,6 +212,15 @@ impl Geometry {
         }
     }
 
+    /// The wing's span range [c]: from its root end (0, or a measured
+    /// outline's nut end) to the tip.
+    pub fn span_range(&self) -> (f64, f64) {
+        match &self.specimen {
+            Some(sp) => sp.y_range,
+            None => (0.0, self.b),
+        }
+    }
+
     /// The nut's semi-axes: chordwise, spanwise, normal [c].
     pub fn nut_axes(&self) -> [f64; 3] {
         match &self.specimen {

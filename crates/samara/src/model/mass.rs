@@ -107,6 +107,29 @@ impl Part {
         )
     }
 
+    /// A solid ellipsoid of mass `m` at the C origin with semi-axes
+    /// `[a, b, c]` along `x, y, z` (the nut, MODEL §4.3 and §13.3).
+    pub(crate) fn ellipsoid(m: f64, [a, b, c]: [f64; 3]) -> Part {
+        Part::from_central(
+            m,
+            Vector3::zeros(),
+            Matrix3::from_diagonal(&Vector3::new(
+                m * (b * b + c * c) / 5.0,
+                m * (a * a + c * c) / 5.0,
+                m * (a * a + b * b) / 5.0,
+            )),
+        )
+    }
+
+    /// The same part turned by `r` about the C origin.
+    pub(crate) fn turned(&self, r: &Matrix3<f64>) -> Part {
+        Part {
+            mass: self.mass,
+            first: r * self.first,
+            inertia_o: r * self.inertia_o * r.transpose(),
+        }
+    }
+
     /// The parts together: total mass, CG, inertia about the C origin and
     /// about G.
     pub(crate) fn assemble(parts: &[Part]) -> (f64, Vector3<f64>, Matrix3<f64>, Matrix3<f64>) {
@@ -128,6 +151,28 @@ impl Part {
             mass,
             first: mass * centroid,
             inertia_o: central + parallel_axis(mass, &centroid),
+        }
+    }
+}
+
+impl std::ops::Add for Part {
+    type Output = Part;
+    fn add(self, o: Part) -> Part {
+        Part {
+            mass: self.mass + o.mass,
+            first: self.first + o.first,
+            inertia_o: self.inertia_o + o.inertia_o,
+        }
+    }
+}
+
+impl std::ops::Sub for Part {
+    type Output = Part;
+    fn sub(self, o: Part) -> Part {
+        Part {
+            mass: self.mass - o.mass,
+            first: self.first - o.first,
+            inertia_o: self.inertia_o - o.inertia_o,
         }
     }
 }
@@ -269,16 +314,7 @@ impl MassProperties {
         let w2 = trap_wing.plate(t);
 
         let m_nut = geo.nut_density_ratio * geo.volume_nut();
-        let (r2, h2) = (geo.r_n * geo.r_n, geo.h_n * geo.h_n);
-        let nut = Part::from_central(
-            m_nut,
-            Vector3::zeros(),
-            Matrix3::from_diagonal(&Vector3::new(
-                m_nut * (r2 + h2) / 5.0,
-                m_nut * (r2 + h2) / 5.0,
-                2.0 * m_nut * r2 / 5.0,
-            )),
-        );
+        let nut = Part::ellipsoid(m_nut, [geo.r_n, geo.r_n, geo.h_n]);
         let mut parts = vec![w1, w2, nut];
         let mut m_rod = 0.0;
         let mut rod_density = 0.0;

@@ -96,7 +96,7 @@ impl Rotor {
         let fold = if cfg.fold_deg == 0.0 {
             None
         } else {
-            let (y0, y1) = span_range(geo);
+            let (y0, y1) = geo.span_range();
             let y = y0 + cfg.fold_station * (y1 - y0);
             let nut = geo.nut_axes()[1];
             if y <= nut {
@@ -239,30 +239,27 @@ impl Rotor {
         if self.is_single() {
             return Ok(one);
         }
-        let nut = nut_part(geo, one.m_nut);
+        let nut = Part::ellipsoid(one.m_nut, geo.nut_axes());
         let mut wing = Part {
             mass: one.m_total - one.m_nut,
             first: one.m_total * one.cg_c,
             inertia_o: one.inertia_c - nut.inertia_o,
         };
-        if let Some(f) = self
-            .fold
-            .as_ref()
-            .filter(|f| beyond(geo, &one, f.y).mass > 0.0)
-        {
+        if let Some(f) = &self.fold {
             // The part beyond the fold leaves its place and takes the folded
             // one (a wing cut short of the fold line has none).
             let outer = beyond(geo, &one, f.y);
-            wing = minus(&wing, &outer);
-            let c = outer.first / outer.mass;
-            let central = outer.inertia_o - parallel_axis(outer.mass, &c);
-            let o = Vector3::new(0.0, f.y, 0.0);
-            let moved = Part::from_central(
-                outer.mass,
-                o + f.axes * (c - o),
-                f.axes * central * f.axes.transpose(),
-            );
-            wing = plus(&wing, &moved);
+            if outer.mass > 0.0 {
+                let c = outer.first / outer.mass;
+                let central = outer.inertia_o - parallel_axis(outer.mass, &c);
+                let o = Vector3::new(0.0, f.y, 0.0);
+                let moved = Part::from_central(
+                    outer.mass,
+                    o + f.axes * (c - o),
+                    f.axes * central * f.axes.transpose(),
+                );
+                wing = wing - outer + moved;
+            }
         }
         if wing.mass.is_nan() || wing.mass <= 0.0 {
             return Err(Error::invalid(
@@ -275,11 +272,7 @@ impl Rotor {
             ));
         }
         let mut parts = vec![nut];
-        parts.extend(self.axes.iter().map(|r| Part {
-            mass: wing.mass,
-            first: r * wing.first,
-            inertia_o: r * wing.inertia_o * r.transpose(),
-        }));
+        parts.extend(self.axes.iter().map(|r| wing.turned(r)));
         let (m_total, cg, inertia_c, inertia_b) = Part::assemble(&parts);
         let n = self.wings as f64;
         Ok(MassProperties {
@@ -302,30 +295,6 @@ impl Rotor {
     /// frame and the CG `cg_c`.
     pub fn tip_from_cg(&self, tip: (f64, f64), cg_c: &Vector3<f64>) -> Vector3<f64> {
         self.place(0, Vector3::new(tip.0, tip.1, 0.0)) - cg_c
-    }
-}
-
-/// The wing's span range in its own frame [c]: root end to tip.
-fn span_range(geo: &Geometry) -> (f64, f64) {
-    match &geo.specimen {
-        Some(sp) => sp.y_range,
-        None => (0.0, geo.b),
-    }
-}
-
-fn minus(a: &Part, b: &Part) -> Part {
-    Part {
-        mass: a.mass - b.mass,
-        first: a.first - b.first,
-        inertia_o: a.inertia_o - b.inertia_o,
-    }
-}
-
-fn plus(a: &Part, b: &Part) -> Part {
-    Part {
-        mass: a.mass + b.mass,
-        first: a.first + b.first,
-        inertia_o: a.inertia_o + b.inertia_o,
     }
 }
 
@@ -355,10 +324,7 @@ fn beyond(geo: &Geometry, one: &MassProperties, y: f64) -> Part {
             }
             let a = lo.max(y);
             let m = one.m_rod * (hi - a) / r.length;
-            plus(
-                &lamina,
-                &Part::rod(m, r.x, 0.5 * (a + hi), r.diameter, hi - a),
-            )
+            lamina + Part::rod(m, r.x, 0.5 * (a + hi), r.diameter, hi - a)
         }
         _ => lamina,
     }
@@ -399,21 +365,6 @@ fn parametric_beyond(geo: &Geometry, y: f64) -> PlaneMoments {
         m.sxy += w * yy * sx;
     }
     m
-}
-
-/// The nut as a part: an ellipsoid at the C origin with the geometry's
-/// semi-axes.
-fn nut_part(geo: &Geometry, m: f64) -> Part {
-    let [a, b, c] = geo.nut_axes();
-    Part {
-        mass: m,
-        first: Vector3::zeros(),
-        inertia_o: Matrix3::from_diagonal(&Vector3::new(
-            m * (b * b + c * c) / 5.0,
-            m * (a * a + c * c) / 5.0,
-            m * (a * a + b * b) / 5.0,
-        )),
-    }
 }
 
 /// The angle one wing spans about the nut's axis outside the nut (the

@@ -435,15 +435,7 @@ impl crate::model::mass::MassProperties {
             inertia_o: Matrix3::identity() * j.trace() - j,
         };
         let [ax, ay, az] = sp.nut_axes;
-        let nut = Part::from_central(
-            m_nut,
-            Vector3::zeros(),
-            Matrix3::from_diagonal(&Vector3::new(
-                m_nut * (ay * ay + az * az) / 5.0,
-                m_nut * (ax * ax + az * az) / 5.0,
-                m_nut * (ax * ax + ay * ay) / 5.0,
-            )),
-        );
+        let nut = Part::ellipsoid(m_nut, sp.nut_axes);
         let mut parts = vec![lamina, nut];
         let mut rod_density = 0.0;
         if let Some(v) = sp.vein {

@@ -91,7 +91,7 @@ impl Strips {
         };
         let count = n;
         let n = points.len();
-        let y0 = geo.specimen.as_ref().map_or(0.0, |sp| sp.y_range.0);
+        let y0 = geo.span_range().0;
         let mut s = Strips {
             n,
             count,
@@ -225,10 +225,7 @@ fn parametric_nodes(
 /// square root). The strip's moments come from 16 Gauss–Legendre points
 /// of the parametric chord, or from 16 exact slabs of a measured outline.
 fn gauss_points(geo: &Geometry, n: usize) -> (Vec<LoadPoint>, f64) {
-    let (y0, y1) = match &geo.specimen {
-        Some(sp) => sp.y_range,
-        None => (0.0, geo.b),
-    };
+    let (y0, y1) = geo.span_range();
     let dy = (y1 - y0) / n as f64;
     let (nodes, weights) = gauss_legendre(STRIP_SAMPLES);
     // Strip edges: equal widths, except that the parametric planform's

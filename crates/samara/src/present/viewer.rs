@@ -60,7 +60,14 @@ const EXACT: &[&str] = &["t", "w_d", "omega", "beta_deg", "theta_deg"];
 /// root), the nut's centre and semi-axes, the rod, the CG, and for a
 /// rotor the rotation of each wing.
 pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
-    let mut v = one_wing_geometry(g, cg_c);
+    let outline = planform(g);
+    let mut v = json!({
+        "planform": outline,
+        "thickness": g.t_w,
+        "nut": { "center": [0.0, 0.0, 0.0], "semi_axes": g.nut_axes() },
+        "rod": g.rod.map(|r| json!({ "x": r.x, "y": r.y, "diameter": r.diameter, "length": r.length })),
+        "cg_c": cg_c,
+    });
     if !g.rotor.is_single() {
         // A rotor (MODEL §14): the page turns the wing and its rod into
         // place for each of these rotations (rows, C axes).
@@ -73,11 +80,9 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
         if let Some(f) = &g.rotor.fold {
             // The outline in two pieces, before and beyond the fold line,
             // each drawn flat, so that the bend is drawn where it is.
-            let p: Vec<[f64; 2]> =
-                serde_json::from_value(v["planform"].clone()).unwrap_or_default();
             v["pieces"] = json!([
-                crate::plane::clip_slab(&p, f64::MIN, f.y),
-                crate::plane::clip_slab(&p, f.y, f64::MAX)
+                crate::plane::clip_slab(&outline, f64::MIN, f.y),
+                crate::plane::clip_slab(&outline, f.y, f64::MAX)
             ]);
             v["fold"] = json!({ "y": f.y, "axes": rows(&f.axes) });
         }
@@ -85,16 +90,11 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
     v
 }
 
-fn one_wing_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
+/// The outline the page draws: a measured seed's own (nut included), or
+/// the parametric planform with its tip arc in [`ARC_POINTS`] pieces.
+fn planform(g: &Geometry) -> Vec<[f64; 2]> {
     if let Some(sp) = &g.specimen {
-        // A measured seed: its own outline (nut included) and nut.
-        return json!({
-            "planform": sp.outline,
-            "thickness": g.t_w,
-            "nut": { "center": [0.0, 0.0, 0.0], "semi_axes": sp.nut_axes },
-            "rod": g.rod.map(|r| json!({ "x": r.x, "y": r.y, "diameter": r.diameter, "length": r.length })),
-            "cg_c": cg_c,
-        });
+        return sp.outline.clone();
     }
     let mut outline = vec![[g.x_le(), 0.0], [g.x_le(), g.b]];
     // The tip quarter circle about (−r_n, y*) of radius c = 1, from the
@@ -105,13 +105,7 @@ fn one_wing_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
     }
     outline.push([g.x_te(g.y_star), g.y_star]);
     outline.push([g.x_te(0.0), 0.0]);
-    json!({
-        "planform": outline,
-        "thickness": g.t_w,
-        "nut": { "center": [0.0, 0.0, 0.0], "semi_axes": [g.r_n, g.r_n, g.h_n] },
-        "rod": g.rod.map(|r| json!({ "x": r.x, "y": r.y, "diameter": r.diameter, "length": r.length })),
-        "cg_c": cg_c,
-    })
+    outline
 }
 
 fn num(v: f64, exact: bool) -> Value {

@@ -15,6 +15,15 @@ pub fn summarize_counts(t: &Table) -> String {
     counts(t) + "\n"
 }
 
+/// A row's equilibrium in one word: `stable`, `unstable` or `none`.
+pub(crate) fn equilibrium(t: &Table, r: usize) -> &'static str {
+    match t.text(r, "eq_status").unwrap_or("") {
+        "converged" if t.text(r, "eq_stable") == Some("true") => "stable",
+        "converged" => "unstable",
+        _ => "none",
+    }
+}
+
 pub(crate) fn counts(t: &Table) -> String {
     let n = t.rows.len();
     let count = |o: &str| (0..n).filter(|&r| t.text(r, "outcome") == Some(o)).count();
@@ -302,11 +311,7 @@ pub fn summarize_physics(t: &Table) -> String {
                 _ => "- ".into(),
             })
             .collect();
-        let eq = match text("eq_status").as_str() {
-            "converged" if text("eq_stable") == "true" => "stable",
-            "converged" => "unstable",
-            _ => "none",
-        };
+        let eq = equilibrium(t, r);
         let _ = writeln!(
             s,
             "  {:<16} {:>4} {:>4} {:>4} {:>9} {:>4}  {:<17} {:>6} {:>6} {:>6} {:>6} {:>7} {:>7}  {eq}",
@@ -383,11 +388,7 @@ pub fn summarize_robustness(t: &Table, key: &str, base: &Config) -> String {
                 "-".into()
             }
         };
-        let eq = match t.text(r, "eq_status").unwrap_or("") {
-            "converged" if t.text(r, "eq_stable") == Some("true") => "stable",
-            "converged" => "unstable",
-            _ => "none",
-        };
+        let eq = equilibrium(t, r);
         let _ = writeln!(
             s,
             "  {:>10}  {:<17} {:>7} {:>6} {:>7} {:>6} {:>6} {:>7}  {eq}",
@@ -419,11 +420,7 @@ pub fn summarize_rotor(t: &Table, key: &str) -> String {
             Some(x) if auto => format!("{x:.d$}"),
             _ => "-".into(),
         };
-        let eq = match t.text(r, "eq_status").unwrap_or("") {
-            "converged" if t.text(r, "eq_stable") == Some("true") => "stable",
-            "converged" => "unstable",
-            _ => "none",
-        };
+        let eq = equilibrium(t, r);
         let _ = writeln!(
             s,
             "  {:>8}  {:<17} {:>8} {:>8} {:>7} {:>7} {:>7}  {eq}",
