@@ -59,7 +59,8 @@ pub struct SweepArgs {
 /// Options of `samara study`.
 #[derive(clap::Args)]
 pub struct StudyArgs {
-    /// timestep, strips, rod-position, rod-mass, fixed-cg, gamma or physics.
+    /// timestep, strips, rod-position, rod-mass, fixed-cg, gamma, physics,
+    /// robustness or rotor.
     pub name: String,
     #[command(flatten)]
     pub case: CaseArgs,

@@ -1,7 +1,9 @@
-//! Figures a reviewer would accept, checked on the SVG files samara draws
-//! for a run, the timestep and strips studies, a rod-position map, a
-//! continuation and a frontier: no text runs off the canvas, no two labels
-//! overlap, and every figure names its axes with a unit.
+//! Figures a reviewer would accept, checked on the SVG files of every
+//! command that draws (runs, sweeps, every study, continuations, a
+//! frontier, validation, dispersal, optimize, fit and a measured seed's
+//! outline): no text runs off the canvas, no two labels
+//! overlap, no legend hides data, and every figure names its axes with a
+//! unit.
 //!
 //! Text boxes are estimated from the SVG: a character of DejaVu Sans is at
 //! most about 0.64 em wide (its digits are 0.636 em) and a line 1 em tall,
@@ -114,10 +116,131 @@ fn overlap(a: &TextBox, b: &TextBox) -> bool {
     a.x0 < b.x1 - GAP && b.x0 < a.x1 - GAP && a.y0 < b.y1 - GAP && b.y0 < a.y1 - GAP
 }
 
+/// A segment from `a` to `b` passes through the open box `(x0, x1, y0, y1)`
+/// (Liang–Barsky clipping).
+fn segment_enters(a: (f64, f64), b: (f64, f64), (x0, x1, y0, y1): (f64, f64, f64, f64)) -> bool {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, a.0 - x0),
+        (dx, x1 - a.0),
+        (-dy, a.1 - y0),
+        (dy, y1 - a.1),
+    ] {
+        if p == 0.0 {
+            if q <= 0.0 {
+                return false;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    t0 < t1
+}
+
+/// What a legend box drawn over a panel hides: every mark drawn before it
+/// (lines, dots, filled cells) that reaches inside the box, less a 2 px
+/// border. Grid lines (drawn faint) and the white canvas are not data.
+fn covered_by_legends(svg: &str) -> Vec<String> {
+    let mut drawn: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    let mut out = Vec::new();
+    let num = |tag: &str, k: &str| attr(tag, k).and_then(|v| v.parse::<f64>().ok());
+    for piece in svg.split('<').skip(1) {
+        let tag = &piece[..piece.find('>').unwrap_or(piece.len())];
+        let name = tag.split_whitespace().next().unwrap_or("");
+        let opacity = num(tag, "opacity").unwrap_or(1.0);
+        let fill = attr(tag, "fill").unwrap_or("");
+        if name == "rect" && fill == "#FFFFFF" && (opacity - 0.85).abs() < 1e-9 {
+            let (Some(x), Some(y), Some(w), Some(h)) = (
+                num(tag, "x"),
+                num(tag, "y"),
+                num(tag, "width"),
+                num(tag, "height"),
+            ) else {
+                continue;
+            };
+            let b = (x + 2.0, x + w - 2.0, y + 2.0, y + h - 2.0);
+            for (what, pts) in &drawn {
+                let hit = match pts.len() {
+                    1 => {
+                        let p = pts[0];
+                        p.0 > b.0 && p.0 < b.1 && p.1 > b.2 && p.1 < b.3
+                    }
+                    _ => pts.windows(2).any(|s| segment_enters(s[0], s[1], b)),
+                };
+                if hit {
+                    out.push(format!("the legend at ({x}, {y}) covers a {what}"));
+                }
+            }
+            continue;
+        }
+        if opacity < 0.5 {
+            continue;
+        }
+        let pts: Vec<(f64, f64)> = match name {
+            "polyline" | "polygon" => attr(tag, "points")
+                .unwrap_or("")
+                .split_whitespace()
+                .filter_map(|p| p.split_once(','))
+                .filter_map(|(x, y)| Some((x.parse().ok()?, y.parse().ok()?)))
+                .collect(),
+            "line" => match (
+                num(tag, "x1"),
+                num(tag, "y1"),
+                num(tag, "x2"),
+                num(tag, "y2"),
+            ) {
+                (Some(a), Some(b), Some(c), Some(d)) => vec![(a, b), (c, d)],
+                _ => continue,
+            },
+            "circle" => match (num(tag, "cx"), num(tag, "cy")) {
+                (Some(a), Some(b)) => vec![(a, b)],
+                _ => continue,
+            },
+            "rect" if fill != "#FFFFFF" && fill != "none" => {
+                match (
+                    num(tag, "x"),
+                    num(tag, "y"),
+                    num(tag, "width"),
+                    num(tag, "height"),
+                ) {
+                    (Some(x), Some(y), Some(w), Some(h)) => {
+                        vec![(x, y), (x + w, y), (x + w, y + h), (x, y + h), (x, y)]
+                    }
+                    _ => continue,
+                }
+            }
+            _ => continue,
+        };
+        if !pts.is_empty() {
+            let colour = attr(tag, "stroke").filter(|s| *s != "none").unwrap_or(fill);
+            drawn.push((format!("{name} in {colour}"), pts));
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
+}
+
 fn check_svg(path: &Path, problems: &mut Vec<String>) {
     let svg = std::fs::read_to_string(path).unwrap();
     let (w, h, boxes) = texts(&svg);
-    let name = path.file_name().unwrap().to_string_lossy().into_owned();
+    // The folder and the file, so that a study's sweeps are told apart.
+    let name = path
+        .iter()
+        .rev()
+        .take(2)
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect::<std::path::PathBuf>()
+        .display()
+        .to_string();
     for b in &boxes {
         if b.x0 < -0.5 || b.y0 < -0.5 || b.x1 > w + 0.5 || b.y1 > h + 0.5 {
             problems.push(format!(
@@ -142,11 +265,16 @@ fn check_svg(path: &Path, problems: &mut Vec<String>) {
             .filter(|b| b.rotated == rot && b.text.contains('['))
             .count()
     };
-    if units(false) == 0 {
+    // The fit's panels have no x axis: a measured value stands beside the
+    // fitted one.
+    if units(false) == 0 && !name.ends_with("fit.svg") {
         problems.push(format!("{name}: no horizontal axis name with a unit"));
     }
     if units(true) == 0 && !name.starts_with("trajectory") {
         problems.push(format!("{name}: no vertical axis name with a unit"));
+    }
+    for c in covered_by_legends(&svg) {
+        problems.push(format!("{name}: {c}"));
     }
     // The entries of one legend (the 18 px swatches drawn in a column)
     // have distinct colours: two curves of a panel never share one.
@@ -226,6 +354,9 @@ fn check_folder(dir: &Path, problems: &mut Vec<String>) -> usize {
         if p.extension().is_some_and(|x| x == "svg") {
             check_svg(&p, problems);
             n += 1;
+        } else if p.is_dir() {
+            // A study of two sweeps keeps each in a folder of its own.
+            n += check_folder(&p, problems);
         }
     }
     n
@@ -259,6 +390,16 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
         "thesis-inertia",
         "--out",
         &s(&d("cont")),
+    ]);
+    ok(&[
+        "continue",
+        "--quiet",
+        "--param",
+        "geometry.rod.mass_fraction=0:0.5",
+        "--preset",
+        "thesis-geometry",
+        "--out",
+        &s(&d("branch")),
     ]);
     ok(&["validate", "--quiet", "--out", &s(&d("validate"))]);
     ok(&[
@@ -322,15 +463,71 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
             assert!(boxes.iter().any(|b| b.text == *w), "{f}: no label `{w}`");
         }
     }
+    // The remaining studies (but `physics`, a table of switches that draws
+    // nothing), the searches, a frontier and a measured seed's outline:
+    // every command that draws.
+    let studies = ["rod-mass", "fixed-cg", "gamma", "robustness", "rotor"];
+    for st in studies {
+        ok(&["study", st, "--quiet", "--out", &s(&d(st))]);
+    }
+    ok(&[
+        "optimize",
+        "--quiet",
+        "--preset",
+        "thesis-geometry",
+        "--vary",
+        "geometry.rod.dx=0:0.3",
+        "--vary",
+        "geometry.rod.mass_fraction=0:0.5",
+        "--constraint",
+        "beta_deg<40",
+        "--out",
+        &s(&d("optimize")),
+    ]);
+    ok(&[
+        "fit",
+        "--quiet",
+        "--set",
+        "aero.polar=sinusoidal",
+        "--free",
+        "aero.sinusoidal.a,aero.cm",
+        "--measured",
+        "Acer saccharum",
+        "--out",
+        &s(&d("fit")),
+    ]);
+    ok(&["frontier", "--quiet", "--out", &s(&d("frontier"))]);
+    let outline = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/seeds/sycamore-a.csv");
+    ok(&[
+        "seed",
+        "--quiet",
+        "--outline",
+        outline.to_str().unwrap(),
+        "--mass-mg",
+        "232",
+        "--nut-length-mm",
+        "10",
+        "--nut-width-mm",
+        "7",
+        "--nut-thickness-mm",
+        "4.5",
+        "--nut-mass-mg",
+        "140",
+        "--out",
+        &s(&d("seed")),
+    ]);
     let mut problems = Vec::new();
     let mut n = 0;
-    for f in [
-        "run", "timestep", "strips", "rodpos", "cont", "words", "lines", "validate", "disperse",
-        "landing",
-    ] {
+    let folders = [
+        "run", "timestep", "strips", "rodpos", "cont", "branch", "words", "lines", "validate",
+        "disperse", "landing", "optimize", "fit", "frontier", "seed",
+    ];
+    for f in folders.iter().chain(&studies) {
+        let before = n;
         n += check_folder(&d(f), &mut problems);
+        assert!(n > before, "{f}: no figure drawn");
     }
-    assert!(n >= 40, "only {n} figures checked");
+    assert!(n >= 70, "only {n} figures checked");
     assert!(
         problems.is_empty(),
         "{} problems:\n{}",
@@ -353,6 +550,9 @@ fn the_checker_catches_clipped_overlapping_unitless_and_badly_ticked_text() {
 <text x="54" y="30" text-anchor="middle" font-family="sans-serif" font-size="10">90.0</text>
 <text x="70" y="30" text-anchor="middle" font-family="sans-serif" font-size="10">100.0</text>
 <text x="90" y="40" text-anchor="middle" font-family="sans-serif" font-size="10">-0.0</text>
+<polyline fill="none" opacity="1" stroke="#1F77B4" stroke-width="2" points="20,48 95,2 "/>
+<line opacity="0.2" stroke="#000000" stroke-width="1" x1="70" y1="0" x2="70" y2="50"/>
+<rect x="55" y="5" width="40" height="25" opacity="0.85" fill="#FFFFFF" stroke="none"/>
 <polyline fill="none" opacity="1" stroke="#D62728" stroke-width="1" points="60,10 78,10 "/>
 <polyline fill="none" opacity="1" stroke="#D62728" stroke-width="1" points="60,25 78,25 "/>
 </svg>"##,
@@ -366,6 +566,13 @@ fn the_checker_catches_clipped_overlapping_unitless_and_badly_ticked_text() {
     assert!(all.contains("no horizontal axis name with a unit"), "{all}");
     assert!(all.contains("a tick reads `-0.0`"), "{all}");
     assert!(all.contains("two legend entries drawn in #D62728"), "{all}");
+    // The data line under the legend is caught; the faint grid line is not
+    // data, and the legend's own swatches drawn after it are not covered.
+    assert!(
+        all.contains("the legend at (55, 5) covers a polyline in #1F77B4"),
+        "{all}"
+    );
+    assert_eq!(all.matches("covers").count(), 1, "{all}");
     assert!(
         all.contains("an x axis of whole numbers with spurious decimals: 80.0 90.0 100.0"),
         "{all}"

@@ -1,6 +1,6 @@
 //! What the axes and legends of a figure say: the unit of a key, tick
 //! labels as a person writes them, log axes and their ticks, legend rows in
-//! a strip of their own and the emptiest corner for a legend over data.
+//! a strip of their own.
 
 use super::chart::*;
 use plotters::coord::Shift;
@@ -135,45 +135,6 @@ pub fn key_unit(key: &str) -> &'static str {
 /// An axis name for a configuration key: the key and its unit.
 pub fn key_label(key: &str) -> String {
     format!("{key} {}", key_unit(key))
-}
-
-/// The corner of a chart over `[x0, x1] × [y0, y1]` whose box of a third
-/// of the width and `height` of the height holds the fewest of `points`:
-/// where a legend covers no data.
-pub(crate) fn emptiest_corner(
-    points: &[(f64, f64)],
-    (x0, x1, y0, y1): (f64, f64, f64, f64),
-    height: f64,
-) -> SeriesLabelPosition {
-    let (w, h) = ((x1 - x0) / 3.0, (y1 - y0) * height);
-    let inside = |xa: f64, xb: f64, ya: f64, yb: f64| {
-        points
-            .iter()
-            .filter(|p| p.0 >= xa && p.0 <= xb && p.1 >= ya && p.1 <= yb)
-            .count()
-    };
-    let corners = [
-        (
-            SeriesLabelPosition::UpperRight,
-            inside(x1 - w, x1, y1 - h, y1),
-        ),
-        (
-            SeriesLabelPosition::UpperLeft,
-            inside(x0, x0 + w, y1 - h, y1),
-        ),
-        (
-            SeriesLabelPosition::LowerRight,
-            inside(x1 - w, x1, y0, y0 + h),
-        ),
-        (
-            SeriesLabelPosition::LowerLeft,
-            inside(x0, x0 + w, y0, y0 + h),
-        ),
-    ];
-    corners
-        .into_iter()
-        .min_by_key(|c| c.1)
-        .map_or(SeriesLabelPosition::UpperRight, |c| c.0)
 }
 
 /// A log-log chart of relative errors over the data range `(x0, x1, y0,

@@ -1,6 +1,7 @@
 //! Figures of a continuation folder: the branch against its parameter, with
 //! stability, folds, Hopf points and orbit branches.
 
+use super::placement::{place_legend, plot_size};
 use super::*;
 use crate::error::Result;
 use crate::table::Table;
@@ -68,7 +69,18 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
             };
             let (x0, x1) = pad(x0, x1);
             let (y0p, y1p) = pad(y0, y1);
-            let corner = emptiest_corner(&xy, (x0, x1, y0p, y1p), 0.4);
+            let labels: Vec<&str> = [
+                (data.iter().any(|d| d.2), "stable"),
+                (data.windows(2).any(|w| !(w[0].2 && w[1].2)), "unstable"),
+                (data.iter().any(|d| d.3 == "fold"), "fold"),
+                (data.iter().any(|d| d.3 == "hopf"), "Hopf"),
+                (data.iter().any(|d| d.3 == "branch_point"), "branch point"),
+            ]
+            .into_iter()
+            .filter_map(|(shown, l)| shown.then_some(l))
+            .collect();
+            let plot = plot_size(&parts[k], None, (8, 8, 8, 8), (35, 65));
+            let (corner, y1p) = place_legend(plot, &labels, (x0, x1, y0p, y1p), &[&xy]);
             let mut chart = ChartBuilder::on(&parts[k])
                 .margin(8)
                 .x_label_area_size(35)

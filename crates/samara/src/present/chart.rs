@@ -4,6 +4,7 @@
 //! What axes and legends say (units, ticks, log axes, legend rows and
 //! corners) is in `axes.rs`.
 
+use super::placement::{free_corner, legend_size, place_legend, plot_size};
 use crate::error::{Error, Result};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -405,6 +406,23 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
         (0.0, 1.0)
     };
     let (y0, y1) = pad(y0, y1);
+    let drawn: Vec<Vec<(f64, f64)>> = lines.iter().map(|l| thin(l.points, 4000)).collect();
+    let mut series: Vec<Vec<(f64, f64)>> = drawn.clone();
+    series.extend(marks.iter().map(|(_, v)| vec![(x0, *v), (x1, *v)]));
+    series.extend(markers.iter().map(|p| vec![*p]));
+    let series: Vec<&[(f64, f64)]> = series.iter().map(Vec::as_slice).collect();
+    let mut labels: Vec<&str> = lines.iter().map(|l| l.label).collect();
+    labels.extend(marks.iter().map(|(l, _)| l.as_str()));
+    if !markers.is_empty() {
+        labels.push("not autorotating");
+    }
+    let has_legend = lines.len() > 1 || !marks.is_empty() || !markers.is_empty();
+    let (corner, y1) = if has_legend {
+        let plot = plot_size(area, Some((title, 18.0)), (10, 25, 10, 10), (40, 70));
+        place_legend(plot, &labels, (x0, x1, y0, y1), &series)
+    } else {
+        (SeriesLabelPosition::UpperRight, y1)
+    };
     // The y ticks plotters will draw (it asks for at most 10): as many
     // decimals as their step (1, 2 or 5 times a power of ten) needs, so that
     // neighbouring ticks never read the same however small the range, and
@@ -464,13 +482,22 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
         }
         None => {
             mesh.x_label_formatter(&plain);
+            // Whole-number data (a count of wings, of strips) gets ticks
+            // at whole numbers only.
+            let whole = lines
+                .iter()
+                .flat_map(|l| l.points.iter())
+                .all(|p| p.0 == p.0.round());
+            if whole && x1 - x0 < 10.0 {
+                mesh.x_labels((x1 - x0).round() as usize + 1);
+            }
         }
     }
     mesh.draw().map_err(de)?;
-    for l in lines.iter() {
+    for (l, points) in lines.iter().zip(drawn) {
         let color = l.color;
         chart
-            .draw_series(LineSeries::new(thin(l.points, 4000), color.stroke_width(2)))
+            .draw_series(LineSeries::new(points, color.stroke_width(2)))
             .map_err(de)?
             .label(l.label)
             .legend(move |(x, y)| {
@@ -501,8 +528,13 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
             .label("not autorotating")
             .legend(|(x, y)| Cross::new((x + 9, y), 5, GREY_.stroke_width(2)));
     }
-    if lines.len() > 1 || !marks.is_empty() || !markers.is_empty() {
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+    if has_legend {
+        // The corner again on the plot as built (the first choice used an
+        // estimate of its size).
+        let (w, h) = chart.plotting_area().dim_in_pixel();
+        let size = (f64::from(w), f64::from(h));
+        let at = free_corner(size, legend_size(&labels), (x0, x1, y0, y1), &series);
+        legend(&mut chart, at.unwrap_or(corner))?;
     }
     let (xr, yr) = chart.plotting_area().get_pixel_range();
     Ok(Panel {

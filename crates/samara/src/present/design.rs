@@ -86,7 +86,7 @@ fn convergence(dir: &Path, t: &Table, objective: &str) -> Result<FigureInfo> {
             .x_label_formatter(&|v| tick_label(*v))
             .y_label_formatter(&|v| tick_label(*v))
             .light_line_style(TRANSPARENT)
-            .x_desc("evaluation (scan, then Nelder-Mead)")
+            .x_desc("evaluation [-] (scan, then Nelder-Mead)")
             .y_desc(key_label(&label))
             .label_style(("sans-serif", 13))
             .draw()
@@ -281,6 +281,21 @@ fn map(
     }))
 }
 
+/// What a fitted quantity is, in words, for its panel's title.
+fn quantity_name(q: &str) -> &str {
+    match q {
+        "w_d" => "descent speed",
+        "omega" => "spin",
+        "lambda" => "tip speed ratio",
+        "beta_deg" => "coning",
+        "theta_deg" => "pitch",
+        "w_d_omega" => "descent speed × spin",
+        "descent_factor" => "descent factor",
+        "r_gyration" => "radius of gyration",
+        other => other,
+    }
+}
+
 /// `fit`: each measured value with its uncertainty beside the fitted one.
 pub fn fit_figure(dir: &Path) -> Result<FigureInfo> {
     let v = read_json(&dir.join("fit.json"))?;
@@ -300,16 +315,18 @@ pub fn fit_figure(dir: &Path) -> Result<FigureInfo> {
             );
             let (y0, y1) = finite_range([m - 2.0 * s, m + 2.0 * s, f].into_iter());
             let mut chart = ChartBuilder::on(area)
-                .caption(key_label(&q), ("sans-serif", 16))
+                .caption(quantity_name(&q), ("sans-serif", 16))
                 .margin(12)
                 .x_label_area_size(20)
-                .y_label_area_size(60)
+                .y_label_area_size(75)
                 .build_cartesian_2d(0.0..3.0, y0..y1)
                 .map_err(de)?;
             chart
                 .configure_mesh()
                 .x_label_formatter(&|v| tick_label(*v))
                 .y_label_formatter(&|v| tick_label(*v))
+                .y_desc(key_label(&q))
+                .axis_desc_style(("sans-serif", 13))
                 .disable_x_mesh()
                 .disable_x_axis()
                 .light_line_style(TRANSPARENT)

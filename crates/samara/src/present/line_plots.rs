@@ -102,6 +102,20 @@ pub(crate) fn line_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>>
         if per_group.iter().all(Vec::is_empty) {
             continue;
         }
+        // These quantities are of order one in units of c, so values all
+        // within 1e-9 of zero are zero to the solvers' round-off (the pitch
+        // of a symmetric rotor, 5e-14 deg): drawn at zero, not as noise
+        // with twelve decimals on the axis.
+        let all_zero = per_group
+            .iter()
+            .flatten()
+            .flatten()
+            .all(|p| p.1.abs() <= 1e-9);
+        if all_zero {
+            for p in per_group.iter_mut().flatten().flatten() {
+                p.1 = 0.0;
+            }
+        }
         let name = format!("line-{col}");
         let (_, _, ylo, _) = range_of(per_group.iter().flatten().map(Vec::as_slice));
         let markers: Vec<(f64, f64)> = masked_x.iter().map(|&x| (x, ylo)).collect();

@@ -26,6 +26,8 @@ mod chart;
 pub use chart::*;
 mod axes;
 pub use axes::*;
+// Where a legend goes so that it hides no data.
+mod placement;
 mod run_figures;
 pub use run_figures::*;
 mod sweep_maps;
