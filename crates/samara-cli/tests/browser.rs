@@ -350,7 +350,28 @@ fn the_dispersal_viewer_shows_the_landings() {
     // Landing points are drawn in the flight-time colours of landings.png
     // (viridis: dark purple for the shortest flights, yellow-green for the
     // longest); the page's background, text and paths are neither.
-    let (_, _, px) = pixels(&shot);
+    let (w, h, px) = pixels(&shot);
+    // The scene is framed on the landings, not on the release point: the
+    // coloured landing dots span a good part of the canvas.
+    // (Below the legend, whose colour bar is coloured too.)
+    let coloured: Vec<(usize, usize)> = (100 * w..px.len())
+        .filter(|&i| {
+            let (r, g, b) = px[i];
+            let (hi, lo) = (r.max(g).max(b), r.min(g).min(b));
+            hi - lo > 60
+        })
+        .map(|i| (i % w, i / w))
+        .collect();
+    let span = |f: fn(&(usize, usize)) -> usize| {
+        coloured.iter().map(f).max().unwrap_or(0) - coloured.iter().map(f).min().unwrap_or(0)
+    };
+    let (sx, sy) = (span(|p| p.0), span(|p| p.1));
+    assert!(
+        // Framed on the release point, 40 flights from 40 c spanned 148 x
+        // 119 px of 1000 x 700; framed on the scene, 271 x 218.
+        sx * 5 > w || sy * 5 > h,
+        "the landings span {sx} x {sy} px of the {w} x {h} canvas"
+    );
     let dark = px
         .iter()
         .filter(|p| p.0 < 110 && p.1 < 60 && p.2 > 70)
