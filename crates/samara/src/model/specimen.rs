@@ -18,6 +18,40 @@ const FOOTPRINT_VERTICES: usize = 4096;
 
 pub use crate::plane::MAX_OUTLINE_POINTS;
 
+/// The part of the outline `poly` under the nut's elliptic footprint of
+/// semi-axes `axes`, centred at C. Clipping by the footprint's 4096 edges
+/// costs about 10 ms, most of an evaluation when a search or sweep varies
+/// the masses of one outline; so each thread keeps its last answer and
+/// gives it back, the same bits, when the outline and the nut's size are
+/// the same bits.
+fn footprint_part(poly: &[[f64; 2]], axes: [f64; 2]) -> Vec<[f64; 2]> {
+    type Last = Option<(Vec<[f64; 2]>, [f64; 2], Vec<[f64; 2]>)>;
+    thread_local! {
+        static LAST: std::cell::RefCell<Last> = const { std::cell::RefCell::new(None) };
+    }
+    let same = |a: &[[f64; 2]], b: &[[f64; 2]]| {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(p, q)| p[0].to_bits() == q[0].to_bits() && p[1].to_bits() == q[1].to_bits())
+    };
+    let hit = LAST.with_borrow(|last| {
+        last.as_ref()
+            .filter(|(p, a, _)| {
+                same(p, poly)
+                    && a[0].to_bits() == axes[0].to_bits()
+                    && a[1].to_bits() == axes[1].to_bits()
+            })
+            .map(|(_, _, part)| part.clone())
+    });
+    hit.unwrap_or_else(|| {
+        let foot = outline::ellipse_polygon(axes[0], axes[1], 0.0, 0.0, FOOTPRINT_VERTICES);
+        let part = outline::clip_convex(poly, &foot);
+        LAST.set(Some((poly.to_vec(), axes, part.clone())));
+        part
+    })
+}
+
 /// The leading-edge vein, placed [c].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Vein {
@@ -158,8 +192,7 @@ impl Specimen {
         let to_c = |q: &[f64; 2]| [(q[0] - x_nut) / c_mm, (q[1] - y_nut) / c_mm];
         let poly: Vec<[f64; 2]> = mm.iter().map(to_c).collect();
         let axes = [0.5 * nw / c_mm, 0.5 * nl / c_mm, 0.5 * nt / c_mm];
-        let foot = outline::ellipse_polygon(axes[0], axes[1], 0.0, 0.0, FOOTPRINT_VERTICES);
-        let nut_part = outline::clip_convex(&poly, &foot);
+        let nut_part = footprint_part(&poly, [axes[0], axes[1]]);
         let inside = PlaneMoments::of_polygon(&nut_part).a / (PI * axes[0] * axes[1]);
         if inside < 0.9 {
             return Err(bad(
@@ -601,4 +634,33 @@ fn trim_tip(
         tip,
         y,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The remembered footprint is the one clipping gives, for the outline
+    /// and nut it was asked for, and only for those.
+    #[test]
+    fn the_remembered_footprint_is_the_clipped_one() {
+        let direct = |poly: &[[f64; 2]], a: [f64; 2]| {
+            let foot = outline::ellipse_polygon(a[0], a[1], 0.0, 0.0, FOOTPRINT_VERTICES);
+            outline::clip_convex(poly, &foot)
+        };
+        let square = vec![[-0.5, -0.3], [0.5, -0.3], [0.5, 3.0], [-0.5, 3.0]];
+        let (small, large) = ([0.3, 0.2], [0.6, 0.4]);
+        for (poly, axes) in [
+            (&square, small),
+            (&square, small),
+            (&square, large),
+            (&square, small),
+        ] {
+            assert_eq!(footprint_part(poly, axes), direct(poly, axes));
+        }
+        let moved: Vec<[f64; 2]> = square.iter().map(|p| [p[0] + 0.25, p[1]]).collect();
+        let part = footprint_part(&moved, small);
+        assert_eq!(part, direct(&moved, small));
+        assert_ne!(part, direct(&square, small));
+    }
 }
