@@ -40,10 +40,30 @@ fn measured(n: usize) -> MeasuredConfig {
 fn bench_seed(c: &mut Criterion) {
     let mut group = c.benchmark_group("measured_seed");
     let m = measured(2000);
+    // Built afresh: two nut sizes in turn, so the footprint each thread
+    // remembers never matches.
+    let mut other = m.clone();
+    other.nut_width_mm *= 1.01;
+    let pair = [m.clone(), other];
+    let mut turn = 0usize;
     group.bench_function("seed_from_2000_point_outline", |b| {
         b.iter(|| {
+            turn += 1;
             let mut cfg = Config::preset("thesis-geometry").unwrap();
-            cfg.measured = Some(black_box(m.clone()));
+            cfg.measured = Some(black_box(pair[turn % 2].clone()));
+            Seed::from_config(&cfg).unwrap()
+        })
+    });
+    // Built again with other masses only, as a search over the nut mass
+    // does: the footprint is remembered.
+    let mut masses = 0usize;
+    group.bench_function("seed_from_2000_point_outline_new_masses", |b| {
+        b.iter(|| {
+            masses += 1;
+            let mut cfg = Config::preset("thesis-geometry").unwrap();
+            let mut mm = m.clone();
+            mm.nut_mass_mg = Some(100.0 + (masses % 40) as f64);
+            cfg.measured = Some(black_box(mm));
             Seed::from_config(&cfg).unwrap()
         })
     });
