@@ -116,31 +116,21 @@ fn overlap(a: &TextBox, b: &TextBox) -> bool {
     a.x0 < b.x1 - GAP && b.x0 < a.x1 - GAP && a.y0 < b.y1 - GAP && b.y0 < a.y1 - GAP
 }
 
-/// A segment from `a` to `b` passes through the open box `(x0, x1, y0, y1)`
-/// (Liang–Barsky clipping).
+/// A segment from `a` to `b` passes through the open box `(x0, x1, y0, y1)`:
+/// by separating axes (not the clipping samara's placement uses), it does
+/// unless both ends lie beyond one side of the box, or all four corners on
+/// one side of the segment's line.
 fn segment_enters(a: (f64, f64), b: (f64, f64), (x0, x1, y0, y1): (f64, f64, f64, f64)) -> bool {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [
-        (-dx, a.0 - x0),
-        (dx, x1 - a.0),
-        (-dy, a.1 - y0),
-        (dy, y1 - a.1),
-    ] {
-        if p == 0.0 {
-            if q <= 0.0 {
-                return false;
-            }
-        } else {
-            let r = q / p;
-            if p < 0.0 {
-                t0 = t0.max(r);
-            } else {
-                t1 = t1.min(r);
-            }
-        }
+    if (a.0 <= x0 && b.0 <= x0)
+        || (a.0 >= x1 && b.0 >= x1)
+        || (a.1 <= y0 && b.1 <= y0)
+        || (a.1 >= y1 && b.1 >= y1)
+    {
+        return false;
     }
-    t0 < t1
+    let side = |x: f64, y: f64| (b.0 - a.0) * (y - a.1) - (b.1 - a.1) * (x - a.0);
+    let s = [side(x0, y0), side(x1, y0), side(x0, y1), side(x1, y1)];
+    !(s.iter().all(|v| *v >= 0.0) || s.iter().all(|v| *v <= 0.0))
 }
 
 /// What a legend box drawn over a panel hides: every mark drawn before it
