@@ -517,7 +517,7 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
         n += check_folder(&d(f), &mut problems);
         assert!(n > before, "{f}: no figure drawn");
     }
-    assert!(n >= 70, "only {n} figures checked");
+    assert!(n >= 250, "only {n} figures checked (278 when written)");
     assert!(
         problems.is_empty(),
         "{} problems:\n{}",
