@@ -1,8 +1,8 @@
 //! The figure toolkit every figure uses: the embedded font, colours and
 //! colour maps, panels, line panels, iso-lines of triangles, the SVG+PNG
 //! writer (`render!`) and the `figures.json` record of what was drawn.
-//! What axes and legends say (units, ticks, log axes, legend rows and
-//! corners) is in `axes.rs`.
+//! What axes and legends say (units, ticks, log axes, legend rows) is in
+//! `axes.rs`; where a legend over data goes, in `placement.rs`.
 
 use super::placement::{free_corner, legend_size, place_legend, plot_size};
 use crate::error::{Error, Result};
