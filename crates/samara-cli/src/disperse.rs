@@ -68,7 +68,6 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
     if args.jobs == Some(0) {
         return Err(Error::Request("--jobs 0: need at least one thread".into()).into());
     }
-    crate::sweep::warn_above_cores(args.jobs);
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let command = std::env::args().collect::<Vec<_>>().join(" ");
     let request = Ensemble {
@@ -80,6 +79,8 @@ pub fn disperse(args: &DisperseArgs) -> anyhow::Result<()> {
         accuracy: disperse::Accuracy::parse(&args.accuracy)?,
     };
     let plan = request.plan(&cfg, &command)?;
+    // Only for a request that will run: a bad one gets its error alone.
+    crate::sweep::warn_above_cores(args.jobs);
     let cfg = &plan.cfg;
     let dir = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(format!(

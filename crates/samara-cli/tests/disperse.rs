@@ -101,7 +101,11 @@ fn bad_dispersal_input_exits_2_naming_the_key() {
         (vec!["wind.model=\"log\"", "wind.u_star=0.3"], "wind.model"),
         (vec![], "release.height"),
     ] {
-        let mut args = vec!["disperse", "--quiet", "--n", "3", "--out", o];
+        // More threads than any machine has cores: a bad request still gets
+        // its error alone, not the --jobs warning before it.
+        let mut args = vec![
+            "disperse", "--quiet", "--n", "3", "--jobs", "4096", "--out", o,
+        ];
         for s in &sets {
             args.push("--set");
             args.push(s);
