@@ -200,17 +200,22 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         .map(|a| a.key.rsplit('.').next().unwrap_or(&a.key).to_string())
         .collect::<Vec<_>>()
         .join("-");
-    let opts = options(&args.run)?;
-    let dir = args.run.out.clone().unwrap_or_else(|| {
-        let suffix = if args.run.steady { "-steady" } else { "" };
-        PathBuf::from("out").join(format!("sweep-{name}{suffix}{}", shard_suffix(opts.shard)))
-    });
     let sweep = Sweep {
         name,
         base,
         axes,
         command: command_line(),
     };
+    // The axes are checked (as the engine does again) before the options,
+    // so that a bad sweep gets its error alone, not the --jobs warning.
+    sweep.check_keys()?;
+    sweep.checked_len()?;
+    let opts = options(&args.run)?;
+    let dir = args.run.out.clone().unwrap_or_else(|| {
+        let suffix = if args.run.steady { "-steady" } else { "" };
+        let name = &sweep.name;
+        PathBuf::from("out").join(format!("sweep-{name}{suffix}{}", shard_suffix(opts.shard)))
+    });
     let p = bar(args.run.quiet);
     let sim = Simulate {
         steady: args.run.steady,

@@ -39,6 +39,20 @@ fn malformed_axes_exit_2_naming_the_flag() {
             vec!["sweep", "--grid", "geometry.rod.length=0:1:3", "--out", o],
             "geometry.rod.length",
         ),
+        // More threads than any machine has cores: the bad axis gets its
+        // error alone, not the --jobs warning before it.
+        (
+            vec![
+                "sweep",
+                "--grid",
+                "geometry.rod.nope=0:1:3",
+                "--jobs",
+                "4096",
+                "--out",
+                o,
+            ],
+            "error: axis geometry.rod.nope",
+        ),
         (
             vec![
                 "sweep",
@@ -56,6 +70,7 @@ fn malformed_axes_exit_2_naming_the_flag() {
         let (code, _, err) = samara(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(err.starts_with("error: "), "{args:?}: {err}");
     }
 }
 
