@@ -77,7 +77,7 @@ pub fn orbit(args: &OrbitArgs) -> anyhow::Result<()> {
             });
             // The orbit's means in SI, with [units] (a measured seed always).
             let si = cfg.units.as_ref().map(|u| {
-                let (v, w) = ((u.g * u.chord_m).sqrt(), (u.g / u.chord_m).sqrt());
+                let (v, w) = (u.velocity_m_s(), u.rate_rad_s());
                 serde_json::json!({
                     "w_d_m_s": st.w_d_mean * v,
                     "omega_rad_s": st.omega_mean * w,

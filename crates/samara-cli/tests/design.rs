@@ -8,19 +8,10 @@ use common::samara;
 fn optimize_writes_the_optimum_its_trace_and_the_map_of_two_keys() {
     let root = tempfile::tempdir().unwrap();
     let out = root.path().join("o");
-    let (code, text, err) = samara(&[
-        "optimize",
-        "--preset",
-        "thesis-geometry",
-        "--vary",
-        "geometry.rod.dx=0:0.3",
-        "--vary",
-        "geometry.rod.mass_fraction=0:0.5",
-        "--constraint",
-        "beta_deg<40",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let mut args = vec!["optimize"];
+    args.extend(common::ROD_SEARCH);
+    args.extend(["--out", out.to_str().unwrap()]);
+    let (code, text, err) = samara(&args);
     assert_eq!(code, 0, "{err}");
     assert!(
         text.contains("optimum:") && text.contains("from rest: autorotating"),

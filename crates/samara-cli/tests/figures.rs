@@ -460,20 +460,11 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
     for st in studies {
         ok(&["study", st, "--quiet", "--out", &s(&d(st))]);
     }
-    ok(&[
-        "optimize",
-        "--quiet",
-        "--preset",
-        "thesis-geometry",
-        "--vary",
-        "geometry.rod.dx=0:0.3",
-        "--vary",
-        "geometry.rod.mass_fraction=0:0.5",
-        "--constraint",
-        "beta_deg<40",
-        "--out",
-        &s(&d("optimize")),
-    ]);
+    let optimize = s(&d("optimize"));
+    let mut args = vec!["optimize", "--quiet"];
+    args.extend(common::ROD_SEARCH);
+    args.extend(["--out", &optimize]);
+    ok(&args);
     ok(&[
         "fit",
         "--quiet",
@@ -487,25 +478,12 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
         &s(&d("fit")),
     ]);
     ok(&["frontier", "--quiet", "--out", &s(&d("frontier"))]);
-    let outline = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/seeds/sycamore-a.csv");
-    ok(&[
-        "seed",
-        "--quiet",
-        "--outline",
-        outline.to_str().unwrap(),
-        "--mass-mg",
-        "232",
-        "--nut-length-mm",
-        "10",
-        "--nut-width-mm",
-        "7",
-        "--nut-thickness-mm",
-        "4.5",
-        "--nut-mass-mg",
-        "140",
-        "--out",
-        &s(&d("seed")),
-    ]);
+    let outline = common::example_seed("sycamore-a.csv");
+    let seed = s(&d("seed"));
+    let mut args = vec!["seed", "--quiet", "--outline", outline.to_str().unwrap()];
+    args.extend(common::SYCAMORE_MASSES);
+    args.extend(["--out", &seed]);
+    ok(&args);
     let mut problems = Vec::new();
     let mut n = 0;
     let folders = [

@@ -11,28 +11,10 @@ fn s(p: &Path) -> &str {
 }
 
 fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/seeds")
-        .join(name)
+    common::example_seed(name)
 }
 
-/// The weighings of the README's example (its nut and vein assumed).
-const MASSES: [&str; 14] = [
-    "--mass-mg",
-    "232",
-    "--nut-length-mm",
-    "10",
-    "--nut-width-mm",
-    "7",
-    "--nut-thickness-mm",
-    "4.5",
-    "--nut-mass-mg",
-    "140",
-    "--vein-diameter-mm",
-    "0.8",
-    "--vein-share",
-    "0.7",
-];
+use common::SYCAMORE_MASSES as MASSES;
 
 fn seed_folder(root: &Path) -> PathBuf {
     let out = root.join("seed");

@@ -152,6 +152,29 @@ impl Table {
     }
 }
 
+/// Where the columns `names` (all without names) are in `header`; a
+/// missing one is named with the file.
+fn pick_columns(path: &Path, header: &[String], names: Option<&[&str]>) -> Result<Vec<usize>> {
+    match names {
+        None => Ok((0..header.len()).collect()),
+        Some(names) => names
+            .iter()
+            .map(|c| {
+                header
+                    .iter()
+                    .position(|h| h == c)
+                    .ok_or_else(|| Error::Request(format!("{}: no column `{c}`", path.display())))
+            })
+            .collect(),
+    }
+}
+
+/// The uniform stride that keeps at most `max_rows` of `rows` rows, the
+/// last among them.
+fn stride_for(rows: usize, max_rows: usize) -> usize {
+    rows.div_ceil(max_rows.max(2) - 1).max(1)
+}
+
 /// What [`Columns::remember`] holds: one file's columns.
 static REMEMBERED: std::sync::Mutex<Option<(std::path::PathBuf, std::sync::Arc<Columns>)>> =
     std::sync::Mutex::new(None);
@@ -212,30 +235,12 @@ impl Columns {
                 _ => return None,
             }
         };
-        let pick: Vec<usize> = match names {
-            None => (0..all.header.len()).collect(),
-            Some(names) => {
-                let found: Option<Vec<usize>> = names
-                    .iter()
-                    .map(|c| all.header.iter().position(|h| h == c))
-                    .collect();
-                match found {
-                    Some(f) => f,
-                    None => {
-                        return Some(Err(Error::Request(format!(
-                            "{}: no column `{}`",
-                            path.display(),
-                            names
-                                .iter()
-                                .find(|c| !all.header.iter().any(|h| h == *c))
-                                .unwrap_or(&"")
-                        ))))
-                    }
-                }
-            }
+        let pick = match pick_columns(path, &all.header, names) {
+            Ok(p) => p,
+            Err(e) => return Some(Err(e)),
         };
         let rows = all.cols.first().map_or(0, Vec::len);
-        let stride = rows.div_ceil(max_rows.max(2) - 1).max(1);
+        let stride = stride_for(rows, max_rows);
         let keep = |i: usize| i.is_multiple_of(stride) || i + 1 == rows;
         Some(Ok(Columns {
             header: pick.iter().map(|&j| all.header[j].clone()).collect(),
@@ -272,17 +277,7 @@ impl Columns {
             .map(str::to_string)
             .collect();
         let width = header.len();
-        let pick: Vec<usize> = match names {
-            None => (0..width).collect(),
-            Some(names) => names
-                .iter()
-                .map(|c| {
-                    header.iter().position(|h| h == c).ok_or_else(|| {
-                        Error::Request(format!("{}: no column `{c}`", path.display()))
-                    })
-                })
-                .collect::<Result<_>>()?,
-        };
+        let pick = pick_columns(path, &header, names)?;
         // Pass 1 only counts lines (bytes, no parsing): an upper bound on the
         // rows, off by at most a truncated last line.
         let rows = {
@@ -300,7 +295,7 @@ impl Columns {
             }
             (lines + usize::from(last != b'\n')).saturating_sub(1)
         };
-        let stride = rows.div_ceil(max_rows.max(2) - 1).max(1);
+        let stride = stride_for(rows, max_rows);
         let mut cols = vec![Vec::with_capacity(rows / stride + 2); pick.len()];
         let parse = |v: &[u8]| {
             std::str::from_utf8(v)

@@ -29,3 +29,45 @@ pub fn short_run(dir: &std::path::Path) {
     ]);
     assert_eq!(code, 0, "{err}");
 }
+
+/// The weighings of the README's Sycamore A example (its nut and vein
+/// assumed), as `samara seed` flags.
+#[allow(dead_code)] // not every test file needs them
+pub const SYCAMORE_MASSES: [&str; 14] = [
+    "--mass-mg",
+    "232",
+    "--nut-length-mm",
+    "10",
+    "--nut-width-mm",
+    "7",
+    "--nut-thickness-mm",
+    "4.5",
+    "--nut-mass-mg",
+    "140",
+    "--vein-diameter-mm",
+    "0.8",
+    "--vein-share",
+    "0.7",
+];
+
+/// A file of `examples/seeds`.
+#[allow(dead_code)]
+pub fn example_seed(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/seeds")
+        .join(name)
+}
+
+/// A two-key design search of `thesis-geometry` under a constraint (the
+/// rod's offset and mass share, coning below 40°), as `optimize` flags.
+#[allow(dead_code)]
+pub const ROD_SEARCH: [&str; 8] = [
+    "--preset",
+    "thesis-geometry",
+    "--vary",
+    "geometry.rod.dx=0:0.3",
+    "--vary",
+    "geometry.rod.mass_fraction=0:0.5",
+    "--constraint",
+    "beta_deg<40",
+];

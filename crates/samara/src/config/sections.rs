@@ -618,6 +618,18 @@ impl Default for UnitsConfig {
     }
 }
 
+impl UnitsConfig {
+    /// The velocity scale `sqrt(g c)` [m/s].
+    pub fn velocity_m_s(&self) -> f64 {
+        (self.g * self.chord_m).sqrt()
+    }
+
+    /// The rate scale `sqrt(g/c)` [rad/s].
+    pub fn rate_rad_s(&self) -> f64 {
+        (self.g / self.chord_m).sqrt()
+    }
+}
+
 /// Mean wind profile in `wind.model` (MODEL §12.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]

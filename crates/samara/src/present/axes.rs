@@ -56,19 +56,12 @@ pub(crate) enum Swatch {
 /// next free row.
 pub(crate) fn legend_row<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    mut y: i32,
+    first: i32,
     items: &[(Swatch, String)],
 ) -> Draw<i32> {
     let font = ("sans-serif", 12).into_font();
     let width = area.dim_in_pixel().0 as i32;
-    let mut x = 20;
-    for (swatch, text) in items {
-        // About 0.62 em a character, and a gap.
-        let advance = 24 + (text.chars().count() as f64 * 0.62 * 12.0) as i32 + 22;
-        if x > 20 && x + advance - 22 > width - 10 {
-            x = 20;
-            y += 17;
-        }
+    for ((swatch, text), (x, y)) in items.iter().zip(legend_places(width, first, items)) {
         match *swatch {
             Swatch::Cell(c) => area
                 .draw(&Rectangle::new([(x, y - 6), (x + 14, y + 6)], c.filled()))
@@ -103,9 +96,38 @@ pub(crate) fn legend_row<DB: DrawingBackend>(
         }
         area.draw(&Text::new(text.clone(), (x + 24, y - 6), font.clone()))
             .map_err(de)?;
-        x += advance;
     }
-    Ok(y + 18)
+    Ok(legend_height(width, first, items))
+}
+
+/// Where [`legend_row`] puts each entry in a strip `width` wide, its
+/// first row at `first`: the swatch's left end and its row's middle.
+fn legend_places(width: i32, first: i32, items: &[(Swatch, String)]) -> Vec<(i32, i32)> {
+    let (mut x, mut y) = (20, first);
+    items
+        .iter()
+        .map(|(_, text)| {
+            // About 0.62 em a character, and a gap.
+            let advance = 24 + (text.chars().count() as f64 * 0.62 * 12.0) as i32 + 22;
+            if x > 20 && x + advance - 22 > width - 10 {
+                x = 20;
+                y += 17;
+            }
+            let at = (x, y);
+            x += advance;
+            at
+        })
+        .collect()
+}
+
+/// The height [`legend_row`] fills in a strip `width` wide from its first
+/// row at `first`: the top of the next free row, so that a figure can give
+/// its legend room for every row it wraps to.
+pub(crate) fn legend_height(width: i32, first: i32, items: &[(Swatch, String)]) -> i32 {
+    legend_places(width, first, items)
+        .last()
+        .map_or(first, |p| p.1)
+        + 18
 }
 
 /// The unit of a configuration key or a steady quantity, in the notation

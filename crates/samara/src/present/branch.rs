@@ -70,7 +70,7 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
             let (x0, x1) = pad(x0, x1);
             let (y0p, y1p) = pad(y0, y1);
             let labels: Vec<&str> = [
-                (data.iter().any(|d| d.2), "stable"),
+                (data.windows(2).any(|w| w[0].2 && w[1].2), "stable"),
                 (data.windows(2).any(|w| !(w[0].2 && w[1].2)), "unstable"),
                 (data.iter().any(|d| d.3 == "fold"), "fold"),
                 (data.iter().any(|d| d.3 == "hopf"), "Hopf"),

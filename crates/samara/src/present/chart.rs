@@ -407,10 +407,14 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
     };
     let (y0, y1) = pad(y0, y1);
     let drawn: Vec<Vec<(f64, f64)>> = lines.iter().map(|l| thin(l.points, 4000)).collect();
-    let mut series: Vec<Vec<(f64, f64)>> = drawn.clone();
-    series.extend(marks.iter().map(|(_, v)| vec![(x0, *v), (x1, *v)]));
-    series.extend(markers.iter().map(|p| vec![*p]));
-    let series: Vec<&[(f64, f64)]> = series.iter().map(Vec::as_slice).collect();
+    let mark_lines: Vec<[(f64, f64); 2]> =
+        marks.iter().map(|(_, v)| [(x0, *v), (x1, *v)]).collect();
+    let series: Vec<&[(f64, f64)]> = drawn
+        .iter()
+        .map(Vec::as_slice)
+        .chain(mark_lines.iter().map(|m| &m[..]))
+        .chain(markers.iter().map(std::slice::from_ref))
+        .collect();
     let mut labels: Vec<&str> = lines.iter().map(|l| l.label).collect();
     labels.extend(marks.iter().map(|(l, _)| l.as_str()));
     if !markers.is_empty() {
@@ -494,10 +498,13 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
         }
     }
     mesh.draw().map_err(de)?;
-    for (l, points) in lines.iter().zip(drawn) {
+    for (l, points) in lines.iter().zip(&drawn) {
         let color = l.color;
         chart
-            .draw_series(LineSeries::new(points, color.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                points.iter().copied(),
+                color.stroke_width(2),
+            ))
             .map_err(de)?
             .label(l.label)
             .legend(move |(x, y)| {

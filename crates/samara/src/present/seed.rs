@@ -63,7 +63,25 @@ pub fn seed_figure(dir: &Path) -> Result<FigureInfo> {
     let plot_h = 540.0;
     let plot_w = (plot_h * (x1 - x0) / (y1 - y0)).clamp(120.0, 900.0);
     let top_h = plot_h as u32 + 24 + 26 + 36;
-    let size = (plot_w as u32 + 24 + 50, top_h + 50);
+    let mut items = vec![
+        (Swatch::Stroke(BLACK, 2), "outline".to_string()),
+        (Swatch::Stroke(ORANGE_, 2), "nut".to_string()),
+    ];
+    if vein.len() == 2 {
+        items.push((Swatch::Stroke(BLUE_, 3), "vein".to_string()));
+    }
+    items.extend([
+        (Swatch::Stroke(GREEN_, 1), "strips".to_string()),
+        (Swatch::Cross(STEADY_COLOR), "CG".to_string()),
+        (Swatch::Stroke(PURPLE_, 1), "principal axes".to_string()),
+    ]);
+    // Below the plot, room for every row the legend wraps to in a narrow
+    // figure (a slender seed's is about 300 px wide).
+    let width = plot_w as u32 + 24 + 50;
+    let size = (
+        width,
+        top_h + legend_height(width as i32, 14, &items).max(50) as u32,
+    );
     let name = "outline";
     Ok(render!(dir, name, size, |root| {
         let (top, bottom) = root.split_vertically(top_h as i32);
@@ -147,18 +165,6 @@ pub fn seed_figure(dir: &Path) -> Result<FigureInfo> {
             .map_err(de)?;
         let (px, py) = chart.plotting_area().get_pixel_range();
         let panel = Panel::at("outline", (px, py), [x0, x1], [y0, y1], false, [y0, y1]);
-        let mut items = vec![
-            (Swatch::Stroke(BLACK, 2), "outline".to_string()),
-            (Swatch::Stroke(ORANGE_, 2), "nut".to_string()),
-        ];
-        if vein.len() == 2 {
-            items.push((Swatch::Stroke(BLUE_, 3), "vein".to_string()));
-        }
-        items.extend([
-            (Swatch::Stroke(GREEN_, 1), "strips".to_string()),
-            (Swatch::Cross(STEADY_COLOR), "CG".to_string()),
-            (Swatch::Stroke(PURPLE_, 1), "principal axes".to_string()),
-        ]);
         legend_row(&bottom, 14, &items)?;
         Ok(FigureInfo::new(
             name,

@@ -181,8 +181,8 @@ impl Simulate {
             Some((w, o)) => {
                 out.push(fmt_f64(w * o));
                 out.push(fmt_f64(seed.descent_factor(w)));
-                out.push(fmt_opt(si.map(|u| w * (u.g * u.chord_m).sqrt())));
-                out.push(fmt_opt(si.map(|u| o * (u.g / u.chord_m).sqrt())));
+                out.push(fmt_opt(si.map(|u| w * u.velocity_m_s())));
+                out.push(fmt_opt(si.map(|u| o * u.rate_rad_s())));
             }
             None => out.extend((0..4).map(|_| String::new())),
         }

@@ -247,8 +247,8 @@ pub struct Prediction {
 fn si_of(seed: &Seed, cfg: &Config, v: &[f64; 5]) -> SiDescent {
     let u = cfg.units.clone().unwrap_or_default();
     SiDescent {
-        w_m_s: v[0] * (u.g * u.chord_m).sqrt(),
-        omega_rad_s: v[1] * (u.g / u.chord_m).sqrt(),
+        w_m_s: v[0] * u.velocity_m_s(),
+        omega_rad_s: v[1] * u.rate_rad_s(),
         beta_deg: v[3],
         theta_abs_deg: v[4],
         descent_factor: seed.descent_factor(v[0]),
@@ -318,9 +318,7 @@ fn measurement(s: &LibrarySeed, o: &Observed) -> Result<Measurement> {
         omega_rad_s: o.omega_rad_s,
         beta_deg: o.beta_deg,
         theta_deg: o.theta_deg,
-        descent_factor: o
-            .w_m_s
-            .map(|w| seed.descent_factor(w / (u.g * u.chord_m).sqrt())),
+        descent_factor: o.w_m_s.map(|w| seed.descent_factor(w / u.velocity_m_s())),
     })
 }
 

@@ -96,9 +96,9 @@ impl Scales {
         u.validate()?;
         Ok(Scales {
             length_m: u.chord_m,
-            velocity_m_s: (u.g * u.chord_m).sqrt(),
+            velocity_m_s: u.velocity_m_s(),
             time_s: (u.chord_m / u.g).sqrt(),
-            rate_rad_s: (u.g / u.chord_m).sqrt(),
+            rate_rad_s: u.rate_rad_s(),
             seed_density: rho * u.fluid_density,
         })
     }

@@ -276,7 +276,8 @@ pub fn branch_row(prob: &SeedProblem, i: usize, pt: &BranchPoint) -> Vec<String>
         residual: 0.0,
         iterations: 0,
     };
-    let q = prob.seed(pt.p).map(|s| eq.quantities(&s));
+    let seed = prob.seed(pt.p);
+    let q = seed.as_ref().map(|s| eq.quantities(s));
     let lead = pt.lead();
     let mut row = vec![
         i.to_string(),
@@ -287,7 +288,7 @@ pub fn branch_row(prob: &SeedProblem, i: usize, pt: &BranchPoint) -> Vec<String>
     row.extend(pt.x.iter().take(4).map(|&v| fmt_f64(v)));
     row.push(fmt_f64(pt.x[4].to_degrees()));
     row.push(fmt_f64(pt.x[5].to_degrees()));
-    match q {
+    match &q {
         Ok(q) => {
             row.push(fmt_f64(q.w_d));
             row.push(fmt_f64(q.lambda));
@@ -300,14 +301,14 @@ pub fn branch_row(prob: &SeedProblem, i: usize, pt: &BranchPoint) -> Vec<String>
     row.push(fmt_f64(lead.re));
     row.push(fmt_f64(lead.im));
     row.push(fmt_f64(pt.dp_ds));
-    match (&q, prob.seed(pt.p)) {
+    match (&q, &seed) {
         (Ok(q), Ok(seed)) => {
             let si = prob.param.units(pt.p);
             let opt = |v: Option<f64>| v.map_or(String::new(), fmt_f64);
             row.push(fmt_f64(q.w_d * q.omega));
             row.push(fmt_f64(seed.descent_factor(q.w_d)));
-            row.push(opt(si.as_ref().map(|u| q.w_d * (u.g * u.chord_m).sqrt())));
-            row.push(opt(si.as_ref().map(|u| q.omega * (u.g / u.chord_m).sqrt())));
+            row.push(opt(si.as_ref().map(|u| q.w_d * u.velocity_m_s())));
+            row.push(opt(si.as_ref().map(|u| q.omega * u.rate_rad_s())));
         }
         _ => row.extend((0..4).map(|_| String::new())),
     }
