@@ -87,17 +87,10 @@ fn an_infeasible_optimisation_says_so_and_exits_0() {
 fn fit_to_a_measured_maple_reports_values_errors_and_the_check_from_rest() {
     let root = tempfile::tempdir().unwrap();
     let out = root.path().join("f");
-    let (code, text, err) = samara(&[
-        "fit",
-        "--set",
-        "aero.polar=sinusoidal",
-        "--free",
-        "aero.sinusoidal.a,aero.cm",
-        "--measured",
-        "Acer saccharum",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let mut args = vec!["fit"];
+    args.extend(common::SUGAR_MAPLE_FIT);
+    args.extend(["--out", out.to_str().unwrap()]);
+    let (code, text, err) = samara(&args);
     assert_eq!(code, 0, "{err}");
     assert!(
         text.contains("std. error") && text.contains("from rest:"),

@@ -465,18 +465,11 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
     args.extend(common::ROD_SEARCH);
     args.extend(["--out", &optimize]);
     ok(&args);
-    ok(&[
-        "fit",
-        "--quiet",
-        "--set",
-        "aero.polar=sinusoidal",
-        "--free",
-        "aero.sinusoidal.a,aero.cm",
-        "--measured",
-        "Acer saccharum",
-        "--out",
-        &s(&d("fit")),
-    ]);
+    let fit = s(&d("fit"));
+    let mut args = vec!["fit", "--quiet"];
+    args.extend(common::SUGAR_MAPLE_FIT);
+    args.extend(["--out", &fit]);
+    ok(&args);
     ok(&["frontier", "--quiet", "--out", &s(&d("frontier"))]);
     let outline = common::example_seed("sycamore-a.csv");
     let seed = s(&d("seed"));

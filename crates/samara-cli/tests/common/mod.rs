@@ -71,3 +71,15 @@ pub const ROD_SEARCH: [&str; 8] = [
     "--constraint",
     "beta_deg<40",
 ];
+
+/// A fit of the sinusoidal polar's amplitude and `C_m` to Green's *Acer
+/// saccharum*, as `fit` flags.
+#[allow(dead_code)]
+pub const SUGAR_MAPLE_FIT: [&str; 6] = [
+    "--set",
+    "aero.polar=sinusoidal",
+    "--free",
+    "aero.sinusoidal.a,aero.cm",
+    "--measured",
+    "Acer saccharum",
+];
