@@ -20,10 +20,31 @@ pub fn cell(v: &toml::Value) -> String {
 
 /// Shortest round-trip form of a finite number; empty for non-finite.
 pub fn fmt_f64(x: f64) -> String {
+    let mut s = String::new();
     if x.is_finite() {
-        ryu::Buffer::new().format_finite(x).to_string()
-    } else {
-        String::new()
+        push_shortest(&mut s, &mut zmij::Buffer::new(), x);
+    }
+    s
+}
+
+/// Appends the shortest round-trip form of the finite `x`, written as
+/// samara has always written it (`1e16`, `2.5e-7`: no `+` in an exponent).
+/// `zmij` gives the same digits as `ryu`, which samara used before, about
+/// three times faster; the time series of a run is 240 000 of them.
+pub fn push_shortest(out: &mut String, buf: &mut zmij::Buffer, x: f64) {
+    let s = buf.format_finite(x);
+    // Below 1e16 both write plain decimals or negative exponents.
+    if x.abs() < 1e16 {
+        out.push_str(s);
+        return;
+    }
+    match s.split_once("e+") {
+        Some((m, e)) => {
+            out.push_str(m);
+            out.push('e');
+            out.push_str(e);
+        }
+        None => out.push_str(s),
     }
 }
 
@@ -346,6 +367,46 @@ impl Columns {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_are_written_shortest_and_read_back_to_the_bit() {
+        for (x, text) in [
+            (1.0, "1.0"),
+            (0.1, "0.1"),
+            (-2.5e-7, "-2.5e-7"),
+            (1e16, "1e16"),
+            (9.999999999999998e15, "9999999999999998.0"),
+            (-1.5e15, "-1500000000000000.0"),
+            (-3.25e300, "-3.25e300"),
+            (2.9475082100892724e16, "2.9475082100892724e16"),
+        ] {
+            assert_eq!(fmt_f64(x), text);
+        }
+        assert_eq!(fmt_f64(f64::NAN), "");
+        let check = |x: f64| {
+            let t = fmt_f64(x);
+            assert!(!t.contains('+'), "{t}");
+            assert_eq!(t.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{t}");
+        };
+        // Bits spread over the whole range of finite numbers (a fixed
+        // xorshift stream): each one's text parses back to the same bits.
+        let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..20_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let x = f64::from_bits(s);
+            if x.is_finite() {
+                check(x);
+            }
+        }
+        // Densely about 1e16, where the exponent form starts.
+        for k in 0..=4000 {
+            let x = 10f64.powf(15.0 + k as f64 / 2000.0);
+            check(x);
+            check(-x.next_up());
+        }
+    }
 
     #[test]
     fn a_line_longer_than_the_bound_is_refused_wherever_reads_split_it() {

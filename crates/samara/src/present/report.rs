@@ -626,12 +626,17 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
 /// Draws the figures of a run, sweep or continuation folder and writes its
 /// report.
 pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
-    let figs = crate::present::plot_dir(dir)?;
-    // The viewer of a run with a time series, or of an ensemble.
-    if dir.join("dispersal.json").exists()
-        || (dir.join("summary.json").exists() && dir.join("timeseries.csv").exists())
-    {
-        crate::present::viewer::write_viewer(dir)?;
+    // The viewer of a run with a time series, or of an ensemble, is made
+    // while the figures are drawn, and written once they are.
+    let viewer = dir.join("dispersal.json").exists()
+        || (dir.join("summary.json").exists() && dir.join("timeseries.csv").exists());
+    let (figs, page) = rayon::join(
+        || crate::present::plot_dir(dir),
+        || viewer.then(|| crate::present::viewer::viewer_page(dir)),
+    );
+    let figs = figs?;
+    if let Some((path, text)) = page.transpose()? {
+        crate::folder::write_file(&path, text)?;
     }
     let path = if dir.join("dispersal.json").exists() {
         dispersal_report(dir, &figs)?

@@ -121,17 +121,25 @@ pub fn run_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     let data = RunData::load(dir)?;
     let u = Units::of(&data.summary);
     type Job<'a> = Box<dyn Fn() -> Result<FigureInfo> + Sync + 'a>;
-    let mut jobs: Vec<Job> = Vec::new();
+    // (place in the report, job), the longest first (the 3-D trajectory,
+    // then the three velocity panels), so that the threads finish together.
+    let mut jobs: Vec<(usize, Job)> = Vec::new();
     if data.series.is_some() {
-        jobs.push(Box::new(|| velocities_figure(dir, &data, &u)));
-        jobs.push(Box::new(|| angles_figure(dir, &data, &u)));
-        jobs.push(Box::new(|| gyration_figure(dir, &data, &u)));
-        jobs.push(Box::new(|| trajectory_figure(dir, &data, &u)));
+        jobs.push((3, Box::new(|| trajectory_figure(dir, &data, &u))));
+        jobs.push((0, Box::new(|| velocities_figure(dir, &data, &u))));
+        jobs.push((2, Box::new(|| gyration_figure(dir, &data, &u))));
+        jobs.push((1, Box::new(|| angles_figure(dir, &data, &u))));
     }
     if let Some(span) = &data.span {
-        jobs.push(Box::new(move || span_figure(dir, span)));
+        jobs.push((4, Box::new(move || span_figure(dir, span))));
     }
-    let out: Vec<FigureInfo> = jobs.par_iter().map(|job| job()).collect::<Result<_>>()?;
+    let mut drawn: Vec<(usize, FigureInfo)> = jobs
+        .par_iter()
+        .with_max_len(1)
+        .map(|(place, job)| Ok((*place, job()?)))
+        .collect::<Result<_>>()?;
+    drawn.sort_by_key(|d| d.0);
+    let out: Vec<FigureInfo> = drawn.into_iter().map(|d| d.1).collect();
     write_index(dir, &out)?;
     Ok(out)
 }

@@ -320,6 +320,15 @@ pub fn dispersal_data(dir: &Path) -> Result<Value> {
 
 /// Writes `flight.html` into a run or dispersal folder and returns its path.
 pub fn write_viewer(dir: &Path) -> Result<PathBuf> {
+    let (path, text) = viewer_page(dir)?;
+    crate::folder::write_file(&path, text)?;
+    Ok(path)
+}
+
+/// Where [`write_viewer`] writes the page of `dir`, and the page, not yet
+/// written (so that it can be made while the figures are drawn and written
+/// only when they were).
+pub fn viewer_page(dir: &Path) -> Result<(PathBuf, String)> {
     let data = if dir.join("dispersal.json").exists() {
         dispersal_data(dir)?
     } else if dir.join("config.toml").exists() && dir.join("timeseries.csv").exists() {
@@ -332,7 +341,5 @@ pub fn write_viewer(dir: &Path) -> Result<PathBuf> {
         )));
     };
     let title = data["title"].as_str().unwrap_or("flight").to_string();
-    let path = dir.join("flight.html");
-    crate::folder::write_file(&path, page(&data, &title))?;
-    Ok(path)
+    Ok((dir.join("flight.html"), page(&data, &title)))
 }

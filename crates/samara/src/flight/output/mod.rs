@@ -106,15 +106,15 @@ impl Scales {
 
 /// Appends a number (shortest round-trip form) or, for a missing or
 /// non-finite value, nothing: an empty CSV field, never `NaN`.
-fn push_num(line: &mut String, buf: &mut ryu::Buffer, v: Option<f64>) {
+fn push_num(line: &mut String, buf: &mut zmij::Buffer, v: Option<f64>) {
     if let Some(x) = v.filter(|x| x.is_finite()) {
-        line.push_str(buf.format_finite(x));
+        crate::table::push_shortest(line, buf, x);
     }
 }
 
 fn num(x: f64) -> String {
     let mut s = String::new();
-    push_num(&mut s, &mut ryu::Buffer::new(), Some(x));
+    push_num(&mut s, &mut zmij::Buffer::new(), Some(x));
     s
 }
 
@@ -233,7 +233,7 @@ impl Rows {
         let n = timeseries_values(f, self.scales.as_ref(), &mut cells);
         let l = &mut self.line;
         l.clear();
-        let mut buf = ryu::Buffer::new();
+        let mut buf = zmij::Buffer::new();
         for (i, c) in cells[..n].iter().enumerate() {
             if i > 0 {
                 l.push(',');
@@ -438,15 +438,18 @@ impl RunWriter {
         self.staged.target()
     }
 
-    /// Writes `span.csv` and `summary.json` (last), flushes the time series,
+    /// Flushes the time series, writes `span.csv` and `summary.json`,
     /// puts the folder in place and returns the summary it wrote.
     pub fn finish(self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
         Ok(self.finish_with(cfg, seed, result, |_, _| Ok(()))?.0)
     }
 
-    /// [`RunWriter::finish`], calling `extra` on the complete staged folder
-    /// before it is put in place (to draw figures into it), so that the
-    /// folder appears with everything or not at all.
+    /// [`RunWriter::finish`], calling `extra` on the staged folder before
+    /// it is put in place (to draw figures into it), so that the folder
+    /// appears with everything or not at all. When the series is kept in
+    /// memory, `extra` reads it from there and runs while the writer
+    /// thread is still formatting `timeseries.csv` (on two cores the two
+    /// overlap); otherwise the file is complete before `extra` starts.
     pub fn finish_with<T>(
         mut self,
         cfg: &Config,
@@ -454,9 +457,13 @@ impl RunWriter {
         result: &RunResult,
         extra: impl FnOnce(&Path, &RunReport) -> Result<T>,
     ) -> Result<(RunReport, T)> {
-        let report = self.write_rest(cfg, seed, result)?;
         let series = self.dir.join("timeseries.csv");
-        if let Some(k) = self.kept.take() {
+        let kept = self.kept.take();
+        if kept.is_none() {
+            self.finish_series()?;
+        }
+        let report = self.write_rest(cfg, seed, result)?;
+        if let Some(k) = kept {
             let columns = crate::table::Columns {
                 header: k.names.iter().map(|n| n.to_string()).collect(),
                 cols: k.values,
@@ -466,15 +473,22 @@ impl RunWriter {
         }
         let value = extra(&self.dir, &report);
         crate::table::Columns::forget(&series);
+        // The file's own failure (a full disk) is the first one to report.
+        self.finish_series()?;
         let value = value?;
         self.staged.commit()?;
         Ok((report, value))
     }
 
-    fn write_rest(&mut self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
-        if let Some(csv) = self.csv.take() {
-            csv.finish()?;
+    /// Waits until `timeseries.csv` is complete.
+    fn finish_series(&mut self) -> Result<()> {
+        match self.csv.take() {
+            Some(csv) => csv.finish(),
+            None => Ok(()),
         }
+    }
+
+    fn write_rest(&mut self, cfg: &Config, seed: &Seed, result: &RunResult) -> Result<RunReport> {
         write_span(&self.dir.join("span.csv"), result)?;
         let report = RunReport::new(cfg, seed, result)?;
         let path = self.dir.join("summary.json");
