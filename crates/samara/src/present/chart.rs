@@ -108,20 +108,49 @@ macro_rules! render {
             presented($name, &root, drawn)?
         };
         let (w, h) = $size;
-        let mut pixels = vec![0u8; 3 * w as usize * h as usize];
-        {
+        let mut pixels = $crate::present::chart::take_pixels(3 * w as usize * h as usize);
+        let drawn = {
             let root = BitMapBackend::with_buffer(&mut pixels, $size).into_drawing_area();
             let drawn = root.fill(&WHITE).map_err(de).and_then(|_| {
                 (|$root: &DrawingArea<_, Shift>| -> Draw<FigureInfo> { $body })(&root)
             });
-            presented($name, &root, drawn)?;
-        }
-        $crate::folder::write_file(&svg, text)?;
-        $crate::present::chart::write_png(&png, &pixels, w, h)?;
+            presented($name, &root, drawn)
+        };
+        let written = drawn.and_then(|_| {
+            $crate::folder::write_file(&svg, text)?;
+            $crate::present::chart::write_png(&png, &pixels, w, h)
+        });
+        $crate::present::chart::give_back_pixels(pixels);
+        written?;
         info
     }};
 }
 pub(crate) use render;
+
+thread_local! {
+    /// The last figure's pixels on this thread, handed to the next one:
+    /// a fresh bitmap is megabytes of new pages, and the kernel's faults
+    /// for them cost about as much as drawing into it.
+    static PIXELS: std::cell::RefCell<Vec<u8>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// A pixel buffer of `len` bytes (its contents are whatever the last
+/// figure left: every figure fills its area first).
+pub(crate) fn take_pixels(len: usize) -> Vec<u8> {
+    let mut v = PIXELS.with(|p| std::mem::take(&mut *p.borrow_mut()));
+    v.resize(len, 0);
+    v
+}
+
+/// Keeps `pixels` for the next figure drawn on this thread.
+pub(crate) fn give_back_pixels(pixels: Vec<u8>) {
+    PIXELS.with(|p| {
+        let mut kept = p.borrow_mut();
+        if pixels.capacity() > kept.capacity() {
+            *kept = pixels;
+        }
+    });
+}
 
 /// Encodes RGB pixels as a PNG file, written whole.
 pub(crate) fn write_png(path: &Path, rgb: &[u8], w: u32, h: u32) -> Result<()> {
@@ -643,6 +672,50 @@ mod tick_tests {
             (1.3e-4, "1.3e-4"),
         ] {
             assert_eq!(tick_label(v), want, "{v}");
+        }
+    }
+}
+
+#[cfg(test)]
+mod pixel_tests {
+    use super::*;
+
+    /// A small drawing: white, with one filled square.
+    fn draw(dir: &Path) -> Result<FigureInfo> {
+        Ok(render!(dir, "square", (64, 48), |root| {
+            root.draw(&Rectangle::new([(8, 8), (24, 24)], BLUE.filled()))
+                .map_err(de)?;
+            Ok(FigureInfo {
+                name: "square".into(),
+                caption: String::new(),
+                panels: Vec::new(),
+                masked: Vec::new(),
+                invalid: Vec::new(),
+            })
+        }))
+    }
+
+    #[test]
+    fn a_reused_pixel_buffer_draws_the_same_figure_as_a_fresh_one() {
+        let fresh = tempfile::tempdir().unwrap();
+        let reused = tempfile::tempdir().unwrap();
+        let (f, r) = (fresh.path().to_path_buf(), reused.path().to_path_buf());
+        std::thread::spawn(move || draw(&f).unwrap())
+            .join()
+            .unwrap();
+        std::thread::spawn(move || {
+            // What a larger figure before it left on this thread.
+            give_back_pixels(vec![0x5a; 3 * 300 * 200]);
+            draw(&r).unwrap();
+            // The buffer is handed on, not dropped.
+            assert!(take_pixels(1).capacity() >= 3 * 300 * 200);
+        })
+        .join()
+        .unwrap();
+        for ext in ["png", "svg"] {
+            let a = std::fs::read(fresh.path().join(format!("square.{ext}"))).unwrap();
+            let b = std::fs::read(reused.path().join(format!("square.{ext}"))).unwrap();
+            assert_eq!(a, b, "square.{ext}");
         }
     }
 }
