@@ -226,6 +226,20 @@ impl Columns {
         Columns::read(path, max_rows, Some(names))
     }
 
+    /// [`Columns::read_decimated`], shared: the remembered columns
+    /// themselves when they need no stride (a run's figures read its
+    /// megabytes of series without a copy), else a read of the file.
+    pub fn read_shared(path: &Path, max_rows: usize) -> Result<std::sync::Arc<Columns>> {
+        let kept = REMEMBERED.lock().ok().and_then(|c| match c.as_ref() {
+            Some((p, cols)) if p == path => Some(cols.clone()),
+            _ => None,
+        });
+        match kept {
+            Some(all) if stride_for(all.cols.first().map_or(0, Vec::len), max_rows) == 1 => Ok(all),
+            _ => Columns::read_decimated(path, max_rows).map(std::sync::Arc::new),
+        }
+    }
+
     /// Holds `columns` as what the file `path` holds, for the reads of this
     /// process until [`Columns::forget`]: a command that has just written
     /// the file and still has its numbers draws from them, not from a
@@ -472,13 +486,12 @@ mod tests {
         }
         std::fs::write(&path, &text).unwrap();
         let reads = |p: &Path| {
-            [5000usize, 100, 7, 2]
+            [5000usize, 998, 997, 100, 7, 2]
                 .iter()
                 .map(|&m| {
-                    (
-                        Columns::read_decimated(p, m).unwrap(),
-                        Columns::read_selected(p, &["y", "t"], m).unwrap(),
-                    )
+                    let all = Columns::read_decimated(p, m).unwrap();
+                    assert_eq!(*Columns::read_shared(p, m).unwrap(), all, "{m} rows");
+                    (all, Columns::read_selected(p, &["y", "t"], m).unwrap())
                 })
                 .collect::<Vec<_>>()
         };

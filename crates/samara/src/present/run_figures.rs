@@ -48,7 +48,7 @@ pub const MAX_FIGURE_ROWS: usize = 20_000;
 
 /// What the run figures are drawn from.
 pub struct RunData {
-    series: Option<Columns>,
+    series: Option<std::sync::Arc<Columns>>,
     span: Option<Table>,
     summary: serde_json::Value,
 }
@@ -62,7 +62,7 @@ impl RunData {
             .map_err(|e| Error::Request(format!("{}: not a samara summary: {e}", sp.display())))?;
         let ts = dir.join("timeseries.csv");
         let series = if ts.exists() {
-            Some(Columns::read_decimated(&ts, MAX_FIGURE_ROWS)?)
+            Some(Columns::read_shared(&ts, MAX_FIGURE_ROWS)?)
         } else {
             None
         };
