@@ -127,29 +127,40 @@ macro_rules! render {
 }
 pub(crate) use render;
 
-thread_local! {
-    /// The last figure's pixels on this thread, handed to the next one:
-    /// a fresh bitmap is megabytes of new pages, and the kernel's faults
-    /// for them cost about as much as drawing into it.
-    static PIXELS: std::cell::RefCell<Vec<u8>> = const { std::cell::RefCell::new(Vec::new()) };
-}
+/// Pixel buffers of figures drawn, handed to the next ones: a fresh bitmap
+/// is megabytes of new pages, and the kernel's faults for them cost about
+/// as much as drawing into it. At most [`PIXELS_KEPT`], and emptied by
+/// [`release_pixels`] once a folder's figures are drawn, so that a
+/// long-lived process (Python) keeps none between commands.
+static PIXELS: std::sync::Mutex<Vec<Vec<u8>>> = std::sync::Mutex::new(Vec::new());
+
+/// Most pixel buffers kept (one per figure drawn at once on two cores,
+/// and room for more).
+const PIXELS_KEPT: usize = 4;
 
 /// A pixel buffer of `len` bytes (its contents are whatever the last
 /// figure left: every figure fills its area first).
 pub(crate) fn take_pixels(len: usize) -> Vec<u8> {
-    let mut v = PIXELS.with(|p| std::mem::take(&mut *p.borrow_mut()));
+    let kept = PIXELS.lock().ok().and_then(|mut p| p.pop());
+    let mut v = kept.unwrap_or_default();
     v.resize(len, 0);
     v
 }
 
-/// Keeps `pixels` for the next figure drawn on this thread.
+/// Keeps `pixels` for the next figure.
 pub(crate) fn give_back_pixels(pixels: Vec<u8>) {
-    PIXELS.with(|p| {
-        let mut kept = p.borrow_mut();
-        if pixels.capacity() > kept.capacity() {
-            *kept = pixels;
+    if let Ok(mut p) = PIXELS.lock() {
+        if p.len() < PIXELS_KEPT {
+            p.push(pixels);
         }
-    });
+    }
+}
+
+/// Frees the kept pixel buffers.
+pub(crate) fn release_pixels() {
+    if let Ok(mut p) = PIXELS.lock() {
+        p.clear();
+    }
 }
 
 /// Encodes RGB pixels as a PNG file, written whole.
@@ -703,15 +714,9 @@ mod pixel_tests {
         std::thread::spawn(move || draw(&f).unwrap())
             .join()
             .unwrap();
-        std::thread::spawn(move || {
-            // What a larger figure before it left on this thread.
-            give_back_pixels(vec![0x5a; 3 * 300 * 200]);
-            draw(&r).unwrap();
-            // The buffer is handed on, not dropped.
-            assert!(take_pixels(1).capacity() >= 3 * 300 * 200);
-        })
-        .join()
-        .unwrap();
+        // What a larger figure before it left.
+        give_back_pixels(vec![0x5a; 3 * 300 * 200]);
+        draw(&r).unwrap();
         for ext in ["png", "svg"] {
             let a = std::fs::read(fresh.path().join(format!("square.{ext}"))).unwrap();
             let b = std::fs::read(reused.path().join(format!("square.{ext}"))).unwrap();

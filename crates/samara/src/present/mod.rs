@@ -58,6 +58,12 @@ pub(crate) fn read_json(path: &Path) -> Result<serde_json::Value> {
 /// the drawing library (it panics on some degenerate inputs) becomes an
 /// error instead of a crash.
 pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
+    let drawn = plot_figures(dir);
+    chart::release_pixels();
+    drawn
+}
+
+fn plot_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     let guarded = |f: fn(&Path) -> Result<Vec<FigureInfo>>| {
         let prev = std::panic::take_hook();
         std::panic::set_hook(Box::new(|_| {}));
