@@ -224,24 +224,37 @@ fn a_no_plots_rerun_leaves_no_figures_of_the_old_run() {
 }
 
 /// A disk that fills up: the child may write at most 200 kB per file
-/// (RLIMIT_FSIZE, with SIGXFSZ ignored so writes fail with EFBIG).
+/// (RLIMIT_FSIZE, with SIGXFSZ ignored so writes fail with EFBIG). With
+/// figures, they are drawn while the series is still being written, and
+/// the series' failure is still the one reported, also when at 10 kB
+/// `span.csv` fails too, after it.
 #[cfg(target_os = "linux")]
 #[test]
 fn a_full_disk_leaves_no_partial_summary_and_the_old_run_intact() {
+    for (plots, limit) in [(false, 200_000), (true, 200_000), (true, 10_000)] {
+        full_disk_run(plots, limit);
+    }
+}
+
+#[cfg(target_os = "linux")]
+fn full_disk_run(plots: bool, limit: libc::rlim_t) {
     use std::os::unix::process::CommandExt;
     let root = tempfile::tempdir().unwrap();
     let d = root.path().join("run");
     old_run(&d);
     let before = snapshot(&d);
     let mut cmd = bin();
-    cmd.args(["run", "--quiet", "--no-plots", "--out", s(&d)]);
+    cmd.args(["run", "--quiet", "--out", s(&d)]);
+    if !plots {
+        cmd.arg("--no-plots");
+    }
     // SAFETY: only async-signal-safe calls between fork and exec.
     unsafe {
-        cmd.pre_exec(|| {
+        cmd.pre_exec(move || {
             libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
             let lim = libc::rlimit {
-                rlim_cur: 200_000,
-                rlim_max: 200_000,
+                rlim_cur: limit,
+                rlim_max: limit,
             };
             if libc::setrlimit(libc::RLIMIT_FSIZE, &lim) != 0 {
                 return Err(std::io::Error::last_os_error());
@@ -251,9 +264,13 @@ fn a_full_disk_leaves_no_partial_summary_and_the_old_run_intact() {
     }
     let out = cmd.output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{err}");
-    assert!(err.contains("timeseries.csv"), "{err}");
-    assert_eq!(snapshot(&d), before, "the old run, untouched");
+    assert_eq!(out.status.code(), Some(1), "plots {plots}: {err}");
+    assert!(err.contains("timeseries.csv"), "plots {plots}: {err}");
+    assert_eq!(
+        snapshot(&d),
+        before,
+        "plots {plots}: the old run, untouched"
+    );
     assert!(leftovers(&d).is_empty(), "{:?}", leftovers(&d));
 }
 

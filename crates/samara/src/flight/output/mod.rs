@@ -462,7 +462,12 @@ impl RunWriter {
         if kept.is_none() {
             self.finish_series()?;
         }
-        let report = self.write_rest(cfg, seed, result)?;
+        let report = match self.write_rest(cfg, seed, result) {
+            Ok(r) => r,
+            // On a full disk the series, the largest file, is what filled
+            // it: its failure is the one to report.
+            Err(e) => return Err(self.finish_series().err().unwrap_or(e)),
+        };
         if let Some(k) = kept {
             let columns = crate::table::Columns {
                 header: k.names.iter().map(|n| n.to_string()).collect(),
