@@ -15,6 +15,8 @@ use std::path::{Path, PathBuf};
 
 mod sections;
 pub use sections::*;
+mod seed_sections;
+pub use seed_sections::*;
 mod keys;
 pub use keys::*;
 mod validate;
