@@ -23,6 +23,7 @@ use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
 mod chart;
+mod pixels;
 pub use chart::*;
 mod axes;
 pub use axes::*;
@@ -59,7 +60,7 @@ pub(crate) fn read_json(path: &Path) -> Result<serde_json::Value> {
 /// error instead of a crash.
 pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
     let drawn = plot_figures(dir);
-    chart::release_pixels();
+    pixels::release_pixels();
     drawn
 }
 
