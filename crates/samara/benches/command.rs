@@ -43,5 +43,30 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+/// The numbers of `timeseries.csv`, shortest round trip: 240 000 of them
+/// (6001 rows of 40) in a run of the default case.
+fn number_format(c: &mut Criterion) {
+    // Values of the sizes a series holds: angles, velocities, positions
+    // to 17 digits, a few small ones.
+    let xs: Vec<f64> = (0..240_000i32)
+        .map(|i| {
+            let t = i as f64 * 0.01;
+            (t.sin() * 17.3 + 1e-3 * t.cos()) * 10f64.powi(i % 7 - 3)
+        })
+        .collect();
+    let mut out = String::with_capacity(5 << 20);
+    c.bench_function("number_format/shortest_240000", |b| {
+        b.iter(|| {
+            out.clear();
+            let mut buf = zmij::Buffer::new();
+            for &x in &xs {
+                samara::table::push_shortest(&mut out, &mut buf, x);
+                out.push(',');
+            }
+            out.len()
+        })
+    });
+}
+
+criterion_group!(benches, bench, number_format);
 criterion_main!(benches);

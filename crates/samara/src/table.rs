@@ -30,7 +30,7 @@ pub fn fmt_f64(x: f64) -> String {
 /// Appends the shortest round-trip form of the finite `x`, written as
 /// samara has always written it (`1e16`, `2.5e-7`: no `+` in an exponent).
 /// `zmij` gives the same digits as `ryu`, which samara used before, about
-/// three times faster; the time series of a run is 240 000 of them.
+/// twice as fast; the time series of a run is 240 000 of them.
 pub fn push_shortest(out: &mut String, buf: &mut zmij::Buffer, x: f64) {
     let s = buf.format_finite(x);
     // Below 1e16 both write plain decimals or negative exponents.
