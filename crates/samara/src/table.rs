@@ -230,11 +230,7 @@ impl Columns {
     /// themselves when they need no stride (a run's figures read its
     /// megabytes of series without a copy), else a read of the file.
     pub fn read_shared(path: &Path, max_rows: usize) -> Result<std::sync::Arc<Columns>> {
-        let kept = REMEMBERED.lock().ok().and_then(|c| match c.as_ref() {
-            Some((p, cols)) if p == path => Some(cols.clone()),
-            _ => None,
-        });
-        match kept {
+        match Columns::remembered_all(path) {
             Some(all) if stride_for(all.cols.first().map_or(0, Vec::len), max_rows) == 1 => Ok(all),
             _ => Columns::read_decimated(path, max_rows).map(std::sync::Arc::new),
         }
@@ -260,16 +256,19 @@ impl Columns {
         }
     }
 
+    /// Everything [`Columns::remember`] holds for `path`.
+    fn remembered_all(path: &Path) -> Option<std::sync::Arc<Columns>> {
+        let c = REMEMBERED.lock().ok()?;
+        match c.as_ref() {
+            Some((p, cols)) if p == path => Some(cols.clone()),
+            _ => None,
+        }
+    }
+
     /// The remembered columns of `path`, decimated as a read of the file
     /// would be.
     fn remembered(path: &Path, max_rows: usize, names: Option<&[&str]>) -> Option<Result<Columns>> {
-        let all = {
-            let c = REMEMBERED.lock().ok()?;
-            match c.as_ref() {
-                Some((p, cols)) if p == path => cols.clone(),
-                _ => return None,
-            }
-        };
+        let all = Columns::remembered_all(path)?;
         let pick = match pick_columns(path, &all.header, names) {
             Ok(p) => p,
             Err(e) => return Some(Err(e)),

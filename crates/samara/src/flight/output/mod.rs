@@ -112,12 +112,6 @@ fn push_num(line: &mut String, buf: &mut zmij::Buffer, v: Option<f64>) {
     }
 }
 
-fn num(x: f64) -> String {
-    let mut s = String::new();
-    push_num(&mut s, &mut zmij::Buffer::new(), Some(x));
-    s
-}
-
 /// Writes a run folder; as an [`Observer`] it streams `timeseries.csv`.
 /// Everything is written into a staging folder beside the target and put
 /// in place whole when the run is complete (see [`crate::folder::Staged`]):
@@ -568,7 +562,7 @@ fn write_span(path: &Path, result: &RunResult) -> Result<()> {
     writeln!(w, "{}", names.join(",")).map_err(io)?;
     for j in 0..result.span.len() {
         let cells: Vec<String> = std::iter::once(j.to_string())
-            .chain(cols[1..].iter().map(|c| num(c[j])))
+            .chain(cols[1..].iter().map(|c| crate::table::fmt_f64(c[j])))
             .collect();
         writeln!(w, "{}", cells.join(",")).map_err(io)?;
     }
