@@ -196,6 +196,31 @@ fn stride_for(rows: usize, max_rows: usize) -> usize {
     rows.div_ceil(max_rows.max(2) - 1).max(1)
 }
 
+/// Columns picked out of a [`Columns`] that may be shared (see
+/// [`Columns::read_selected_shared`]).
+#[derive(Debug, Clone)]
+pub struct Selected {
+    all: std::sync::Arc<Columns>,
+    pick: Vec<usize>,
+}
+
+impl Selected {
+    /// The `k`-th of the names asked for.
+    pub fn col(&self, k: usize) -> &[f64] {
+        &self.all.cols[self.pick[k]]
+    }
+
+    /// The picked columns, in the order asked for.
+    pub fn cols(&self) -> Vec<&[f64]> {
+        (0..self.pick.len()).map(|k| self.col(k)).collect()
+    }
+
+    /// Every `stride`-th data row was kept.
+    pub fn stride(&self) -> usize {
+        self.all.stride
+    }
+}
+
 /// What [`Columns::remember`] holds: one file's columns.
 static REMEMBERED: std::sync::Mutex<Option<(std::path::PathBuf, std::sync::Arc<Columns>)>> =
     std::sync::Mutex::new(None);
@@ -224,6 +249,22 @@ impl Columns {
     /// must all be present.
     pub fn read_selected(path: &Path, names: &[&str], max_rows: usize) -> Result<Columns> {
         Columns::read(path, max_rows, Some(names))
+    }
+
+    /// [`Columns::read_selected`], shared as [`Columns::read_shared`] is:
+    /// the remembered columns themselves when they need no stride.
+    pub fn read_selected_shared(path: &Path, names: &[&str], max_rows: usize) -> Result<Selected> {
+        if let Some(all) = Columns::remembered_all(path)
+            .filter(|all| stride_for(all.cols.first().map_or(0, Vec::len), max_rows) == 1)
+        {
+            let pick = pick_columns(path, &all.header, Some(names))?;
+            return Ok(Selected { all, pick });
+        }
+        let all = Columns::read_selected(path, names, max_rows)?;
+        Ok(Selected {
+            pick: (0..all.cols.len()).collect(),
+            all: std::sync::Arc::new(all),
+        })
     }
 
     /// [`Columns::read_decimated`], shared: the remembered columns
@@ -490,7 +531,14 @@ mod tests {
                 .map(|&m| {
                     let all = Columns::read_decimated(p, m).unwrap();
                     assert_eq!(*Columns::read_shared(p, m).unwrap(), all, "{m} rows");
-                    (all, Columns::read_selected(p, &["y", "t"], m).unwrap())
+                    let picked = Columns::read_selected(p, &["y", "t"], m).unwrap();
+                    let shared = Columns::read_selected_shared(p, &["y", "t"], m).unwrap();
+                    let owned: Vec<&[f64]> = picked.cols.iter().map(Vec::as_slice).collect();
+                    assert_eq!(shared.cols(), owned, "{m} rows");
+                    assert_eq!(shared.stride(), picked.stride, "{m} rows");
+                    let e = Columns::read_selected_shared(p, &["t", "z"], m).unwrap_err();
+                    assert!(e.to_string().contains("no column `z`"), "{e}");
+                    (all, picked)
                 })
                 .collect::<Vec<_>>()
         };

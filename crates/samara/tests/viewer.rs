@@ -207,3 +207,44 @@ fn the_page_is_self_contained_and_small() {
     let e = viewer::write_viewer(tmp.path()).unwrap_err().to_string();
     assert!(e.contains("neither a run folder"), "{e}");
 }
+
+/// The JSON text the page holds.
+fn page_json(html: &str) -> &str {
+    let start = html.find("const DATA = ").unwrap() + "const DATA = ".len();
+    let end = start + html[start..].find(";\n").unwrap();
+    &html[start..end]
+}
+
+#[test]
+fn the_page_holds_the_runs_data() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let cfg = Config::default()
+        .with_overrides(&["integrator.t_end=5"])
+        .unwrap();
+    run_into(&dir, &cfg);
+    let html = std::fs::read_to_string(viewer::write_viewer(&dir).unwrap()).unwrap();
+    let data = viewer::run_data(&dir).unwrap();
+    assert_eq!(page_json(&html), serde_json::to_string(&data).unwrap());
+    // The frames are the series' own numbers at six decimals, every
+    // digit for the readout's columns (read back from the file).
+    let csv = samara::table::Table::read(&dir.join("timeseries.csv")).unwrap();
+    let f = &data["frames"];
+    let t: Vec<f64> = f["t"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert!(t.len() > 100, "{} frames", t.len());
+    let mut r = 0;
+    for (k, &tk) in t.iter().enumerate() {
+        while csv.num(r, "t") != Some(tk) {
+            r += 1;
+        }
+        let x = csv.num(r, "x").unwrap();
+        assert_eq!(f["x"][k].as_f64().unwrap(), (x * 1e6).round() / 1e6);
+        assert_eq!(f["omega"][k].as_f64(), csv.num(r, "omega"));
+    }
+    assert_eq!(r + 1, csv.rows.len(), "the last sample is the last frame");
+}

@@ -17,8 +17,9 @@ use crate::error::{Error, Result};
 use crate::flight::output::scales_of;
 use crate::model::geometry::Geometry;
 use crate::model::seed::Seed;
-use crate::table::Columns;
-use serde_json::{json, Value};
+use crate::table::{Columns, Selected};
+use serde::ser::{Serialize, SerializeMap, SerializeSeq, Serializer};
+use serde_json::{json, Number, Value};
 use std::path::{Path, PathBuf};
 
 const TEMPLATE: &str = include_str!("viewer.html");
@@ -109,22 +110,24 @@ fn planform(g: &Geometry) -> Vec<[f64; 2]> {
 }
 
 fn num(v: f64, exact: bool) -> Value {
-    if !v.is_finite() {
-        return Value::Null;
+    Number::from_f64(frame_value(v, exact)).map_or(Value::Null, Value::Number)
+}
+
+/// A value as the page keeps it: six decimals, far below a pixel, keep
+/// the page small; the readout's columns keep every digit.
+fn frame_value(v: f64, exact: bool) -> f64 {
+    if exact || !v.is_finite() {
+        v
+    } else {
+        (v * 1e6).round() / 1e6
     }
-    if exact {
-        return json!(v);
-    }
-    // Six decimals are far below a pixel; they keep the page small.
-    let r = (v * 1e6).round() / 1e6;
-    json!(r)
 }
 
 /// Refuses a series no flight writes, naming the row: a value that is not
 /// finite or beyond any flight (|v| > 1e12), time that does not increase,
 /// an attitude that is not a unit quaternion. Rows are counted as in the
 /// file (the first data row is 1) when every row is read.
-fn check_frames(path: &Path, cols: &[Vec<f64>], stride: usize) -> Result<()> {
+fn check_frames(path: &Path, cols: &[&[f64]], stride: usize) -> Result<()> {
     let row = |i: usize| {
         if stride == 1 {
             format!("row {}", i + 1)
@@ -167,10 +170,75 @@ fn check_frames(path: &Path, cols: &[Vec<f64>], stride: usize) -> Result<()> {
     Ok(())
 }
 
+/// The frames a page plays: the columns [`FRAME_COLUMNS`] of a run's
+/// series (shared with the figures while the run still holds it), at the
+/// rows kept. Serialised straight to the page's JSON, as an object of
+/// columns in the order of their names (a `serde_json` object's order),
+/// each an array of [`frame_value`]s: tens of thousands of numbers that
+/// need no `Value` of their own.
+pub struct Frames {
+    cols: Selected,
+    keep: Vec<usize>,
+}
+
+impl Frames {
+    /// The first frame's value of the column `name`, as the page holds it.
+    fn first(&self, name: &str) -> f64 {
+        let k = FRAME_COLUMNS
+            .iter()
+            .position(|c| *c == name)
+            .expect("a frame column");
+        frame_value(self.cols.col(k)[self.keep[0]], EXACT.contains(&name))
+    }
+}
+
+/// One kept column, as an array of numbers (`null` for a non-finite one,
+/// as a `serde_json::Value` writes it).
+struct FrameColumn<'a> {
+    col: &'a [f64],
+    keep: &'a [usize],
+    exact: bool,
+}
+
+impl Serialize for FrameColumn<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(Some(self.keep.len()))?;
+        for &i in self.keep {
+            let v = frame_value(self.col[i], self.exact);
+            if v.is_finite() {
+                seq.serialize_element(&v)?;
+            } else {
+                seq.serialize_element(&())?;
+            }
+        }
+        seq.end()
+    }
+}
+
+impl Serialize for Frames {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let mut order: Vec<usize> = (0..FRAME_COLUMNS.len()).collect();
+        order.sort_by_key(|&k| FRAME_COLUMNS[k]);
+        let mut map = s.serialize_map(Some(order.len()))?;
+        for k in order {
+            let name = FRAME_COLUMNS[k];
+            map.serialize_entry(
+                name,
+                &FrameColumn {
+                    col: self.cols.col(k),
+                    keep: &self.keep,
+                    exact: EXACT.contains(&name),
+                },
+            )?;
+        }
+        map.end()
+    }
+}
+
 /// The frames of a run's time series: at most [`MAX_FRAMES`] rows, read
 /// with the figures' bounded reader, then thinned to at most
 /// [`FRAMES_PER_TIME`] per time unit; the last row is always kept.
-fn frames(path: &Path) -> Result<Value> {
+fn frames(path: &Path) -> Result<Frames> {
     if !path.is_file() {
         return Err(Error::Request(format!(
             "{}: cannot be read; the viewer needs the run's time series \
@@ -178,16 +246,15 @@ fn frames(path: &Path) -> Result<Value> {
             path.display()
         )));
     }
-    let read = Columns::read_selected(path, FRAME_COLUMNS, MAX_FRAMES)?;
-    let (cols, stride) = (read.cols, read.stride);
-    let t = &cols[0];
+    let read = Columns::read_selected_shared(path, FRAME_COLUMNS, MAX_FRAMES)?;
+    let t = read.col(0);
     if t.is_empty() {
         return Err(Error::Request(format!(
             "{}: no samples to play",
             path.display()
         )));
     }
-    check_frames(path, &cols, stride)?;
+    check_frames(path, &read.cols(), read.stride())?;
     // A run that diverged at once has one sample: the page shows it.
     let dt = match t.get(1) {
         Some(t1) => (t1 - t[0]).abs().max(1e-12),
@@ -198,34 +265,53 @@ fn frames(path: &Path) -> Result<Value> {
     let keep: Vec<usize> = (0..t.len())
         .filter(|&i| i % stride == 0 || i == last)
         .collect();
-    let mut out = serde_json::Map::new();
-    for (col, name) in cols.iter().zip(FRAME_COLUMNS) {
-        let exact = EXACT.contains(name);
-        out.insert(
-            name.to_string(),
-            Value::Array(keep.iter().map(|&i| num(col[i], exact)).collect()),
-        );
-    }
-    Ok(Value::Object(out))
+    Ok(Frames { cols: read, keep })
 }
 
-fn page(data: &Value, title: &str) -> String {
+fn page(data: &impl Serialize, title: &str) -> String {
     let escape = |s: &str| {
         s.replace('&', "&amp;")
             .replace('<', "&lt;")
             .replace('>', "&gt;")
     };
-    // `</` cannot end the script early inside the JSON.
-    let json = serde_json::to_string(data)
-        .expect("viewer data serialises")
-        .replace("</", "<\\/");
-    TEMPLATE
-        .replace("__TITLE__", &escape(title))
-        .replace("__DATA__", &json)
+    let (head, tail) = TEMPLATE
+        .split_once("__DATA__")
+        .expect("the template has a place for the data");
+    // The JSON (half a megabyte of frames) is written into the page itself.
+    let mut out = head.replace("__TITLE__", &escape(title)).into_bytes();
+    let start = out.len();
+    serde_json::to_writer(&mut out, data).expect("viewer data serialises");
+    // `</` cannot end the script early inside the JSON (only a string
+    // can hold a `<`, and rarely does).
+    if out[start..].contains(&b'<') {
+        let json = String::from_utf8_lossy(&out[start..]).replace("</", "<\\/");
+        out.truncate(start);
+        out.extend_from_slice(json.as_bytes());
+    }
+    out.extend_from_slice(tail.as_bytes());
+    String::from_utf8(out).expect("JSON and the template are UTF-8")
+}
+
+/// The page's data for a run folder (fields in the order of their names,
+/// as the `Value` of [`run_data`] holds them).
+#[derive(serde::Serialize)]
+pub struct RunPage {
+    case: String,
+    frames: Frames,
+    geometry: Value,
+    ground_z: Option<f64>,
+    landing: Option<Value>,
+    title: String,
+    units: Option<Value>,
+}
+
+/// The page's data for a run folder, as JSON values.
+pub fn run_data(dir: &Path) -> Result<Value> {
+    Ok(serde_json::to_value(run_page(dir)?).expect("viewer data serialises"))
 }
 
 /// The page's data for a run folder.
-pub fn run_data(dir: &Path) -> Result<Value> {
+pub fn run_page(dir: &Path) -> Result<RunPage> {
     let cfg_path = dir.join("config.toml");
     let text = crate::config::read_input_file(&cfg_path, 1_000_000).map_err(|e| {
         Error::Request(format!(
@@ -239,11 +325,8 @@ pub fn run_data(dir: &Path) -> Result<Value> {
     let seed = Seed::from_config(&cfg)?;
     let summary = crate::present::read_json(&dir.join("summary.json")).unwrap_or(Value::Null);
     let frames = frames(&dir.join("timeseries.csv"))?;
-    let z0 = frames["z"][0].as_f64().unwrap_or(0.0);
-    let (x0, y0) = (
-        frames["x"][0].as_f64().unwrap_or(0.0),
-        frames["y"][0].as_f64().unwrap_or(0.0),
-    );
+    // Where the page's first frame is (there is one).
+    let (x0, y0, z0) = (frames.first("x"), frames.first("y"), frames.first("z"));
     let height = cfg.release_height();
     let landing = summary["landing"].as_object().and_then(|l| {
         Some(json!({
@@ -258,15 +341,15 @@ pub fn run_data(dir: &Path) -> Result<Value> {
     });
     let outcome = summary["outcome"].as_str().unwrap_or("").replace('_', " ");
     let cg = seed.mass.cg_c;
-    Ok(json!({
-        "title": format!("`{}`: {outcome}", cfg.case_name()),
-        "case": cfg.case_name(),
-        "geometry": seed_geometry(&seed.geometry, [cg.x, cg.y, cg.z]),
-        "frames": frames,
-        "units": units,
-        "ground_z": height.map(|h| z0 + h),
-        "landing": landing,
-    }))
+    Ok(RunPage {
+        title: format!("`{}`: {outcome}", cfg.case_name()),
+        case: cfg.case_name().to_string(),
+        geometry: seed_geometry(&seed.geometry, [cg.x, cg.y, cg.z]),
+        frames,
+        units,
+        ground_z: height.map(|h| z0 + h),
+        landing,
+    })
 }
 
 /// The page's data for a dispersal folder.
@@ -329,17 +412,34 @@ pub fn write_viewer(dir: &Path) -> Result<PathBuf> {
 /// written (so that it can be made while the figures are drawn and written
 /// only when they were).
 pub fn viewer_page(dir: &Path) -> Result<(PathBuf, String)> {
-    let data = if dir.join("dispersal.json").exists() {
-        dispersal_data(dir)?
+    if dir.join("dispersal.json").exists() {
+        let data = dispersal_data(dir)?;
+        let title = data["title"].as_str().unwrap_or("flight").to_string();
+        Ok((dir.join("flight.html"), page(&data, &title)))
     } else if dir.join("config.toml").exists() && dir.join("timeseries.csv").exists() {
-        run_data(dir)?
+        let data = run_page(dir)?;
+        Ok((dir.join("flight.html"), page(&data, &data.title)))
     } else {
-        return Err(Error::Request(format!(
+        Err(Error::Request(format!(
             "{}: neither a run folder with a time series nor a dispersal folder; \
              the viewer plays what `samara run` or `samara disperse` wrote",
             dir.display()
-        )));
-    };
-    let title = data["title"].as_str().unwrap_or("flight").to_string();
-    Ok((dir.join("flight.html"), page(&data, &title)))
+        )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_string_of_the_data_ends_the_script_early() {
+        let html = page(&json!({ "case": "a</script><b>", "n": [1.5, -0.0] }), "t<");
+        assert_eq!(html.matches("</script>").count(), 1, "the page's own");
+        assert!(
+            html.contains(r#"{"case":"a<\/script><b>","n":[1.5,-0.0]}"#),
+            "escaped"
+        );
+        assert!(html.contains("samara viewer: t&lt;</title>"));
+    }
 }

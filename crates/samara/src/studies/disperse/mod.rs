@@ -160,7 +160,7 @@ impl Disperse {
         let (outcome, landing) = match self.particle {
             Some(f) => ("particle", particle_landing(&cfg, f, h)),
             None => {
-                let seed = Seed::from_config(&cfg)?;
+                let seed = seed_of(&cfg)?;
                 let mut r = simulate_landing(&seed, &cfg, 0, self.stride)?;
                 if r.summary.outcome == Outcome::Diverged && !self.reference.is_empty() {
                     let cfg = cfg.with_overrides(&self.reference)?;
@@ -188,6 +188,30 @@ impl Disperse {
         }
         Ok(row)
     }
+}
+
+thread_local! {
+    /// The seed of this thread's last flight, and the configuration it was
+    /// built from with `wind.seed` set to 0.
+    static LAST_SEED: std::cell::RefCell<Option<(Config, std::rc::Rc<Seed>)>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// The seed `cfg` flies. The flights of an ensemble that draws nothing of
+/// the seed differ in `wind.seed` alone, and fly the one seed built for
+/// the last of them, not one built anew each time.
+fn seed_of(cfg: &Config) -> Result<std::rc::Rc<Seed>> {
+    let mut key = cfg.clone();
+    key.wind.seed = 0;
+    LAST_SEED.with(|last| {
+        let mut last = last.borrow_mut();
+        if let Some((_, seed)) = last.as_ref().filter(|(k, _)| *k == key) {
+            return Ok(seed.clone());
+        }
+        let seed = std::rc::Rc::new(Seed::from_config(cfg)?);
+        *last = Some((key, seed.clone()));
+        Ok(seed)
+    })
 }
 
 impl Evaluator for Disperse {
@@ -526,5 +550,30 @@ impl Plan {
             rows,
         }
         .write(&dir.join("paths.csv"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flights_that_differ_in_their_wind_seed_alone_fly_one_seed() {
+        let base = Config::preset("thesis").unwrap();
+        let a = seed_of(&base.with_overrides(&["wind.seed=1"]).unwrap()).unwrap();
+        let b = seed_of(&base.with_overrides(&["wind.seed=2"]).unwrap()).unwrap();
+        assert!(std::rc::Rc::ptr_eq(&a, &b), "the seed built once");
+        // Anything else is another seed, built from its own settings.
+        let other = base.with_overrides(&["aero.strips=12"]).unwrap();
+        let c = seed_of(&other).unwrap();
+        assert!(!std::rc::Rc::ptr_eq(&a, &c));
+        assert_eq!(
+            c.aero.strips.n,
+            Seed::from_config(&other).unwrap().aero.strips.n
+        );
+        assert_ne!(c.aero.strips.n, a.aero.strips.n);
+        let d = seed_of(&base).unwrap();
+        assert!(!std::rc::Rc::ptr_eq(&c, &d), "not the last one's");
+        assert_eq!(d.aero.strips.n, a.aero.strips.n);
     }
 }

@@ -41,6 +41,16 @@ use rows::{drop_partial_line, each_row, RowIndex, CHUNK};
 /// The configuration of one point: the base with the point's values set.
 /// Whole numbers for integer keys are written as integers.
 pub fn point_config(base: &Config, axes: &[Axis], values: &[toml::Value]) -> Result<Config> {
+    // The flights of an ensemble differ in `wind.seed` alone, which no
+    // other setting depends on: set it without the round trip through a
+    // TOML table (tens of microseconds, a few per cent of a fast flight).
+    if let ([a], [toml::Value::Integer(s)]) = (axes, values) {
+        if let (true, Ok(seed)) = (a.key == "wind.seed", u64::try_from(*s)) {
+            let mut c = base.clone();
+            c.wind.seed = seed;
+            return Ok(c);
+        }
+    }
     let sets: Vec<String> = axes
         .iter()
         .zip(values)

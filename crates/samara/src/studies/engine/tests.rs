@@ -120,3 +120,34 @@ fn a_resumed_file_in_any_order_with_a_torn_line_ends_in_point_order() {
         .to_string_lossy()
         .ends_with(".tmp")));
 }
+
+#[test]
+fn an_ensemble_point_is_the_base_with_its_wind_seed_as_an_override_gives() {
+    let base = Config::preset("thesis")
+        .unwrap()
+        .with_overrides(&[
+            "wind.model=log",
+            "wind.u_star=0.5",
+            "wind.turbulence=ou",
+            "release.height=50",
+        ])
+        .unwrap();
+    let axis = Axis::integers("wind.seed", 0, 10);
+    for s in [0i64, 1, 7, 123_456_789, i64::MAX] {
+        let fast = point_config(
+            &base,
+            std::slice::from_ref(&axis),
+            &[toml::Value::Integer(s)],
+        );
+        let slow = base.with_overrides(&[format!("wind.seed={s}")]);
+        assert_eq!(fast.unwrap(), slow.unwrap(), "wind.seed = {s}");
+    }
+    // What no flight can have is refused as the override refuses it.
+    let fast = point_config(
+        &base,
+        std::slice::from_ref(&axis),
+        &[toml::Value::Integer(-1)],
+    );
+    let slow = base.with_overrides(&["wind.seed=-1"]);
+    assert_eq!(fast.unwrap_err().to_string(), slow.unwrap_err().to_string());
+}
