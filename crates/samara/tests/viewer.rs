@@ -144,6 +144,9 @@ fn the_frames_are_the_time_series_thinned_for_the_eye() {
         }
         let q = f["qw"][k].as_f64().unwrap();
         assert!((q - csv.num(row, "qw").unwrap()).abs() <= 5e-7);
+        // The others at six decimals.
+        let x = csv.num(row, "x").unwrap();
+        assert_eq!(f["x"][k].as_f64().unwrap(), (x * 1e6).round() / 1e6);
     }
 }
 
@@ -225,26 +228,6 @@ fn the_page_holds_the_runs_data() {
     run_into(&dir, &cfg);
     let html = std::fs::read_to_string(viewer::write_viewer(&dir).unwrap()).unwrap();
     let data = viewer::run_data(&dir).unwrap();
+    assert!(data["frames"]["t"].as_array().unwrap().len() > 100);
     assert_eq!(page_json(&html), serde_json::to_string(&data).unwrap());
-    // The frames are the series' own numbers at six decimals, every
-    // digit for the readout's columns (read back from the file).
-    let csv = samara::table::Table::read(&dir.join("timeseries.csv")).unwrap();
-    let f = &data["frames"];
-    let t: Vec<f64> = f["t"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_f64().unwrap())
-        .collect();
-    assert!(t.len() > 100, "{} frames", t.len());
-    let mut r = 0;
-    for (k, &tk) in t.iter().enumerate() {
-        while csv.num(r, "t") != Some(tk) {
-            r += 1;
-        }
-        let x = csv.num(r, "x").unwrap();
-        assert_eq!(f["x"][k].as_f64().unwrap(), (x * 1e6).round() / 1e6);
-        assert_eq!(f["omega"][k].as_f64(), csv.num(r, "omega"));
-    }
-    assert_eq!(r + 1, csv.rows.len(), "the last sample is the last frame");
 }
