@@ -254,9 +254,7 @@ impl Columns {
     /// [`Columns::read_selected`], shared as [`Columns::read_shared`] is:
     /// the remembered columns themselves when they need no stride.
     pub fn read_selected_shared(path: &Path, names: &[&str], max_rows: usize) -> Result<Selected> {
-        if let Some(all) = Columns::remembered_all(path)
-            .filter(|all| stride_for(all.cols.first().map_or(0, Vec::len), max_rows) == 1)
-        {
+        if let Some(all) = Columns::remembered_whole(path, max_rows) {
             let pick = pick_columns(path, &all.header, Some(names))?;
             return Ok(Selected { all, pick });
         }
@@ -271,10 +269,18 @@ impl Columns {
     /// themselves when they need no stride (a run's figures read its
     /// megabytes of series without a copy), else a read of the file.
     pub fn read_shared(path: &Path, max_rows: usize) -> Result<std::sync::Arc<Columns>> {
-        match Columns::remembered_all(path) {
-            Some(all) if stride_for(all.cols.first().map_or(0, Vec::len), max_rows) == 1 => Ok(all),
-            _ => Columns::read_decimated(path, max_rows).map(std::sync::Arc::new),
+        match Columns::remembered_whole(path, max_rows) {
+            Some(all) => Ok(all),
+            None => Columns::read_decimated(path, max_rows).map(std::sync::Arc::new),
         }
+    }
+
+    /// The remembered columns of `path` when a read of at most `max_rows`
+    /// rows keeps every one of them (no stride): they can be shared as
+    /// they are.
+    fn remembered_whole(path: &Path, max_rows: usize) -> Option<std::sync::Arc<Columns>> {
+        Columns::remembered_all(path)
+            .filter(|all| stride_for(all.cols.first().map_or(0, Vec::len), max_rows) == 1)
     }
 
     /// Holds `columns` as what the file `path` holds, for the reads of this

@@ -192,8 +192,8 @@ impl Frames {
     }
 }
 
-/// One kept column, as an array of numbers (`null` for a non-finite one,
-/// as a `serde_json::Value` writes it).
+/// One kept column, as an array of numbers (`serde_json` writes a
+/// non-finite one as `null`, as a `Value` holds it).
 struct FrameColumn<'a> {
     col: &'a [f64],
     keep: &'a [usize],
@@ -204,12 +204,7 @@ impl Serialize for FrameColumn<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         let mut seq = s.serialize_seq(Some(self.keep.len()))?;
         for &i in self.keep {
-            let v = frame_value(self.col[i], self.exact);
-            if v.is_finite() {
-                seq.serialize_element(&v)?;
-            } else {
-                seq.serialize_element(&())?;
-            }
+            seq.serialize_element(&frame_value(self.col[i], self.exact))?;
         }
         seq.end()
     }
@@ -441,5 +436,24 @@ mod tests {
             "escaped"
         );
         assert!(html.contains("samara viewer: t&lt;</title>"));
+    }
+
+    #[test]
+    fn a_frame_column_is_six_decimals_or_every_digit_and_null_when_not_finite() {
+        let col = [f64::NAN, 1.234_567_89, f64::INFINITY, -0.5];
+        let text = |exact| {
+            let c = FrameColumn {
+                col: &col,
+                keep: &[0, 1, 2, 3],
+                exact,
+            };
+            (
+                serde_json::to_string(&c).unwrap(),
+                serde_json::to_value(&c).unwrap(),
+            )
+        };
+        assert_eq!(text(false).0, "[null,1.234568,null,-0.5]");
+        assert_eq!(text(true).0, "[null,1.23456789,null,-0.5]");
+        assert_eq!(text(false).1, json!([null, 1.234568, null, -0.5]));
     }
 }

@@ -192,7 +192,7 @@ impl Disperse {
 
 thread_local! {
     /// The seed of this thread's last flight, and the configuration it was
-    /// built from with `wind.seed` set to 0.
+    /// built from.
     static LAST_SEED: std::cell::RefCell<Option<(Config, std::rc::Rc<Seed>)>> =
         const { std::cell::RefCell::new(None) };
 }
@@ -201,15 +201,17 @@ thread_local! {
 /// the seed differ in `wind.seed` alone, and fly the one seed built for
 /// the last of them, not one built anew each time.
 fn seed_of(cfg: &Config) -> Result<std::rc::Rc<Seed>> {
-    let mut key = cfg.clone();
-    key.wind.seed = 0;
     LAST_SEED.with(|last| {
         let mut last = last.borrow_mut();
-        if let Some((_, seed)) = last.as_ref().filter(|(k, _)| *k == key) {
-            return Ok(seed.clone());
+        if let Some((built_from, seed)) = last.as_mut() {
+            // No setting depends on `wind.seed`: compare all the others.
+            built_from.wind.seed = cfg.wind.seed;
+            if built_from == cfg {
+                return Ok(seed.clone());
+            }
         }
         let seed = std::rc::Rc::new(Seed::from_config(cfg)?);
-        *last = Some((key, seed.clone()));
+        *last = Some((cfg.clone(), seed.clone()));
         Ok(seed)
     })
 }

@@ -45,9 +45,9 @@ pub fn point_config(base: &Config, axes: &[Axis], values: &[toml::Value]) -> Res
     // other setting depends on: set it without the round trip through a
     // TOML table (tens of microseconds, a few per cent of a fast flight).
     if let ([a], [toml::Value::Integer(s)]) = (axes, values) {
-        if let (true, Ok(seed)) = (a.key == "wind.seed", u64::try_from(*s)) {
+        if a.key == "wind.seed" && *s >= 0 {
             let mut c = base.clone();
-            c.wind.seed = seed;
+            c.wind.seed = *s as u64;
             return Ok(c);
         }
     }
