@@ -107,11 +107,11 @@ pub fn optimize(args: &OptimizeArgs) -> anyhow::Result<()> {
     let dir = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(format!("optimize-{}", design.base.case_name()))
     });
-    FolderKind::Optimize.check_target(&dir)?;
+    // Locked and checked before the work, swapped in whole after it.
+    let staged = Staged::folder(&dir, FolderKind::Optimize)?;
     let spin = crate::progress::Spinner::new("searching", args.quiet);
     let r = design::optimize(&design, &search, &command_line())?;
     spin.finish();
-    let staged = Staged::folder(&dir, FolderKind::Optimize)?;
     r.write(staged.dir())?;
     let figs = if args.no_plots {
         Vec::new()
@@ -235,11 +235,11 @@ pub fn fit(args: &FitArgs) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("fit-{}", cfg.case_name())));
-    FolderKind::Fit.check_target(&dir)?;
+    // Locked and checked before the work, swapped in whole after it.
+    let staged = Staged::folder(&dir, FolderKind::Fit)?;
     let spin = crate::progress::Spinner::new("fitting", args.quiet);
     let (f, v) = design::fit_report(&cfg, &free, &targets, &source, &command_line())?;
     spin.finish();
-    let staged = Staged::folder(&dir, FolderKind::Fit)?;
     samara::folder::write_file(
         &staged.dir().join("fit.json"),
         serde_json::to_string_pretty(&v)? + "\n",

@@ -83,11 +83,15 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
             "rotor: {} wing(s), dihedral {} deg{} (MODEL §14): the nut once, the rest of the seed once per wing",
             rotor.wings,
             samara::table::fmt_f64(rotor.dihedral.to_degrees()),
-            rotor.fold.as_ref().map_or(String::new(), |f| format!(
-                ", folded by {} deg at y = {} c",
-                samara::table::fmt_f64(f.angle.to_degrees()),
-                samara::table::fmt_f64(f.y)
-            ))
+            match (rotor.fold(), rotor.hinges.len()) {
+                (Some(f), _) => format!(
+                    ", folded by {} deg at y = {} c",
+                    samara::table::fmt_f64(f.angle.to_degrees()),
+                    samara::table::fmt_f64(f.y)
+                ),
+                (None, 0) => String::new(),
+                (None, n) => format!(", its spine bent at {n} hinges"),
+            }
         );
     }
     let _ = writeln!(s);

@@ -7,6 +7,7 @@ mod disperse;
 mod inertia;
 mod merge;
 mod orbit;
+mod predict;
 mod progress;
 mod run;
 mod seed;
@@ -60,6 +61,10 @@ enum Command {
     /// Judge the physics variants against measured samaras (docs/MODEL.md §11.7; no
     /// --preset/--config/--set: it flies every variant and every library seed).
     Validate(validate::ValidateArgs),
+    /// Predict the rows of a measurement file of a data set from their geometry
+    /// (`--dataset rabault2019`), or calibrate the data set's free parameters
+    /// (no --preset/--config/--set: each row's seed is built by the data set).
+    Predict(predict::PredictArgs),
     /// Write flight.html, the 3-D viewer of a run or dispersal folder (opens offline; no
     /// --preset/--config/--set: the folder holds its case).
     View(view::ViewArgs),
@@ -143,6 +148,7 @@ fn main() -> ExitCode {
         Command::Frontier(args) => orbit::frontier(&args),
         Command::Regime(args) => orbit::regime(&args),
         Command::Validate(args) => validate::validate(&args),
+        Command::Predict(args) => predict::predict(&args),
         Command::Disperse(args) => disperse::disperse(&args),
         Command::Merge(args) => merge::merge(&args),
         Command::Optimize(args) => design::optimize(&args),

@@ -321,10 +321,11 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
             cfg.case_name()
         ))
     });
-    samara::folder::FolderKind::Frontier.check_target(&dir)?;
     if args.jobs == Some(0) {
         return Err(Error::Request("--jobs 0: need at least one thread".into()).into());
     }
+    // Locked and checked before the work, swapped in whole after it.
+    let staged = samara::folder::Staged::folder(&dir, samara::folder::FolderKind::Frontier)?;
     crate::sweep::warn_above_cores(args.jobs);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
@@ -340,7 +341,6 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
     bar.finish();
     let wall = clock.elapsed().as_secs_f64();
     let cmd = std::env::args().collect::<Vec<_>>().join(" ");
-    let staged = samara::folder::Staged::folder(&dir, samara::folder::FolderKind::Frontier)?;
     samara::stability::frontier::write(staged.dir(), &f, &cmd, wall)?;
     samara::present::report::plot_and_report(staged.dir())?;
     staged.commit()?;

@@ -205,7 +205,8 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("seed-{}", cfg.case_name())));
-    FolderKind::Seed.check_target(&dir)?;
+    // Locked and checked before the work, swapped in whole after it.
+    let staged = Staged::folder(&dir, FolderKind::Seed)?;
     let c = sp.chord_m * 1e3;
     let strips: Vec<[f64; 3]> = seed
         .aero
@@ -234,7 +235,6 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
             "strips_mm": strips,
         },
     });
-    let staged = Staged::folder(&dir, FolderKind::Seed)?;
     let toml_text = format!(
         "# A measured seed, written by `samara seed`; fly it with\n#   samara run --config {}\n{}",
         dir.join("seed.toml").display(),

@@ -263,14 +263,13 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
         };
         PathBuf::from("out").join(format!("continue-{short}"))
     });
-    // The folder is checked before the work, and written whole after it.
-    FolderKind::Branch.check_target(&dir)?;
+    // Locked and checked before the work, swapped in whole after it.
+    let staged = Staged::folder(&dir, FolderKind::Branch)?;
     let mut opts = Options::new(start, stop);
     opts.max_points = args.max_points;
     opts.h_max = args.max_step;
     let branch = continuation::continue_range(&prob, &start_cfg, start, stop, &opts)?;
     let wall = clock.elapsed().as_secs_f64();
-    let staged = Staged::folder(&dir, FolderKind::Branch)?;
     let cmd = std::env::args().collect::<Vec<_>>().join(" ");
     let mut v = continuation::write_outputs(
         staged.dir(),

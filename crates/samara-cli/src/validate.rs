@@ -40,7 +40,8 @@ pub fn validate(args: &ValidateArgs) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out/validate"));
-    FolderKind::Validate.check_target(&dir)?;
+    // Locked and checked before the work, swapped in whole after it.
+    let staged = Staged::folder(&dir, FolderKind::Validate)?;
     let vs = validation::variants()?;
     let seeds = &samara::model::library::SEEDS;
     let bar = Progress::new(
@@ -54,7 +55,6 @@ pub fn validate(args: &ValidateArgs) -> anyhow::Result<()> {
     bar.finish();
     let wall = clock.elapsed().as_secs_f64();
     let cmd = std::env::args().collect::<Vec<_>>().join(" ");
-    let staged = Staged::folder(&dir, FolderKind::Validate)?;
     validation::write(staged.dir(), &judged, &compared, &cmd, wall)?;
     if !args.no_plots {
         samara::present::report::plot_and_report(staged.dir())?;

@@ -35,6 +35,8 @@ pub enum FolderKind {
     Validate,
     /// A seed built from measurements (`samara seed`).
     Seed,
+    /// Predictions of a data set's rows (`samara predict`).
+    Predict,
     /// Anything else: files samara did not write, or a folder of an
     /// earlier version whose kind it cannot tell.
     Other,
@@ -43,7 +45,7 @@ pub enum FolderKind {
 /// The marker file that names a folder's kind.
 pub const MARKER: &str = ".samara-folder";
 
-const NAMED: [(FolderKind, &str); 8] = [
+const NAMED: [(FolderKind, &str); 9] = [
     (FolderKind::Run, "run"),
     (FolderKind::Sweep, "sweep"),
     (FolderKind::Branch, "continuation"),
@@ -52,6 +54,7 @@ const NAMED: [(FolderKind, &str); 8] = [
     (FolderKind::Fit, "fit"),
     (FolderKind::Validate, "validation"),
     (FolderKind::Seed, "seed"),
+    (FolderKind::Predict, "prediction"),
 ];
 
 impl FolderKind {
@@ -104,6 +107,7 @@ impl FolderKind {
             FolderKind::Fit => "a fit folder",
             FolderKind::Validate => "a validation folder",
             FolderKind::Seed => "a seed folder",
+            FolderKind::Predict => "a prediction folder",
             FolderKind::Other => "a folder of files samara did not write",
         }
     }
@@ -220,7 +224,13 @@ impl Drop for AtomicFile {
 pub struct Staged {
     target: PathBuf,
     staging: PathBuf,
+    kind: FolderKind,
     committed: bool,
+    /// The target's lock, held from the check to the swap.
+    lock: Option<FolderLock>,
+    /// Whether the target was made here (and is removed again when the
+    /// write fails, so that a failed command leaves nothing behind).
+    created: bool,
 }
 
 impl Staged {
@@ -232,8 +242,19 @@ impl Staged {
     /// Prepares to write the folder `target` of `kind`. Refuses a target
     /// of another kind or with files samara did not write, rather than
     /// replace them; clears staging folders that killed runs left behind.
+    /// The target's lock is taken first and held until the swap, so that
+    /// two commands writing one folder never both succeed: the second is
+    /// told the folder is in use.
     pub fn folder(target: &Path, kind: FolderKind) -> Result<Staged> {
-        kind.check_target(target)?;
+        if target.exists() && !target.is_dir() {
+            kind.check_target(target)?;
+        }
+        let created = !target.exists();
+        let lock = FolderLock::take(target)?;
+        if let Err(e) = kind.check_target(target) {
+            lock.remove_with(target, created);
+            return Err(e);
+        }
         let name = target
             .file_name()
             .and_then(|n| n.to_str())
@@ -262,7 +283,10 @@ impl Staged {
         let staged = Staged {
             target: target.to_path_buf(),
             staging,
+            kind,
             committed: false,
+            lock: Some(lock),
+            created,
         };
         kind.mark(&staged.staging)?;
         Ok(staged)
@@ -283,6 +307,9 @@ impl Staged {
     /// a mix) and removes the old run.
     pub fn commit(mut self) -> Result<PathBuf> {
         let io = |p: &Path, e| Error::io(p, e);
+        // Checked again under the lock: whatever came into the folder since
+        // the start (a user's files) is not swapped away.
+        self.kind.check_target(&self.target)?;
         if self.target.exists() {
             if !exchange(&self.staging, &self.target) {
                 let old = self.staging.with_extension("old");
@@ -307,6 +334,9 @@ impl Drop for Staged {
     fn drop(&mut self) {
         if !self.committed {
             let _ = std::fs::remove_dir_all(&self.staging);
+            if let Some(lock) = self.lock.take() {
+                lock.remove_with(&self.target, self.created);
+            }
         }
     }
 }
@@ -349,35 +379,86 @@ fn process_alive(pid: u32) -> bool {
     pid == std::process::id()
 }
 
-/// An exclusive advisory lock on a folder (its `.lock` file), held until
-/// dropped; the system releases it when the process ends, however it ends.
+/// An exclusive advisory lock on a folder, held until dropped; the system
+/// releases it when the process ends, however it ends. On Unix the lock is
+/// on the folder itself (`flock` of the directory), so a command killed
+/// while holding it leaves no file behind; elsewhere on a `.lock` file in it.
 #[derive(Debug)]
 pub struct FolderLock {
     _file: File,
 }
 
 impl FolderLock {
-    /// Takes the lock on `dir` (creating the folder), or says who holds it.
+    /// Takes the lock on `dir` (creating the folder), or says that another
+    /// samara command holds it.
     pub fn take(dir: &Path) -> Result<FolderLock> {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
-        let path = dir.join(".lock");
-        let file = File::options()
-            .create(true)
-            .truncate(false)
-            .read(true)
-            .write(true)
-            .open(&path)
-            .map_err(|e| Error::io(&path, e))?;
-        match file.try_lock() {
-            Ok(()) => Ok(FolderLock { _file: file }),
-            Err(std::fs::TryLockError::WouldBlock) => Err(Error::Request(format!(
-                "{}: another samara is writing this folder; wait for it to finish or choose \
-                 another --out",
-                dir.display()
-            ))),
-            Err(std::fs::TryLockError::Error(e)) => Err(Error::io(&path, e)),
+        // A folder swapped away by its holder between our open and our lock
+        // (a run's commit) is not the one the name now holds: lock that.
+        for _ in 0..16 {
+            let (file, path) = open_lockable(dir)?;
+            match file.try_lock() {
+                Ok(()) if same_file(&file, &path) => return Ok(FolderLock { _file: file }),
+                Ok(()) => continue,
+                Err(std::fs::TryLockError::WouldBlock) => {
+                    return Err(Error::Request(format!(
+                        "{}: in use by another samara command (another samara is writing this \
+                         folder); wait for it to finish or choose another --out",
+                        dir.display()
+                    )))
+                }
+                Err(std::fs::TryLockError::Error(e)) => return Err(Error::io(&path, e)),
+            }
+        }
+        Err(Error::Request(format!(
+            "{}: it keeps being replaced; another samara command is using the folder",
+            dir.display()
+        )))
+    }
+
+    /// Releases the lock, and removes `dir` too when `made_dir` and it holds
+    /// nothing: what a command that did not write leaves is what was there.
+    fn remove_with(self, dir: &Path, made_dir: bool) {
+        if made_dir {
+            let _ = std::fs::remove_dir(dir);
         }
     }
+}
+
+/// What the lock is taken on: the folder itself.
+#[cfg(unix)]
+fn open_lockable(dir: &Path) -> Result<(File, PathBuf)> {
+    let file = File::open(dir).map_err(|e| Error::io(dir, e))?;
+    Ok((file, dir.to_path_buf()))
+}
+
+/// What the lock is taken on: a `.lock` file in the folder.
+#[cfg(not(unix))]
+fn open_lockable(dir: &Path) -> Result<(File, PathBuf)> {
+    let path = dir.join(".lock");
+    let file = File::options()
+        .create(true)
+        .truncate(false)
+        .read(true)
+        .write(true)
+        .open(&path)
+        .map_err(|e| Error::io(&path, e))?;
+    Ok((file, path))
+}
+
+/// Whether the open `file` is what `path` names now.
+#[cfg(unix)]
+fn same_file(file: &File, path: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (file.metadata(), std::fs::metadata(path)) {
+        (Ok(a), Ok(b)) => a.ino() == b.ino() && a.dev() == b.dev(),
+        _ => false,
+    }
+}
+
+#[cfg(not(unix))]
+fn same_file(_file: &File, path: &Path) -> bool {
+    path.exists()
 }
 
 #[cfg(test)]

@@ -123,7 +123,7 @@ fn by_triangles(cfg: &Config, seed: &Seed) -> (f64, Vector3<f64>, Matrix3<f64>) 
     let rotor = &seed.geometry.rotor;
     // The fold: the part beyond y_f turned by its angle about the line
     // y = y_f across the wing (none: beyond the tip).
-    let (y_f, fold) = match &rotor.fold {
+    let (y_f, fold) = match rotor.fold() {
         Some(f) => (f.y, f.angle),
         None => (f64::INFINITY, 0.0),
     };

@@ -109,6 +109,48 @@ pub struct AeroConfig {
     /// Prandtl's tip-loss factor on every strip; needs `inflow =
     /// "momentum"` (MODEL §11.5). Default false.
     pub tip_loss: bool,
+    /// The drag scale `k_D` of the polar: `C_D → k_D C_D` (MODEL §15.4).
+    /// Default 1.
+    #[serde(skip_serializing_if = "is_one")]
+    pub drag_scale: f64,
+    /// The angle shift `Δα` of the polar [deg]: `C(α) → C(α + Δα)`, the
+    /// usual stand-in for a section's camber (MODEL §15.4). Default 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub alpha_shift_deg: f64,
+    /// Where along the chord a strip takes its normal velocity (MODEL
+    /// §15.3): `"quarter-chord"` (default, the thesis's) or
+    /// `"three-quarter-chord"` (thin-aerofoil theory's rule for a section
+    /// pitching about its span).
+    #[serde(skip_serializing_if = "Kinematics::is_default")]
+    pub kinematics: Kinematics,
+}
+
+fn is_one(v: &f64) -> bool {
+    *v == 1.0
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// `aero.kinematics`: the chord point whose normal velocity sets a strip's
+/// angle of attack (the force always acts at the quarter chord).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kinematics {
+    /// The quarter chord (the thesis's).
+    #[default]
+    QuarterChord,
+    /// The three-quarter chord (Pistolesi's theorem; equivalently the
+    /// quarter chord plus the rotational circulation of Sane & Dickinson
+    /// 2002).
+    ThreeQuarterChord,
+}
+
+impl Kinematics {
+    fn is_default(&self) -> bool {
+        *self == Kinematics::QuarterChord
+    }
 }
 
 impl Default for AeroConfig {
@@ -129,6 +171,9 @@ impl Default for AeroConfig {
             spanwise_cf: 0.02,
             inflow: InflowKind::None,
             tip_loss: false,
+            drag_scale: 1.0,
+            alpha_shift_deg: 0.0,
+            kinematics: Kinematics::QuarterChord,
         }
     }
 }

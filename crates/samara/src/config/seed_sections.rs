@@ -76,6 +76,11 @@ pub struct MeasuredConfig {
     pub vein_length_fraction: f64,
     /// Mean wing thickness, for the seed's volume (buoyancy) [mm]. Default 0.1.
     pub wing_thickness_mm: f64,
+    /// The volume the seed displaces [mm³], when the nut ellipsoid plus the
+    /// wing's area times its thickness is not it (a hollow nut that floods
+    /// counts its shell only; MODEL §15.5). Default: that sum.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub volume_mm3: Option<f64>,
     /// A uniform scale of the whole seed: lengths times `scale`, masses
     /// times `scale³`. Default 1.
     pub scale: f64,
@@ -104,6 +109,7 @@ impl Default for MeasuredConfig {
             vein_share: 0.0,
             vein_length_fraction: 0.8,
             wing_thickness_mm: 0.1,
+            volume_mm3: None,
             scale: 1.0,
             added_mass_mg: 0.0,
             wing_area_kept: 1.0,
@@ -292,6 +298,72 @@ pub struct RotorConfig {
     /// fold line [deg], positive toward `+z_C` (further up, as the sepals of
     /// Rabault et al. 2019). Default 0: no fold.
     pub fold_deg: f64,
+    /// More hinges along every wing's spine (MODEL §15.1), each a station
+    /// (a fraction of the span from the root end, as `fold_station`) and an
+    /// angle [deg] positive toward `+z_C`; with the fold, in order of
+    /// station. Default none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub hinges: Vec<HingeConfig>,
+    /// A curved spine (MODEL §15.1): a straight root and a circular arc,
+    /// resolved into hinges. Default none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spine: Option<SpineConfig>,
+    /// A pitch of every section about its own span line [deg], nose up
+    /// (leading edge toward `+z_C`) positive (MODEL §15.2). Default 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub incidence_deg: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// One hinge of `rotor.hinges`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HingeConfig {
+    /// Span station, a fraction of the span from the root end, in (0, 1).
+    pub station: f64,
+    /// Turn of the wing beyond it [deg], in -180..=180.
+    pub angle_deg: f64,
+}
+
+/// `[rotor.spine]`: a wing's spine as a straight root leaving the nut at a
+/// base angle from the spin axis, then a circular arc bending outward and
+/// down (Rabault, Fauli & Carlson 2019), in mm along the flat wing's span.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SpineConfig {
+    /// Distance of the spine's start from the spin axis [mm]: where, on the
+    /// flat wing's span line from the nut centre, the root turns up. Default 0.
+    pub root_offset_mm: f64,
+    /// Angle of the straight root from the spin axis `+z_C` [deg], in
+    /// [0, 90]: 0 points straight up the axis, 90 lies in the rotor plane.
+    /// Default 90.
+    pub base_angle_deg: f64,
+    /// Length of the straight root [mm]. Default 0.
+    pub root_length_mm: f64,
+    /// Length of the arc after the root [mm]. Default 0: no arc.
+    pub arc_length_mm: f64,
+    /// Radius of curvature of the arc [mm] (bending outward and down:
+    /// `dφ/ds = −1/R`). Default 10000 (nearly straight).
+    pub arc_radius_mm: f64,
+    /// Hinges the arc is resolved into (the error falls like `1/n²`).
+    /// Default 32.
+    pub arc_hinges: u64,
+}
+
+impl Default for SpineConfig {
+    fn default() -> Self {
+        SpineConfig {
+            root_offset_mm: 0.0,
+            base_angle_deg: 90.0,
+            root_length_mm: 0.0,
+            arc_length_mm: 0.0,
+            arc_radius_mm: 10000.0,
+            arc_hinges: 32,
+        }
+    }
 }
 
 impl Default for RotorConfig {
@@ -301,6 +373,9 @@ impl Default for RotorConfig {
             dihedral_deg: 0.0,
             fold_station: 0.5,
             fold_deg: 0.0,
+            hinges: Vec::new(),
+            spine: None,
+            incidence_deg: 0.0,
         }
     }
 }

@@ -198,6 +198,20 @@ impl AeroConfig {
             ));
         }
         finite("aero.cm", self.cm)?;
+        if !(self.drag_scale.is_finite() && self.drag_scale > 0.0 && self.drag_scale <= 10.0) {
+            return Err(Error::invalid(
+                "aero.drag_scale",
+                self.drag_scale,
+                "must be a factor in (0, 10] on the polar's drag",
+            ));
+        }
+        if !(self.alpha_shift_deg.is_finite() && self.alpha_shift_deg.abs() <= 20.0) {
+            return Err(Error::invalid(
+                "aero.alpha_shift_deg",
+                self.alpha_shift_deg,
+                "must be an angle in -20..=20 deg",
+            ));
+        }
         let s = &self.sinusoidal;
         finite("aero.sinusoidal.a", s.a)?;
         finite("aero.sinusoidal.b", s.b)?;
@@ -383,6 +397,73 @@ impl RotorConfig {
                 self.fold_deg,
                 "must be a finite number in -90..=90",
             ));
+        }
+        for (i, h) in self.hinges.iter().enumerate() {
+            if !(h.station.is_finite() && h.station > 0.0 && h.station < 1.0) {
+                return Err(Error::invalid(
+                    format!("rotor.hinges[{i}].station"),
+                    h.station,
+                    "must be a fraction of the span strictly between 0 and 1",
+                ));
+            }
+            if !(h.angle_deg.is_finite() && h.angle_deg.abs() <= 180.0) {
+                return Err(Error::invalid(
+                    format!("rotor.hinges[{i}].angle_deg"),
+                    h.angle_deg,
+                    "must be a finite number in -180..=180",
+                ));
+            }
+        }
+        if !(self.incidence_deg.is_finite() && self.incidence_deg.abs() <= 45.0) {
+            return Err(Error::invalid(
+                "rotor.incidence_deg",
+                self.incidence_deg,
+                "must be a finite number in -45..=45",
+            ));
+        }
+        if let Some(sp) = &self.spine {
+            let nonneg = [
+                ("rotor.spine.root_offset_mm", sp.root_offset_mm),
+                ("rotor.spine.root_length_mm", sp.root_length_mm),
+                ("rotor.spine.arc_length_mm", sp.arc_length_mm),
+            ];
+            for (k, v) in nonneg {
+                if !(v.is_finite() && (0.0..=1e4).contains(&v)) {
+                    return Err(Error::invalid(k, v, "must be a length in 0..=10000 mm"));
+                }
+            }
+            if !(sp.base_angle_deg.is_finite() && (0.0..=90.0).contains(&sp.base_angle_deg)) {
+                return Err(Error::invalid(
+                    "rotor.spine.base_angle_deg",
+                    sp.base_angle_deg,
+                    "must be an angle from the spin axis in 0..=90",
+                ));
+            }
+            if !(sp.arc_radius_mm.is_finite() && sp.arc_radius_mm >= 0.1 && sp.arc_radius_mm <= 1e7)
+            {
+                return Err(Error::invalid(
+                    "rotor.spine.arc_radius_mm",
+                    sp.arc_radius_mm,
+                    "must be a radius of curvature in 0.1..=1e7 mm (10000 is all but straight)",
+                ));
+            }
+            if !(1..=512).contains(&sp.arc_hinges) {
+                return Err(Error::invalid(
+                    "rotor.spine.arc_hinges",
+                    sp.arc_hinges,
+                    "must be in 1..=512",
+                ));
+            }
+            if sp.arc_length_mm / sp.arc_radius_mm > 2.0 * std::f64::consts::PI {
+                return Err(Error::invalid(
+                    "rotor.spine.arc_length_mm",
+                    sp.arc_length_mm,
+                    format!(
+                        "turns the arc by more than a full circle at rotor.spine.arc_radius_mm = {}",
+                        sp.arc_radius_mm
+                    ),
+                ));
+            }
         }
         Ok(())
     }

@@ -57,6 +57,8 @@ pub struct Aero {
     /// A rotor's wings (MODEL §14), whose strips are then measured from the
     /// nut centre in each wing's own frame; `None` for one flat wing.
     pub wings: Option<Wings>,
+    /// The polar's drag scale and angle shift, when not the identity.
+    pub adjust: Option<Adjust>,
 }
 
 /// Where the copies of the wing sit, as the loads need it: every rigid
@@ -85,15 +87,87 @@ pub struct WingPanel {
 }
 
 /// Dispatches a strip loop on the polar type, so each is monomorphised.
+/// With a drag scale or an angle shift (MODEL §15.4), the polar is taken
+/// through [`Adjusted`].
 macro_rules! with_polar {
-    ($polar:expr, $p:ident => $body:expr) => {
-        match $polar {
-            Polar::Dickinson1999($p) => $body,
-            Polar::Dickinson1999Smooth($p) => $body,
-            Polar::Sinusoidal($p) => $body,
-            Polar::Table($p) => $body,
+    ($aero:expr, $p:ident => $body:expr) => {
+        match ($aero.adjust, &$aero.polar) {
+            (None, Polar::Dickinson1999($p)) => $body,
+            (None, Polar::Dickinson1999Smooth($p)) => $body,
+            (None, Polar::Sinusoidal($p)) => $body,
+            (None, Polar::Table($p)) => $body,
+            (Some(a), Polar::Dickinson1999(q)) => {
+                let $p = &a.on(q);
+                $body
+            }
+            (Some(a), Polar::Dickinson1999Smooth(q)) => {
+                let $p = &a.on(q);
+                $body
+            }
+            (Some(a), Polar::Sinusoidal(q)) => {
+                let $p = &a.on(q);
+                $body
+            }
+            (Some(a), Polar::Table(q)) => {
+                let $p = &a.on(q);
+                $body
+            }
         }
     };
+}
+
+/// A polar's drag scale `k_D` and angle shift `Δα` (MODEL §15.4): the
+/// coefficients are read at the wind turned by `Δα` (so `C(α + Δα)`; `|W|`
+/// is unchanged) and the drag multiplied by `k_D`. The force still acts
+/// along and across the strip's own wind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Adjust {
+    /// `cos Δα`, `sin Δα`.
+    pub cos: f64,
+    /// `sin Δα`.
+    pub sin: f64,
+    /// `k_D`.
+    pub drag_scale: f64,
+}
+
+impl Adjust {
+    /// The adjustment of a configuration; `None` when it changes nothing.
+    pub fn of(cfg: &AeroConfig) -> Option<Adjust> {
+        (cfg.drag_scale != 1.0 || cfg.alpha_shift_deg != 0.0).then(|| {
+            let (sin, cos) = cfg.alpha_shift_deg.to_radians().sin_cos();
+            Adjust {
+                cos,
+                sin,
+                drag_scale: cfg.drag_scale,
+            }
+        })
+    }
+
+    fn on<P: PolarEval>(self, inner: &P) -> Adjusted<'_, P> {
+        Adjusted { inner, a: self }
+    }
+}
+
+/// A polar seen through an [`Adjust`].
+pub struct Adjusted<'a, P> {
+    inner: &'a P,
+    a: Adjust,
+}
+
+impl<P: PolarEval> PolarEval for Adjusted<'_, P> {
+    #[inline]
+    fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
+        let (c, s) = (self.a.cos, self.a.sin);
+        let [cl, cd, cm] = self.inner.eval(wx * c - wz * s, wx * s + wz * c, w2);
+        [cl, self.a.drag_scale * cd, cm]
+    }
+
+    #[inline(always)]
+    fn eval_lanes(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3] {
+        let (c, s) = (Lanes::splat(self.a.cos), Lanes::splat(self.a.sin));
+        let [cl, cd, cm] = self.inner.eval_lanes(wx * c - wz * s, wx * s + wz * c, w2);
+        [cl, Lanes::splat(self.a.drag_scale) * cd, cm]
+    }
 }
 
 impl Aero {
@@ -105,15 +179,12 @@ impl Aero {
         } else {
             Vector3::zeros()
         };
-        let strips = Strips::with_rule(geo, &origin, cfg.strips, cfg.strip_rule)?;
+        let mut strips = Strips::with_rule(geo, &origin, cfg.strips, cfg.strip_rule)?;
+        if cfg.kinematics == crate::config::Kinematics::ThreeQuarterChord {
+            strips.at_three_quarter_chord();
+        }
         let wings = (!rotor.is_single()).then(|| {
-            let parts = match &rotor.fold {
-                Some(f) => {
-                    let (inner, outer) = strips.split_at(f.y);
-                    vec![inner, outer]
-                }
-                None => vec![strips.clone()],
-            };
+            let parts = strips.split_at_stations(&rotor.stations());
             let panels = rotor
                 .panels()
                 .into_iter()
@@ -121,7 +192,7 @@ impl Aero {
                     wing: p.wing,
                     axes: p.axes,
                     origin: p.origin - cg_c,
-                    part: usize::from(p.outer),
+                    part: p.piece,
                 })
                 .collect();
             Wings { panels, parts }
@@ -134,6 +205,7 @@ impl Aero {
             wing: true,
             terms,
             wings,
+            adjust: Adjust::of(cfg),
         })
     }
 
@@ -206,13 +278,13 @@ impl Aero {
                 let l = match (pn.wing, detail.as_deref_mut()) {
                     (0, Some(d)) => {
                         let from = d.len();
-                        let l = with_polar!(&self.polar, p => accumulate(s, p, &uk, &wk, None, Some(d)));
+                        let l = with_polar!(self, p => accumulate(s, p, &uk, &wk, None, Some(d)));
                         for sd in &mut d[from..] {
                             sd.force = r * sd.force;
                         }
                         l
                     }
-                    _ => with_polar!(&self.polar, p => accumulate_lanes(s, p, &uk, &wk)),
+                    _ => with_polar!(self, p => accumulate_lanes(s, p, &uk, &wk)),
                 };
                 let f = r * l.force;
                 total.force += f;
@@ -243,9 +315,9 @@ impl Aero {
     #[inline]
     fn wing_loads(&self, u: &Vector3<f64>, w: &Vector3<f64>, tip: Option<&TipLoss>) -> Loads {
         match tip {
-            None => with_polar!(&self.polar, p => accumulate_lanes(&self.strips, p, u, w)),
+            None => with_polar!(self, p => accumulate_lanes(&self.strips, p, u, w)),
             Some(t) => {
-                with_polar!(&self.polar, p => accumulate(&self.strips, p, u, w, Some(t), None))
+                with_polar!(self, p => accumulate(&self.strips, p, u, w, Some(t), None))
             }
         }
     }
@@ -269,7 +341,7 @@ impl Aero {
             match d {
                 Some(d) => {
                     d.clear();
-                    with_polar!(&self.polar, p => accumulate(&self.strips, p, ue, w, tip, Some(d)))
+                    with_polar!(self, p => accumulate(&self.strips, p, ue, w, tip, Some(d)))
                 }
                 None => self.wing_loads(ue, w, tip),
             }
@@ -362,8 +434,9 @@ fn strip_group<P: PolarEval>(s: &Strips, polar: &P, motion: &[Lanes; 5], j: usiz
     let (zero, one) = (Lanes::splat(0.0), Lanes::splat(1.0));
     let at = |a: &[f64]| load(&a[j..j + LANES]);
     let (rx, ry, kf, km) = (at(&s.rx), at(&s.ry), at(&s.kf), at(&s.km));
+    let rk = at(&s.rk);
     let wind_x = -(ux - wz * ry);
-    let wind_z = -(uz + wx * ry - wy * rx);
+    let wind_z = -(uz + wx * ry - wy * rk);
     let w2 = wind_x * wind_x + wind_z * wind_z;
     let calm = w2.eq(zero);
     let [cl, cd, cm] = polar.eval_lanes(
@@ -397,7 +470,7 @@ fn accumulate<P: PolarEval>(
     for j in 0..s.n {
         let (rx, ry) = (s.rx[j], s.ry[j]);
         let wind_x = -(ux - wz * ry);
-        let wind_z = -(uz + wx * ry - wy * rx);
+        let wind_z = -(uz + wx * ry - wy * s.rk[j]);
         let w2 = wind_x * wind_x + wind_z * wind_z;
         if w2 == 0.0 {
             if let Some(d) = detail.as_deref_mut() {

@@ -31,35 +31,46 @@ pub struct Rotor {
     /// Each wing's axes (chord, span, normal) as the columns of a rotation,
     /// in C axes (which are B's).
     pub axes: Vec<Matrix3<f64>>,
-    /// The fold every wing has, if any.
-    pub fold: Option<Fold>,
+    /// The hinges along every wing's spine, in order of station (a fold is
+    /// one; a curved spine many): the wing is a chain of rigid pieces.
+    pub hinges: Vec<Hinge>,
+    /// Every section's pitch about its own span line (MODEL §15.2), as the
+    /// turn about the piece's `y`; `None` without incidence.
+    pub pitch: Option<Matrix3<f64>>,
 }
 
-/// A fold across the wing (MODEL §14.1): the part beyond `y` turned by
-/// `angle` about the line `y = y`, `z = 0` of the wing's own frame.
+/// A hinge across the wing (MODEL §14.1, §15.1): the part beyond `y` turned
+/// by `angle` about the line `y = y`, `z = 0` of the piece before it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Fold {
-    /// Span station of the fold line in the wing's frame (C of the single
+pub struct Hinge {
+    /// Span station of the hinge line on the flat wing (C of the single
     /// wing) [c].
     pub y: f64,
-    /// Fold angle [rad], positive toward `+z`.
+    /// Hinge angle [rad], positive toward `+z`.
     pub angle: f64,
-    /// The turn of the outer part about the fold line's direction `x`.
+    /// The turn of the piece beyond it relative to the wing's own frame: the
+    /// turns of this hinge and every one before it, about `x`.
     pub axes: Matrix3<f64>,
+    /// Where this hinge's point sits in the wing's own frame [c].
+    pub origin: Vector3<f64>,
 }
 
-/// One rigid piece of a rotor's wings as the loads see it: a wing, or the
-/// part of a folded wing on one side of its fold.
+/// The fold of MODEL §14.1: the one-hinge spine.
+pub type Fold = Hinge;
+
+/// One rigid piece of a rotor's wings as the loads see it: the part of a
+/// wing between two hinges (or the root and the first, or the last and
+/// the tip).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Panel {
     /// Which wing it belongs to.
     pub wing: usize,
-    /// Whether it is the part beyond the fold.
-    pub outer: bool,
+    /// Which piece of the wing's spine (0 at the root).
+    pub piece: usize,
     /// Its axes in C.
     pub axes: Matrix3<f64>,
-    /// The origin of its frame in C: the nut centre, or the fold line's
-    /// point on the span axis [c].
+    /// The origin of its frame in C: the nut centre, or its hinge's point
+    /// [c].
     pub origin: Vector3<f64>,
 }
 
@@ -69,10 +80,46 @@ fn about_x(a: f64) -> Matrix3<f64> {
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
+/// A turn by `a` about `y` taking `x` toward `+z`... negated: nose up with
+/// `a > 0` (the leading edge, at `−x`, toward `+z`).
+fn about_y_nose_up(a: f64) -> Matrix3<f64> {
+    let (s, c) = a.sin_cos();
+    // x → (c, 0, s): the trailing edge (+x) rises for a < 0 and falls for
+    // a > 0, so the leading edge rises.
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
 impl Default for Rotor {
     fn default() -> Self {
         Rotor::single()
     }
+}
+
+/// The hinges of a spine given as `(station [c], angle [rad])` in order,
+/// with each piece's turn and origin in the wing's frame.
+pub fn chain(stations: &[(f64, f64)]) -> Vec<Hinge> {
+    let mut out: Vec<Hinge> = Vec::with_capacity(stations.len());
+    let (mut phi, mut yy, mut zz, mut y_prev) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for (k, &(y, angle)) in stations.iter().enumerate() {
+        if k == 0 {
+            // The first piece lies along the flat span: its hinge point is
+            // exactly (0, y, 0).
+            yy = y;
+        } else {
+            let (sp, cp) = phi.sin_cos();
+            yy += cp * (y - y_prev);
+            zz += sp * (y - y_prev);
+        }
+        phi += angle;
+        y_prev = y;
+        out.push(Hinge {
+            y,
+            angle,
+            axes: about_x(phi),
+            origin: Vector3::new(0.0, yy, zz),
+        });
+    }
+    out
 }
 
 impl Rotor {
@@ -82,42 +129,117 @@ impl Rotor {
             wings: 1,
             dihedral: 0.0,
             axes: vec![Matrix3::identity()],
-            fold: None,
+            hinges: Vec::new(),
+            pitch: None,
         }
     }
 
     /// The rotor of a configuration for the wing `geo` (the fold station is
     /// a share of its span; how the wings fit is [`Rotor::check_fit`]).
+    /// `chord_mm` is the length unit `c` in mm, which a curved spine
+    /// (given in mm) needs.
     pub fn new(cfg: &RotorConfig, geo: &Geometry) -> Result<Rotor> {
+        Rotor::with_chord(cfg, geo, None)
+    }
+
+    /// [`Rotor::new`] with the length unit in mm for a spine in mm.
+    pub fn with_chord(cfg: &RotorConfig, geo: &Geometry, chord_mm: Option<f64>) -> Result<Rotor> {
         cfg.validate()?;
         let n = cfg.wings as usize;
         let d = cfg.dihedral_deg.to_radians();
         let raise = about_x(d);
-        let fold = if cfg.fold_deg == 0.0 {
-            None
-        } else {
-            let (y0, y1) = geo.span_range();
+        let (y0, y1) = geo.span_range();
+        let nut = geo.nut_axes()[1];
+        let measured = geo.specimen.is_some();
+        let mut stations: Vec<(f64, f64, String)> = Vec::new();
+        if cfg.fold_deg != 0.0 {
             let y = y0 + cfg.fold_station * (y1 - y0);
-            let nut = geo.nut_axes()[1];
-            if y <= nut {
+            stations.push((y, cfg.fold_deg.to_radians(), "rotor.fold_station".into()));
+        }
+        for (i, h) in cfg.hinges.iter().enumerate() {
+            let y = y0 + h.station * (y1 - y0);
+            stations.push((
+                y,
+                h.angle_deg.to_radians(),
+                format!("rotor.hinges[{i}].station"),
+            ));
+        }
+        if let Some(sp) = &cfg.spine {
+            let c_mm = chord_mm.ok_or_else(|| {
+                Error::invalid(
+                    "rotor.spine",
+                    "(set)",
+                    "is given in mm and needs the seed's size: a [measured] seed, or [units] chord_m",
+                )
+            })?;
+            let root = sp.root_offset_mm / c_mm;
+            let arc0 = root + sp.root_length_mm / c_mm;
+            let tip = arc0 + sp.arc_length_mm / c_mm;
+            if tip > y1 * (1.0 + 1e-9) {
                 return Err(Error::invalid(
-                    "rotor.fold_station",
-                    cfg.fold_station,
+                    "rotor.spine.arc_length_mm",
+                    sp.arc_length_mm,
                     format!(
-                        "puts the fold line at y = {} c, on the nut (which reaches y = {} c): \
+                        "puts the spine's end {} mm from the nut centre, beyond the wing's tip at {} mm",
+                        crate::table::fmt_f64(tip * c_mm),
+                        crate::table::fmt_f64(y1 * c_mm)
+                    ),
+                ));
+            }
+            let rise = (90.0 - sp.base_angle_deg).to_radians();
+            if rise != 0.0 {
+                stations.push((root, rise, "rotor.spine.root_offset_mm".into()));
+            }
+            let m = sp.arc_hinges as usize;
+            let turn = -(sp.arc_length_mm / sp.arc_radius_mm) / m as f64;
+            let ds = (tip - arc0) / m as f64;
+            if sp.arc_length_mm > 0.0 {
+                for j in 0..m {
+                    stations.push((
+                        arc0 + (j as f64 + 0.5) * ds,
+                        turn,
+                        "rotor.spine.arc_length_mm".into(),
+                    ));
+                }
+            }
+        }
+        for (y, _, key) in &stations {
+            // The parametric wing's pieces are cut beyond its nut's half disk
+            // (MODEL §14); a measured outline is cut anywhere, its part under
+            // the nut taken out.
+            if !measured && *y <= nut {
+                return Err(Error::invalid(
+                    key.as_str(),
+                    crate::table::fmt_f64(*y),
+                    format!(
+                        "puts a hinge at y = {} c, on the nut (which reaches y = {} c): \
                          fold the wing beyond it",
-                        crate::table::fmt_f64(y),
+                        crate::table::fmt_f64(*y),
                         crate::table::fmt_f64(nut)
                     ),
                 ));
             }
-            let angle = cfg.fold_deg.to_radians();
-            Some(Fold {
-                y,
-                angle,
-                axes: about_x(angle),
-            })
-        };
+        }
+        for w in stations.windows(2) {
+            if w[1].0 <= w[0].0 {
+                return Err(Error::invalid(
+                    w[1].2.as_str(),
+                    crate::table::fmt_f64(w[1].0),
+                    format!(
+                        "the hinges must be in order of station along the span, each beyond \
+                         the one before (this one is at y = {} c, the one before at {} c)",
+                        crate::table::fmt_f64(w[1].0),
+                        crate::table::fmt_f64(w[0].0)
+                    ),
+                ));
+            }
+        }
+        let hinges = chain(
+            &stations
+                .iter()
+                .map(|(y, a, _)| (*y, *a))
+                .collect::<Vec<_>>(),
+        );
         let axes = (0..n)
             .map(|k| {
                 if k == 0 {
@@ -127,31 +249,50 @@ impl Rotor {
                 Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0) * raise
             })
             .collect();
+        let pitch =
+            (cfg.incidence_deg != 0.0).then(|| about_y_nose_up(cfg.incidence_deg.to_radians()));
         Ok(Rotor {
             wings: n,
             dihedral: d,
             axes,
-            fold,
+            hinges,
+            pitch,
         })
     }
 
-    /// The rigid pieces of the wings: each wing, and with a fold its part
-    /// beyond the fold after it.
+    /// The one hinge of a folded wing, if the spine is that.
+    pub fn fold(&self) -> Option<&Fold> {
+        match self.hinges.as_slice() {
+            [f] => Some(f),
+            _ => None,
+        }
+    }
+
+    /// The span stations of the hinges [c].
+    pub fn stations(&self) -> Vec<f64> {
+        self.hinges.iter().map(|h| h.y).collect()
+    }
+
+    /// The rigid pieces of the wings: each wing's pieces from the root out.
     pub fn panels(&self) -> Vec<Panel> {
         let mut out = Vec::new();
         for (k, r) in self.axes.iter().enumerate() {
+            let pitched = |a: Matrix3<f64>| match &self.pitch {
+                Some(p) => a * p,
+                None => a,
+            };
             out.push(Panel {
                 wing: k,
-                outer: false,
-                axes: *r,
+                piece: 0,
+                axes: pitched(*r),
                 origin: Vector3::zeros(),
             });
-            if let Some(f) = &self.fold {
+            for (j, h) in self.hinges.iter().enumerate() {
                 out.push(Panel {
                     wing: k,
-                    outer: true,
-                    axes: r * f.axes,
-                    origin: r * Vector3::new(0.0, f.y, 0.0),
+                    piece: j + 1,
+                    axes: pitched(r * h.axes),
+                    origin: r * h.origin,
                 });
             }
         }
@@ -159,14 +300,23 @@ impl Rotor {
     }
 
     /// A point `p` of the flat wing (its own frame) where wing `k` holds it
-    /// in C: folded, then turned into place.
+    /// in C: bent at its hinges, pitched, then turned into place.
     pub fn place(&self, k: usize, p: Vector3<f64>) -> Vector3<f64> {
-        let q = match &self.fold {
-            Some(f) if p.y > f.y => {
-                let o = Vector3::new(0.0, f.y, 0.0);
-                o + f.axes * (p - o)
+        let piece = self.hinges.iter().rposition(|h| p.y > h.y);
+        let q = match piece {
+            Some(j) => {
+                let h = &self.hinges[j];
+                let local = p - Vector3::new(0.0, h.y, 0.0);
+                let local = match &self.pitch {
+                    Some(pt) => pt * local,
+                    None => local,
+                };
+                h.origin + h.axes * local
             }
-            _ => p,
+            None => match &self.pitch {
+                Some(pt) => pt * p,
+                None => p,
+            },
         };
         self.axes[k] * q
     }
@@ -174,7 +324,7 @@ impl Rotor {
     /// Whether this is the single flat wing, which every path flies with
     /// the single-wing code.
     pub fn is_single(&self) -> bool {
-        self.wings == 1 && self.dihedral == 0.0 && self.fold.is_none()
+        self.wings == 1 && self.dihedral == 0.0 && self.hinges.is_empty() && self.pitch.is_none()
     }
 
     /// The axes of wing 0 in B when they are not B's own: the frame in
@@ -245,18 +395,19 @@ impl Rotor {
             first: one.m_total * one.cg_c,
             inertia_o: one.inertia_c - nut.inertia_o,
         };
-        if let Some(f) = &self.fold {
-            // The part beyond the fold leaves its place and takes the folded
-            // one (a wing cut short of the fold line has none).
-            let outer = beyond(geo, &one, f.y);
+        for (j, h) in self.hinges.iter().enumerate() {
+            // Each piece beyond a hinge leaves its flat place and takes its
+            // bent one (a wing cut short of the hinge line has none there).
+            let hi = self.hinges.get(j + 1).map(|n| n.y);
+            let outer = between(geo, &one, h.y, hi);
             if outer.mass > 0.0 {
                 let c = outer.first / outer.mass;
                 let central = outer.inertia_o - parallel_axis(outer.mass, &c);
-                let o = Vector3::new(0.0, f.y, 0.0);
+                let o = Vector3::new(0.0, h.y, 0.0);
                 let moved = Part::from_central(
                     outer.mass,
-                    o + f.axes * (c - o),
-                    f.axes * central * f.axes.transpose(),
+                    h.origin + h.axes * (c - o),
+                    h.axes * central * h.axes.transpose(),
                 );
                 wing = wing - outer + moved;
             }
@@ -279,9 +430,15 @@ impl Rotor {
             m_wing_quarter: n * one.m_wing_quarter,
             m_wing_trapezium: n * one.m_wing_trapezium,
             m_rod: n * one.m_rod,
-            // The seed's material is uniform in density: its volume grows
-            // with its mass.
-            volume: one.volume * m_total / one.m_total,
+            // A given volume (a flooded nut's shell) is the nut's and one
+            // wing's: each further wing adds its plate. Otherwise the seed's
+            // material is uniform in density: its volume grows with its mass.
+            volume: match &geo.specimen {
+                Some(sp) if sp.volume_given => {
+                    one.volume + (n - 1.0) * sp.wing.a * sp.wing_thickness
+                }
+                _ => one.volume * m_total / one.m_total,
+            },
             m_total,
             cg_c: cg,
             inertia_b,
@@ -298,13 +455,18 @@ impl Rotor {
     }
 }
 
-/// The part of one wing beyond the span station `y` (outside the nut):
-/// its lamina and the piece of its rod or vein there, exactly.
-fn beyond(geo: &Geometry, one: &MassProperties, y: f64) -> Part {
+/// The part of one wing between the span stations `y` and `hi` (to the tip
+/// without `hi`): its lamina (less what lies under a measured seed's nut)
+/// and the piece of its rod or vein there, exactly.
+fn between(geo: &Geometry, one: &MassProperties, y: f64, hi: Option<f64>) -> Part {
+    let top = hi.unwrap_or(f64::MAX);
     let lamina = match &geo.specimen {
         Some(sp) => {
-            let piece = crate::plane::clip_slab(&sp.outline, y, f64::MAX);
-            let w = PlaneMoments::of_polygon(&piece);
+            let piece = crate::plane::clip_slab(&sp.outline, y, top);
+            let mut w = PlaneMoments::of_polygon(&piece);
+            if y < sp.nut_axes[1] {
+                w = w - PlaneMoments::of_polygon(&crate::plane::clip_slab(&sp.nut_part, y, top));
+            }
             // The lamina's areal density; it has no thickness (MODEL §13.3).
             let sigma = one.m_wing_quarter / sp.wing.a;
             let j = Matrix3::new(w.sxx, w.sxy, 0.0, w.sxy, w.syy, 0.0, 0.0, 0.0, 0.0) * sigma;
@@ -314,17 +476,23 @@ fn beyond(geo: &Geometry, one: &MassProperties, y: f64) -> Part {
                 inertia_o: Matrix3::identity() * j.trace() - j,
             }
         }
-        None => parametric_beyond(geo, y).plate(geo.t_w),
+        None => match hi {
+            None => parametric_beyond(geo, y).plate(geo.t_w),
+            Some(h) => {
+                (parametric_beyond(geo, y) - parametric_beyond(geo, h.min(geo.b))).plate(geo.t_w)
+            }
+        },
     };
     match geo.rod {
         Some(r) if one.m_rod > 0.0 => {
-            let (lo, hi) = (r.y - 0.5 * r.length, r.y + 0.5 * r.length);
-            if hi <= y {
+            let (lo, rod_hi) = (r.y - 0.5 * r.length, r.y + 0.5 * r.length);
+            let b = rod_hi.min(top);
+            let a = lo.max(y);
+            if b <= a {
                 return lamina;
             }
-            let a = lo.max(y);
-            let m = one.m_rod * (hi - a) / r.length;
-            lamina + Part::rod(m, r.x, 0.5 * (a + hi), r.diameter, hi - a)
+            let m = one.m_rod * (b - a) / r.length;
+            lamina + Part::rod(m, r.x, 0.5 * (a + b), r.diameter, b - a)
         }
         _ => lamina,
     }

@@ -72,7 +72,13 @@ impl Seed {
         };
         // MODEL §14: the wing repeated about the nut, its mass with it.
         let mut geometry = geometry;
-        geometry.rotor = crate::model::rotor::Rotor::new(&cfg.rotor, &geometry)?;
+        // A spine given in mm needs the length unit: a measured seed's
+        // chord, or [units] chord_m.
+        let chord_mm = match &geometry.specimen {
+            Some(sp) => Some(sp.chord_m * 1e3),
+            None => cfg.units.as_ref().map(|u| u.chord_m * 1e3),
+        };
+        geometry.rotor = crate::model::rotor::Rotor::with_chord(&cfg.rotor, &geometry, chord_mm)?;
         geometry.rotor.check_fit(&geometry, &cfg.aero)?;
         let mass = geometry.rotor.mass(&geometry, mass)?;
         let aero = Aero::new(&geometry, &mass.cg_c, &cfg.aero)?;
@@ -153,8 +159,10 @@ impl Seed {
             v["rotor"] = serde_json::json!({
                 "wings": r.wings,
                 "dihedral_deg": r.dihedral.to_degrees(),
-                "fold_y": r.fold.as_ref().map(|f| f.y),
-                "fold_deg": r.fold.as_ref().map_or(0.0, |f| f.angle.to_degrees()),
+                "fold_y": r.fold().map(|f| f.y),
+                "fold_deg": r.fold().map_or(0.0, |f| f.angle.to_degrees()),
+                "hinges": r.hinges.len(),
+                "incidence_deg": r.pitch.map_or(0.0, |p| p[(2, 0)].atan2(p[(0, 0)]).to_degrees()),
             });
         }
         if let Some(sp) = &self.geometry.specimen {

@@ -93,8 +93,12 @@ pub struct Specimen {
     /// Whether the nut's mass was found from the measured CG.
     pub nut_mass_from_cg: bool,
     /// The volume for buoyancy: nut ellipsoid plus wing area times the
-    /// mean wing thickness [m³].
+    /// mean wing thickness, or `measured.volume_mm3` [m³].
     pub volume_m3: f64,
+    /// Whether the volume was given (`measured.volume_mm3`): a rotor then
+    /// adds each further wing's own volume (area times thickness) to it,
+    /// instead of scaling it with the mass.
+    pub volume_given: bool,
 }
 
 fn bad(key: &str, v: impl std::fmt::Display, why: impl Into<String>) -> Error {
@@ -294,6 +298,11 @@ impl Specimen {
         let lamina = total - nut - vein_mass;
         // Perturbations of the weighed seed (the robustness study): mass
         // added at the nut, and the wing cut square from the tip.
+        if let Some(v) = m.volume_mm3 {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(bad("volume_mm3", v, "must be a volume > 0 mm³"));
+            }
+        }
         let added = m.added_mass_mg;
         if !(added.is_finite() && added >= 0.0) {
             return Err(bad("added_mass_mg", added, "must be >= 0"));
@@ -343,7 +352,11 @@ impl Specimen {
             vein,
             masses_kg: [total, nut, vein_mass, lamina],
             nut_mass_from_cg: nut_from_cg.is_some() && m.nut_mass_mg.is_none(),
-            volume_m3: (4.0 / 3.0 * PI * axes[0] * axes[1] * axes[2] + wing.a * t_w) * c_m.powi(3),
+            volume_given: m.volume_mm3.is_some(),
+            volume_m3: match m.volume_mm3 {
+                Some(v) => v * 1e-9 * k.powi(3),
+                None => (4.0 / 3.0 * PI * axes[0] * axes[1] * axes[2] + wing.a * t_w) * c_m.powi(3),
+            },
         };
         let cg = sp.cg();
         if !outline::contains(&sp.outline, cg) {

@@ -35,6 +35,10 @@ pub struct Strips {
     pub rx: Vec<f64>,
     /// Quarter-chord point relative to G, y component in B [c].
     pub ry: Vec<f64>,
+    /// The `x` in B of the chord point whose normal velocity sets the
+    /// strip's angle of attack (MODEL §15.3): `rx` at the quarter chord,
+    /// `rx + c/2` at the three-quarter chord [c]. Padded like `rx`.
+    pub(crate) rk: Vec<f64>,
     /// `½ c_j Δy`: force per `|W| × (coefficient-weighted wind)`; the
     /// arrays `rx, ry, kf, km` are padded to a multiple of [`LANES`]
     /// with zero-chord strips that carry no load.
@@ -102,6 +106,7 @@ impl Strips {
             x_le: Vec::with_capacity(n),
             rx: Vec::with_capacity(n),
             ry: Vec::with_capacity(n),
+            rk: Vec::new(),
             kf: Vec::with_capacity(n),
             km: Vec::with_capacity(n),
         };
@@ -120,48 +125,63 @@ impl Strips {
             s.kf.push(0.0);
             s.km.push(0.0);
         }
+        s.rk = s.rx.clone();
         Ok(s)
     }
 
-    /// The load points at stations below `y` and those at or beyond it;
-    /// the latter measured from the point `(0, y)` (a fold line's).
-    pub fn split_at(&self, y: f64) -> (Strips, Strips) {
-        let empty = |s: &Strips| Strips {
+    /// The load points cut at the hinge stations `ys` (increasing): the
+    /// pieces from the root out, each measured from its hinge's point
+    /// `(0, y)` (the first from the origin): a strip at a station belongs to
+    /// the piece beyond it. Each piece is padded to whole lane groups.
+    pub fn split_at_stations(&self, ys: &[f64]) -> Vec<Strips> {
+        if ys.is_empty() {
+            return vec![self.clone()];
+        }
+        let empty = Strips {
             y_c: Vec::new(),
             chord: Vec::new(),
             x_le: Vec::new(),
             rx: Vec::new(),
             ry: Vec::new(),
+            rk: Vec::new(),
             kf: Vec::new(),
             km: Vec::new(),
             n: 0,
-            ..s.clone()
+            ..self.clone()
         };
-        let (mut inner, mut outer) = (empty(self), empty(self));
+        let mut out = vec![empty; ys.len() + 1];
         for j in 0..self.n {
-            let (t, dy) = if self.y_c[j] < y {
-                (&mut inner, 0.0)
-            } else {
-                (&mut outer, y)
-            };
+            let k = ys.iter().take_while(|&&y| self.y_c[j] >= y).count();
+            let dy = if k == 0 { 0.0 } else { ys[k - 1] };
+            let t = &mut out[k];
             t.n += 1;
             t.y_c.push(self.y_c[j]);
             t.chord.push(self.chord[j]);
             t.x_le.push(self.x_le[j]);
             t.rx.push(self.rx[j]);
             t.ry.push(self.ry[j] - dy);
+            t.rk.push(self.rk[j]);
             t.kf.push(self.kf[j]);
             t.km.push(self.km[j]);
         }
-        for t in [&mut inner, &mut outer] {
+        for t in &mut out {
             while !t.kf.len().is_multiple_of(LANES) || t.kf.is_empty() {
                 t.rx.push(0.0);
                 t.ry.push(0.0);
+                t.rk.push(0.0);
                 t.kf.push(0.0);
                 t.km.push(0.0);
             }
         }
-        (inner, outer)
+        out
+    }
+
+    /// Takes each strip's normal velocity at the three-quarter chord
+    /// (MODEL §15.3) instead of the quarter chord.
+    pub fn at_three_quarter_chord(&mut self) {
+        for j in 0..self.n {
+            self.rk[j] = self.rx[j] + 0.5 * self.chord[j];
+        }
     }
 
     /// Quarter-chord point of strip `j` relative to G in B [c].

@@ -64,6 +64,18 @@ pub fn plot_dir(dir: &Path) -> Result<Vec<FigureInfo>> {
     drawn
 }
 
+/// Whether the sweep record in `dir` is a dispersal ensemble's.
+fn is_ensemble(dir: &Path) -> bool {
+    std::fs::read_to_string(dir.join("sweep.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .is_some_and(|v| {
+            v["evaluator"]
+                .as_str()
+                .is_some_and(|e| e.starts_with("disperse"))
+        })
+}
+
 fn plot_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     let guarded = |f: fn(&Path) -> Result<Vec<FigureInfo>>| {
         let prev = std::panic::take_hook();
@@ -87,6 +99,13 @@ fn plot_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     } else if dir.join("summary.json").exists() {
         guarded(run_figures)
     } else if dir.join("sweep.json").exists() {
+        if is_ensemble(dir) {
+            return Err(Error::Request(format!(
+                "{}: a dispersal ensemble with no dispersal.json: it did not finish (or its \
+                 last run failed), so there are no landings to draw; run its command again",
+                dir.display()
+            )));
+        }
         guarded(sweep_figures)
     } else if dir.join("branch.csv").exists() {
         guarded(branch_figures)

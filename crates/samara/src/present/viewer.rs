@@ -78,7 +78,8 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
                 .collect::<Vec<_>>()
         };
         v["wings"] = json!(g.rotor.axes.iter().map(rows).collect::<Vec<_>>());
-        if let Some(f) = &g.rotor.fold {
+        // A spine of many hinges is drawn flat (not yet bent in the page).
+        if let Some(f) = g.rotor.fold() {
             // The outline in two pieces, before and beyond the fold line,
             // each drawn flat, so that the bend is drawn where it is.
             v["pieces"] = json!([
@@ -397,7 +398,30 @@ pub fn dispersal_data(dir: &Path) -> Result<Value> {
 }
 
 /// Writes `flight.html` into a run or dispersal folder and returns its path.
+///
+/// Only a folder samara wrote is written into: a run folder (its marker,
+/// or the `summary.json` of an earlier version) or a dispersal folder;
+/// anything else is refused and left as it is. The folder's lock is held
+/// while the page is written, so a command writing the folder meanwhile
+/// is not raced.
 pub fn write_viewer(dir: &Path) -> Result<PathBuf> {
+    use crate::folder::{FolderKind, FolderLock, MARKER};
+    let has = |f: &str| dir.join(f).is_file();
+    let ours = match FolderKind::of(dir) {
+        FolderKind::Run => has(MARKER) || has("summary.json"),
+        FolderKind::Sweep => has("dispersal.json"),
+        _ => false,
+    };
+    if !ours {
+        return Err(Error::Request(format!(
+            "{}: not a run or dispersal folder that samara wrote (it has no `{MARKER}` \
+             marker of a run or dispersal, and no summary.json); the viewer writes \
+             flight.html only into what `samara run` or `samara disperse` wrote, and \
+             the folder is left as it is",
+            dir.display(),
+        )));
+    }
+    let _lock = FolderLock::take(dir)?;
     let (path, text) = viewer_page(dir)?;
     crate::folder::write_file(&path, text)?;
     Ok(path)

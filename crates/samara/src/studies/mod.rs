@@ -11,6 +11,7 @@
 //! the foundation.
 
 pub mod builtin;
+pub mod dataset;
 pub mod design;
 pub mod disperse;
 pub mod engine;

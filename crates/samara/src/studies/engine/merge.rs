@@ -228,6 +228,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<MergeOutcome> {
     }
     FolderKind::Sweep.check_target(out)?;
     locks.push(FolderLock::take(out)?);
+    // Again under the lock: what came in since the first look is not merged over.
+    FolderKind::Sweep.check_target(out)?;
     FolderKind::Sweep.mark(out)?;
     // Never overwrite the results of another sweep.
     if let Ok(text) = std::fs::read_to_string(out.join("sweep.json")) {

@@ -430,9 +430,14 @@ impl Sweep {
         let clock = Instant::now();
         self.check_keys()?;
         let total = self.checked_len()?;
+        if dir.exists() && !dir.is_dir() {
+            FolderKind::Sweep.check_target(dir)?;
+        }
+        // Taken before the folder is looked at, and handed to the caller in
+        // the outcome: held while its summaries are written; the system
+        // drops it if the process dies.
+        let lock = Arc::new(FolderLock::take(dir)?);
         FolderKind::Sweep.check_target(dir)?;
-        // Held until this returns; the system drops it if the process dies.
-        let _lock = FolderLock::take(dir)?;
         FolderKind::Sweep.mark(dir)?;
         let header = self.header(ev);
         let sweep_fingerprint = self.fingerprint(ev);
@@ -478,6 +483,12 @@ impl Sweep {
             // would join two rows.
             drop_partial_line(&results)?;
             resumable = self.scan(&results, &header, &owns, &mut rows, dir)?;
+        }
+        if !resumable {
+            // Nothing of an earlier sweep may stand beside this one's record:
+            // its summaries, figures and report go before the new record is
+            // written, so a failed or killed fresh start shows no old result.
+            clear_results(dir)?;
         }
         let record = SweepRecord {
             command: &self.command,
@@ -550,6 +561,7 @@ impl Sweep {
             wall_s: clock.elapsed().as_secs_f64(),
             dir: dir.to_path_buf(),
             results,
+            lock,
         })
     }
 
@@ -615,6 +627,29 @@ pub struct SweepFile {
     pub dir: PathBuf,
     /// Its `results.csv`, in point order.
     pub results: PathBuf,
+    /// The folder's lock: the folder stays this command's while the caller
+    /// writes its summaries beside `results.csv` (drop the outcome, or
+    /// this, before running into the same folder again).
+    pub lock: Arc<FolderLock>,
+}
+
+/// Removes the files a sweep folder's earlier contents left at its top
+/// (results, summaries, figures, report), keeping its marker and lock;
+/// sub-folders (a study's parts) are sweeps of their own and left to them.
+fn clear_results(dir: &Path) -> Result<()> {
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return Ok(());
+    };
+    for e in rd.flatten() {
+        let name = e.file_name();
+        if name == ".lock" || name == crate::folder::MARKER {
+            continue;
+        }
+        if e.file_type().is_ok_and(|t| t.is_file() || t.is_symlink()) {
+            std::fs::remove_file(e.path()).map_err(|err| Error::io(e.path(), err))?;
+        }
+    }
+    Ok(())
 }
 
 pub(crate) fn csv_line(row: &[String]) -> String {

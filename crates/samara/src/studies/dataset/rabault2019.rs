@@ -1,0 +1,248 @@
+//! Rabault, Fauli & Carlson (2019): 3-D-printed two-winged "whirling
+//! fruits" with wings curved along their length, dropped in water.
+//!
+//! Sources of every number below (read, unless said otherwise, from the
+//! authors' public repository `jerabaul29/EffectFoldAngleAutorotatingSeeds`:
+//! its CAD spreadsheet `CAD/alpha_0_kappa___mm_kappam_20mm.fcstd` and its
+//! model scripts `model/figure_2D_maps.py`, `model/generate_seed_profile.py`,
+//! `model/compute_force_on_seed.py`; cite J. Rabault, R. A. Fauli,
+//! A. Carlson, Phys. Rev. Lett. 122, 024501 (2019), and R. A. Fauli,
+//! J. Rabault, A. Carlson, Phys. Rev. E 100, 013108 (2019)):
+//!
+//! - two wings on opposite sides of a hollow spherical pod of outer radius
+//!   10 mm, wall 1 mm, two filling holes of radius 1.5 mm; the pod floods;
+//! - each wing a plate of chord 15 mm and thickness 1 mm, its spine a
+//!   straight root of 15 mm leaving the pod at the base angle ψ from the
+//!   vertical, starting 2.5 mm off the spin axis (the model scripts'
+//!   `radial_offset`), then a circular arc of 60 mm and radius `R`
+//!   bending outward and down (`total_length = 0.075`, `L = 0.06`);
+//! - a pitch of 15° of every section about its own span line, which the
+//!   model scripts subtract from the inflow angle (`AOA = wind angle −
+//!   wing_pitch`): the leading edge turned *down* from the local plate
+//!   normal, `rotor.incidence_deg = −15` in samara's sign;
+//! - water: ρ = 1000 kg/m³, ν = 1.0·10⁻⁶ m²/s, g = 9.81 m/s²;
+//! - the standard loading (data label 2.16) has a net weight (weight less
+//!   buoyancy) of 1.2 g (`seed_loading_kilograms = 0.0012`); how the
+//!   other labels map to net weight is not stated, and is calibrated here
+//!   (`loading_offset_g`, below);
+//! - the polar: the Dickinson et al. (1999) fit with its drag halved and
+//!   a +2.5° shift of α for the sections' camber — the starting values of
+//!   the calibrated `drag_scale` and `alpha_shift_deg`.
+//!
+//! ASSUMED (no source; they move only the total mass and its inertia, so
+//! only the stability, never the steady descent and spin of this upright
+//! symmetric rotor, whose axis is a principal axis): the printing resin's
+//! density 1.18 g/cm³ and the label as the lead's mass in grams (lead
+//! 11.34 g/cm³), which set how much of the net weight is lead and so the
+//! displaced volume.
+
+use super::{Calibration, DataSet};
+use crate::config::Config;
+use crate::error::Result;
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+/// The data set.
+pub const DATASET: DataSet = DataSet {
+    name: "rabault2019",
+    title: "3-D-printed curved two-winged seeds in water (Rabault, Fauli & Carlson, PRL 2019)",
+    columns: &["base_angle_deg", "radius_of_curvature_mm", "loading_key_g"],
+    flights_csv: include_str!("../../../data/rabault2019/flights.csv"),
+    build,
+    calibration,
+    check,
+};
+
+/// Pod outer radius [mm].
+const POD_RADIUS_MM: f64 = 10.0;
+/// Pod wall [mm].
+const POD_WALL_MM: f64 = 1.0;
+/// Filling holes' radius [mm] (two).
+const HOLE_RADIUS_MM: f64 = 1.5;
+/// Wing chord [mm].
+const CHORD_MM: f64 = 15.0;
+/// Plate thickness [mm].
+const THICKNESS_MM: f64 = 1.0;
+/// Spine offset from the spin axis [mm].
+const ROOT_OFFSET_MM: f64 = 2.5;
+/// Straight root [mm].
+const ROOT_MM: f64 = 15.0;
+/// Arc [mm].
+const ARC_MM: f64 = 60.0;
+/// Section pitch about the span line, samara's sign [deg].
+const INCIDENCE_DEG: f64 = -15.0;
+/// Net weight of the standard loading [g] and its label.
+const STANDARD_NET_G: f64 = 1.2;
+/// The label of the standard loading.
+const STANDARD_LABEL: f64 = 2.16;
+/// ASSUMED resin density [mg/mm³].
+const RESIN_MG_MM3: f64 = 1.18;
+/// Lead density [mg/mm³].
+const LEAD_MG_MM3: f64 = 11.34;
+/// The drag coefficient of the pod, a sphere at `Re = w d/ν ≈ 10³–10⁴`
+/// (0.47 on the standard drag curve, e.g. F. M. White, Fluid Mechanics,
+/// Fig. 7.16): MODEL §11's nut drag.
+const POD_CD: f64 = 0.47;
+/// Segments of the pod's outline circle.
+const CIRCLE_SEGMENTS: usize = 96;
+
+/// The calibration samara ships: fitted by `samara predict --calibrate`
+/// on `flights.csv` (28 cases; docs/MODEL.md §15 gives the fit and its
+/// leave-one-radius-out errors). Names: `drag_scale` (`aero.drag_scale`),
+/// `alpha_shift_deg` (`aero.alpha_shift_deg`), `loading_offset_g` (`b` of
+/// the net weight `1.2 g (label + b)/(2.16 + b)`).
+pub fn calibration() -> Calibration {
+    Calibration {
+        // CALIBRATED on flights.csv (28 case means, 56 residuals,
+        // `samara predict --dataset rabault2019 --calibrate`, started from
+        // the authors' 0.5, +2.5° and b = 0.73): χ² = 957.9 for 53 degrees of
+        // freedom at σ = 5 %; standard errors scaled by χ²/dof.
+        params: vec![
+            ("drag_scale".into(), 0.4376, 0.0251),
+            ("alpha_shift_deg".into(), -5.174, 1.033),
+            ("loading_offset_g".into(), 0.629, 0.275),
+        ],
+    }
+}
+
+/// The net weight (weight less buoyancy) of a loading label [g].
+pub fn net_weight_g(label: f64, offset: f64) -> f64 {
+    STANDARD_NET_G * (label + offset) / (STANDARD_LABEL + offset)
+}
+
+fn check(v: &[f64]) -> super::RowCheck {
+    if !(0.0..=90.0).contains(&v[0]) {
+        return Err((
+            0,
+            "must be a base angle from the vertical in 0..=90 deg".into(),
+        ));
+    }
+    if !(v[1] >= 5.0 && v[1] <= 1e7) {
+        return Err((
+            1,
+            "must be a radius of curvature in 5..=1e7 mm (10000 is the straight wing; below 5 mm \
+             the 60 mm arc would wind round more than once)"
+                .into(),
+        ));
+    }
+    if !(v[2] > 0.0 && v[2] <= 100.0) {
+        return Err((
+            2,
+            "must be a loading label in grams, > 0 and at most 100".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// Area of one flat wing outside the pod's footprint circle [mm²].
+fn plate_area_mm2() -> f64 {
+    let (r, h) = (POD_RADIUS_MM, 0.5 * CHORD_MM);
+    // ∫_{−h}^{h} (√(r² − x²) − offset) dx: the plate from the offset up to
+    // the circle, which lies above the offset all across the chord.
+    let half_disk = h * (r * r - h * h).sqrt() + r * r * (h / r).asin();
+    CHORD_MM * (ROOT_MM + ARC_MM) - (half_disk - 2.0 * h * ROOT_OFFSET_MM)
+}
+
+/// The configuration of the seed at base angle `v[0]`, radius `v[1]` and
+/// loading label `v[2]`.
+fn build(v: &[f64], cal: &Calibration) -> Result<Config> {
+    let (psi, radius, label) = (v[0], v[1], v[2]);
+    let (r, h, yc) = (POD_RADIUS_MM, 0.5 * CHORD_MM, POD_RADIUS_MM);
+    // The silhouette (nut end at y = 0): the pod's circle, then the plate
+    // from where it leaves the circle to its tip, flat along the span.
+    let a0 = ((r * r - h * h).sqrt()).atan2(h);
+    let (start, end) = (a0, PI - a0 - 2.0 * PI);
+    let mut pts: Vec<[f64; 2]> = (0..=CIRCLE_SEGMENTS)
+        .map(|i| {
+            let t = start + (end - start) * i as f64 / CIRCLE_SEGMENTS as f64;
+            [r * t.cos(), yc + r * t.sin()]
+        })
+        .collect();
+    let tip = yc + ROOT_OFFSET_MM + ROOT_MM + ARC_MM;
+    pts.push([-h, tip]);
+    pts.push([h, tip]);
+    // Volumes and masses: the flooded shell, the lead, the plates.
+    let shell = 4.0 / 3.0 * PI * (r.powi(3) - (r - POD_WALL_MM).powi(3))
+        - 2.0 * PI * HOLE_RADIUS_MM.powi(2) * POD_WALL_MM;
+    let lead = label * 1e3 / LEAD_MG_MM3;
+    let plate_v = plate_area_mm2() * THICKNESS_MM;
+    let rotor_v = shell + lead + 2.0 * plate_v;
+    let net_mg = net_weight_g(label, cal.get("loading_offset_g")) * 1e3;
+    let plate_m = RESIN_MG_MM3 * plate_v;
+    // Water of 1 mg/mm³: the rotor's mass is its net weight plus the
+    // water it displaces.
+    let nut_m = net_mg + rotor_v - 2.0 * plate_m;
+    let mut t = String::new();
+    let _ = writeln!(t, "name = \"rabault2019-psi{psi}-R{radius}-L{label}\"");
+    let _ = writeln!(t, "[measured]");
+    let _ = writeln!(
+        t,
+        "source = \"Rabault, Fauli & Carlson 2019 (PRL 122, 024501): geometry from the authors' CAD and model scripts\""
+    );
+    let _ = write!(t, "outline_mm = [");
+    for (i, p) in pts.iter().enumerate() {
+        let _ = write!(
+            t,
+            "{}[{:?}, {:?}]",
+            if i > 0 { ", " } else { "" },
+            p[0],
+            p[1]
+        );
+    }
+    let _ = writeln!(t, "]");
+    let d = 2.0 * r;
+    let _ = writeln!(t, "mass_mg = {:?}", nut_m + plate_m);
+    let _ = writeln!(t, "nut_mass_mg = {nut_m:?}");
+    let _ = writeln!(
+        t,
+        "nut_length_mm = {d:?}\nnut_width_mm = {d:?}\nnut_thickness_mm = {d:?}"
+    );
+    let _ = writeln!(t, "wing_thickness_mm = {THICKNESS_MM:?}");
+    let _ = writeln!(t, "volume_mm3 = {:?}", shell + lead + plate_v);
+    let _ = writeln!(t, "[rotor]\nwings = 2\nincidence_deg = {INCIDENCE_DEG:?}");
+    let _ = writeln!(
+        t,
+        "[rotor.spine]\nroot_offset_mm = {ROOT_OFFSET_MM:?}\nbase_angle_deg = {psi:?}\n\
+         root_length_mm = {ROOT_MM:?}\narc_length_mm = {ARC_MM:?}\narc_radius_mm = {radius:?}\n\
+         arc_hinges = 32"
+    );
+    let _ = writeln!(t, "[units]\nfluid_density = 1000.0\ng = 9.81");
+    let _ = writeln!(
+        t,
+        "[aero]\nkinematics = \"three-quarter-chord\"\nnut_drag = true\nnut_cd = {POD_CD:?}\n\
+         drag_scale = {:?}\nalpha_shift_deg = {:?}",
+        cal.get("drag_scale"),
+        cal.get("alpha_shift_deg")
+    );
+    Config::from_toml_str(&t, Some("thesis-geometry"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_plate_outside_the_pod_matches_a_sum_over_thin_slices() {
+        let (r, h) = (POD_RADIUS_MM, 0.5 * CHORD_MM);
+        let n = 200_000;
+        let inside: f64 = (0..n)
+            .map(|i| {
+                let x = -h + (i as f64 + 0.5) * 2.0 * h / n as f64;
+                ((r * r - x * x).sqrt() - ROOT_OFFSET_MM).max(0.0) * 2.0 * h / n as f64
+            })
+            .sum();
+        let want = CHORD_MM * (ROOT_MM + ARC_MM) - inside;
+        assert!(
+            (plate_area_mm2() - want).abs() < 1e-6,
+            "{} vs {want}",
+            plate_area_mm2()
+        );
+    }
+
+    #[test]
+    fn the_standard_label_has_the_scripts_net_weight_whatever_the_offset() {
+        for b in [0.0, 0.5, 3.0] {
+            assert!((net_weight_g(STANDARD_LABEL, b) - 1.2).abs() < 1e-15);
+        }
+    }
+}

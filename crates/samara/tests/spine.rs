@@ -1,0 +1,192 @@
+//! Curved wings and their physics (MODEL §15): a spine of many hinges, the
+//! three-quarter-chord rule against thin-aerofoil theory's closed form,
+//! and the polar's drag scale and angle shift.
+
+use nalgebra::Vector3;
+use samara::config::{Kinematics, PolarKind};
+use samara::studies::dataset::{self, rabault2019};
+use samara::{Config, Seed};
+
+fn rotor_with(sets: &[&str]) -> Seed {
+    let cfg = Config::preset("thesis-geometry")
+        .unwrap()
+        .with_overrides(sets)
+        .unwrap();
+    Seed::from_config(&cfg).unwrap()
+}
+
+/// Hinges of zero angle bend nothing: the wing cut into pieces carries the
+/// same loads and mass as the whole one. Not bit for bit: each piece's
+/// moments are summed about its own hinge point and then moved, which
+/// rounds differently; agreement to a few units of the last place.
+#[test]
+fn hinges_of_zero_angle_are_the_straight_wing() {
+    let flat = rotor_with(&["rotor.wings=2", "rotor.dihedral_deg=10"]);
+    let cut = rotor_with(&[
+        "rotor.wings=2",
+        "rotor.dihedral_deg=10",
+        "rotor.hinges=[{station=0.3,angle_deg=0},{station=0.55,angle_deg=0},{station=0.8,angle_deg=0}]",
+    ]);
+    assert_eq!(cut.geometry.rotor.hinges.len(), 3);
+    let close = |a: f64, b: f64, what: &str| {
+        assert!(
+            (a - b).abs() <= 1e-13 * a.abs().max(b.abs()).max(1e-3),
+            "{what}: {a} vs {b}"
+        );
+    };
+    close(flat.mass.m_total, cut.mass.m_total, "mass");
+    for k in 0..3 {
+        close(flat.mass.cg_c[k], cut.mass.cg_c[k], "cg");
+        for l in 0..3 {
+            close(
+                flat.mass.inertia_b[(k, l)],
+                cut.mass.inertia_b[(k, l)],
+                "inertia",
+            );
+        }
+    }
+    let (u, w) = (Vector3::new(0.1, -0.05, -1.2), Vector3::new(0.3, -0.2, 2.0));
+    let (a, b) = (
+        flat.aero.loads(&u, &w, &Vector3::z()),
+        cut.aero.loads(&u, &w, &Vector3::z()),
+    );
+    for k in 0..3 {
+        close(a.force[k], b.force[k], "force");
+        close(a.moment[k], b.moment[k], "moment");
+    }
+}
+
+/// The arc resolved into `n` hinges: a polygon inscribed in it, whose mass
+/// moments approach the arc's like `1/n²` (errors fall by four when `n`
+/// doubles).
+#[test]
+fn the_arc_converges_like_one_over_n_squared() {
+    let ds = &rabault2019::DATASET;
+    let cal = (ds.calibration)();
+    let izz = |n: u64| {
+        let cfg = (ds.build)(&[0.0, 26.0, 2.16], &cal)
+            .unwrap()
+            .with_overrides(&[format!("rotor.spine.arc_hinges={n}")])
+            .unwrap();
+        let s = Seed::from_config(&cfg).unwrap();
+        (s.mass.inertia_b[(2, 2)], s.mass.cg_c.z)
+    };
+    let v: Vec<(f64, f64)> = [4, 8, 16, 32].iter().map(|&n| izz(n)).collect();
+    for q in [0, 1] {
+        let pick = |i: usize| if q == 0 { v[i].0 } else { v[i].1 };
+        let d1 = pick(1) - pick(0);
+        let d2 = pick(2) - pick(1);
+        let d3 = pick(3) - pick(2);
+        for (a, b) in [(d1, d2), (d2, d3)] {
+            let ratio = a / b;
+            assert!((ratio - 4.0).abs() < 0.25, "{q}: ratio {ratio} ({a} / {b})");
+        }
+        // The default of 32 hinges is within 1e-3 of the converged value
+        // (Richardson: the remaining error is about d3 / 3).
+        assert!(
+            (d3 / 3.0).abs() < 1e-3 * pick(3).abs(),
+            "{q}: {d3} of {}",
+            pick(3)
+        );
+    }
+}
+
+/// MODEL §15.3: a flat plate pitching at a steady rate `q` about its
+/// quarter chord in a uniform stream `U` at a small angle `α` has
+/// `C_L = 2π (α + q c / (2U))`. Every strip of a flat wing flown with the
+/// lift slope `2π` (the sinusoidal polar `C_L = (π) sin 2α`, no drag) at
+/// the three-quarter-chord rule gives it; at the quarter chord it misses
+/// the pitch term.
+#[test]
+fn the_three_quarter_chord_rule_is_thin_aerofoil_theory() {
+    let mut cfg = Config::preset("thesis").unwrap();
+    cfg.aero.polar = PolarKind::Sinusoidal;
+    cfg.aero.sinusoidal.a = std::f64::consts::PI;
+    cfg.aero.sinusoidal.b = 0.0;
+    cfg.aero.sinusoidal.c = 0.0;
+    cfg.aero.kinematics = Kinematics::ThreeQuarterChord;
+    let seed = Seed::from_config(&cfg).unwrap();
+    let s = &seed.aero.strips;
+    // The stream comes along +x (the plate moves leading edge first, −x)
+    // and from below at α; the plate pitches nose up about the quarter
+    // chord of each strip: the body rotates about y through G, and the
+    // stream at each quarter chord is corrected for it, so the quarter
+    // chord sees exactly (U, −U α) — chosen per strip below.
+    let (big_u, alpha, q): (f64, f64, f64) = (1.0, 0.004, 0.002);
+    let mut d = Vec::new();
+    for j in 0..s.n {
+        let rx = s.rx[j];
+        // Body velocity making the quarter chord of strip j move at
+        // (−U, 0, −U tan α): v_qc = u + ω × r, with ω = (0, q, 0),
+        // (ω × r)_x = q r_z = 0, (ω × r)_z = −q r_x.
+        let u = Vector3::new(-big_u, 0.0, -big_u * alpha.tan() + q * rx);
+        let w = Vector3::new(0.0, q, 0.0);
+        seed.aero.loads_detailed(&u, &w, &Vector3::z(), &mut d);
+        let c = d[j].chord;
+        let want = 2.0 * std::f64::consts::PI * (alpha + q * c / (2.0 * big_u));
+        let got = d[j].cl;
+        // Small-angle closed form against sin 2α, atan: O(α³) apart.
+        assert!((got - want).abs() < 1e-6, "strip {j}: C_L {got} vs {want}");
+    }
+    // The quarter-chord rule sees α alone.
+    cfg.aero.kinematics = Kinematics::QuarterChord;
+    let seed = Seed::from_config(&cfg).unwrap();
+    let rx = seed.aero.strips.rx[10];
+    let u = Vector3::new(-big_u, 0.0, -big_u * alpha.tan() + q * rx);
+    seed.aero
+        .loads_detailed(&u, &Vector3::new(0.0, q, 0.0), &Vector3::z(), &mut d);
+    assert!((d[10].cl - 2.0 * std::f64::consts::PI * alpha).abs() < 1e-6);
+}
+
+/// MODEL §15.4: with `aero.alpha_shift_deg` every strip's coefficients
+/// are the polar's at `α + Δα`, and `aero.drag_scale` multiplies the drag.
+#[test]
+fn the_polar_shift_and_drag_scale_act_on_every_strip() {
+    let base = Config::preset("thesis").unwrap();
+    let mut cfg = base.clone();
+    cfg.aero.alpha_shift_deg = 2.5;
+    cfg.aero.drag_scale = 0.5;
+    let plain = Seed::from_config(&base).unwrap();
+    let seed = Seed::from_config(&cfg).unwrap();
+    let (u, w) = (Vector3::new(-0.2, 0.0, -1.0), Vector3::new(0.1, 0.0, 1.5));
+    let mut d = Vec::new();
+    seed.aero.loads_detailed(&u, &w, &Vector3::z(), &mut d);
+    let shift = 2.5f64.to_radians();
+    for s in d.iter().filter(|s| s.q > 0.0) {
+        let [cl, cd, _] = plain.aero.polar.at_alpha(s.alpha + shift);
+        assert!((s.cl - cl).abs() < 1e-12, "{} vs {cl}", s.cl);
+        assert!((s.cd - 0.5 * cd).abs() < 1e-12, "{} vs {}", s.cd, 0.5 * cd);
+    }
+}
+
+/// The data set's rows are checked by column, naming it.
+#[test]
+fn a_data_set_row_names_its_bad_column() {
+    let ds = &rabault2019::DATASET;
+    let bad = "base_angle_deg,radius_of_curvature_mm,loading_key_g\n0,26,2.16\n0,0,2.16\n";
+    let e = dataset::read_rows(ds, bad, "rows.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 3") && e.contains("radius_of_curvature_mm"),
+        "{e}"
+    );
+    let e = dataset::read_rows(ds, "base_angle_deg,loading_key_g\n0,1\n", "rows.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("radius_of_curvature_mm"), "{e}");
+    let e = dataset::read_rows(
+        ds,
+        "base_angle_deg,radius_of_curvature_mm,loading_key_g\n0,26,-1\n",
+        "r",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("loading_key_g"), "{e}");
+    let (_, rows) = dataset::read_rows(ds, ds.flights_csv, "flights").unwrap();
+    assert_eq!(
+        rows.len(),
+        280,
+        "the 280 flights of Rabault et al. (2019) at ψ = 0"
+    );
+}
