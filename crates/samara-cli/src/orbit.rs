@@ -303,6 +303,7 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
         2 => {
             let (k1, a, b) = range_arg(&args.params[0])?;
             let (k2, c, d) = range_arg(&args.params[1])?;
+            samara::config::check_distinct("--param", &[&k1, &k2], "axis of the plane")?;
             (k1, a, b, k2, c, d)
         }
         n => {

@@ -107,9 +107,17 @@ pub fn predict(args: &PredictArgs) -> anyhow::Result<()> {
         }
         report["leave_one_out"] = serde_json::json!({ "column": ds.columns[1], "folds": loo });
     }
-    let preds = dataset::predict_rows(ds, &rows, &cal)?;
+    // The rows and the data set's own cases in one parallel pass, each
+    // distinct case solved once.
+    let mut all = rows.clone();
+    all.extend(measured.iter().map(|c| dataset::RowCase {
+        values: c.values.clone(),
+        record: Vec::new(),
+    }));
+    let mut preds = dataset::predict_rows(ds, &all, &cal)?;
+    let own = preds.split_off(rows.len());
     write_predictions(staged.dir(), &header, &rows, &preds)?;
-    let cases = case_errors(ds, &measured, &cal)?;
+    let cases = errors_of(&measured, own);
     report["calibration_used"] = serde_json::to_value(&cal)?;
     report["in_sample"] = serde_json::to_value(&cases)?;
     report["wall_s"] = serde_json::json!(clock.elapsed().as_secs_f64());
@@ -153,8 +161,11 @@ fn case_errors(
             record: Vec::new(),
         })
         .collect();
-    let preds = dataset::predict_rows(ds, &rows, cal)?;
-    Ok(cases
+    Ok(errors_of(cases, dataset::predict_rows(ds, &rows, cal)?))
+}
+
+fn errors_of(cases: &[MeasuredCase], preds: Vec<Prediction>) -> Vec<CaseError> {
+    cases
         .iter()
         .zip(preds)
         .map(|(c, p)| CaseError {
@@ -169,7 +180,7 @@ fn case_errors(
             rotation_error: p.rotation_hz / c.rotation.0 - 1.0,
             outcome: p.outcome,
         })
-        .collect())
+        .collect()
 }
 
 /// `predictions.csv`: every row as read (measured columns of the same

@@ -59,7 +59,10 @@ fn view_refuses_a_folder_samara_did_not_write() {
     let before = snapshot(&u1);
     let (code, _, err) = samara(&["view", s(&u1)]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("u1") && err.contains("not a run"), "{err}");
+    assert!(
+        err.contains("u1") && err.contains("neither a run folder"),
+        "{err}"
+    );
     assert_eq!(snapshot(&u1), before, "the folder is unchanged");
     // The run folder itself is shown, and keeps no lock file.
     let (code, _, err) = samara(&["view", s(&run)]);
@@ -272,4 +275,98 @@ fn a_fresh_rerun_that_fails_leaves_no_old_summaries() {
     let (code, _, err) = samara(&["plot", s(&fr)]);
     assert_ne!(code, 0, "{err}");
     assert!(!fr.join("landings.png").exists());
+}
+
+/// Issue 38 item 7: `R_g` and the centre of rotation are those of the
+/// motion relative to the air (MODEL §12), so a uniform wind changes no
+/// steady value, `R_g` included (it read 0.2821 at wind 1 and 0.8466 at 3
+/// against 0.0262 in still air).
+#[test]
+fn a_uniform_wind_changes_no_steady_value() {
+    let steady = |sets: &[&str]| {
+        let root = tempfile::tempdir().unwrap();
+        let out = root.path().join("r");
+        let mut args = vec!["run", "--quiet", "--no-plots", "--json", "--out", s(&out)];
+        for set in sets {
+            args.extend(["--set", set]);
+        }
+        let (code, text, err) = samara(&args);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let st = v.get("steady").cloned().unwrap_or(v);
+        ["r_gyration", "w_d", "omega", "lambda"].map(|k| st[k].as_f64().unwrap())
+    };
+    let still = steady(&[]);
+    for speed in ["1", "3"] {
+        let w = format!("wind.speed={speed}");
+        let windy = steady(&["wind.model=uniform", &w]);
+        for (a, b) in still.iter().zip(&windy) {
+            assert!(
+                (a - b).abs() <= 1e-9 * a.abs(),
+                "wind {speed}: {windy:?} vs {still:?}"
+            );
+        }
+    }
+    assert!(
+        (still[0] - 0.0262).abs() < 5e-5,
+        "R_g of the thesis case: {}",
+        still[0]
+    );
+}
+
+/// Issue 38 item 6: the same key twice in one command's axes is refused by
+/// every command that takes axes (one shared check), with nothing written.
+#[test]
+fn the_same_key_twice_is_refused_by_every_command_with_axes() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("o");
+    let o = s(&out);
+    let cases: [Vec<&str>; 4] = [
+        vec![
+            "sweep",
+            "--grid",
+            "geometry.rod.dx=0:0.1:2",
+            "--grid",
+            "geometry.rod.dx=0:0.2:2",
+            "--out",
+            o,
+        ],
+        vec![
+            "disperse",
+            "--n",
+            "2",
+            "--set",
+            "release.height=10",
+            "--vary",
+            "aero.cm=normal(0,1e308)",
+            "--vary",
+            "aero.cm=normal(0,1)",
+            "--out",
+            o,
+        ],
+        vec![
+            "frontier",
+            "--param",
+            "rotor.dihedral_deg=0:40",
+            "--param",
+            "rotor.dihedral_deg=0:60",
+            "--out",
+            o,
+        ],
+        vec![
+            "optimize",
+            "--vary",
+            "aero.cm=-0.02:0",
+            "--vary",
+            "aero.cm=-0.03:0",
+            "--out",
+            o,
+        ],
+    ];
+    for args in cases {
+        let (code, _, err) = samara(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains("given twice"), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?}: nothing written");
+    }
 }

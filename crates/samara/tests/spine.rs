@@ -190,3 +190,15 @@ fn a_data_set_row_names_its_bad_column() {
         "the 280 flights of Rabault et al. (2019) at ψ = 0"
     );
 }
+
+/// `examples/seeds/rabault2019.toml` is the data set's standard case as its
+/// builder makes it.
+#[test]
+fn the_example_seed_is_the_data_sets_standard_case() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/seeds/rabault2019.toml");
+    let file = Config::from_file(&path, Some("thesis-geometry")).unwrap();
+    let ds = &rabault2019::DATASET;
+    let built = (ds.build)(&[0.0, 26.0, 2.16], &(ds.calibration)()).unwrap();
+    assert_eq!(file.to_toml_string(), built.to_toml_string());
+}

@@ -19,6 +19,21 @@ pub fn is_integer_key(key: &str) -> bool {
     )
 }
 
+/// Refuses a key given twice among the keys of one command's axes
+/// (`--grid`, `--list`, `--vary`, `--param`, `--free`): each key is one
+/// dimension, and a second value for it would overwrite the first.
+pub fn check_distinct<S: AsRef<str>>(flag: &str, keys: &[S], what: &str) -> Result<()> {
+    for (i, k) in keys.iter().enumerate() {
+        let k = k.as_ref();
+        if keys[..i].iter().any(|a| a.as_ref() == k) {
+            return Err(Error::Request(format!(
+                "{flag} {k}: given twice; each key is one {what}"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Recursively overlays `over` onto `base`: tables merge, other values replace.
 pub fn merge_tables(base: &mut toml::Table, over: &toml::Table) {
     for (k, v) in over {

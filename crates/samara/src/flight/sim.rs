@@ -8,6 +8,7 @@ use crate::flight::dynamics::{Dynamics, State};
 use crate::flight::integrate::{self, Control, End, Failure, StepStats, Tolerances};
 use crate::model::aero::StripDetail;
 use crate::model::seed::Seed;
+use nalgebra::Vector3;
 use std::time::Instant;
 
 /// Receives the samples of a run as they are produced.
@@ -256,7 +257,11 @@ fn fly(
                 k += 1;
                 return Control::Continue;
             }
-            let (flight, stop) = analyzer.push(p.t, &state, &p.aux);
+            // The air at the sample (its gusts were drawn by the steps).
+            let wind = air
+                .as_ref()
+                .map_or_else(Vector3::zeros, |a| a.velocity(p.t, state.x_lab.z));
+            let (flight, stop) = analyzer.push_in_air(p.t, &state, &p.aux, &wind);
             // With a ground, a tumbling or steady seed still falls to it.
             let stop = landed || (stop && ground.is_none());
             if (k / stride).is_multiple_of(every) {
@@ -278,7 +283,11 @@ fn fly(
     );
     // The last point is always analysed (a thinned analysis skipped it).
     if runaway.is_none() && last_analysed != k - 1 {
-        let (flight, _) = analyzer.push(last.t, &State::from_vec(&last.y), &last.aux);
+        let state = State::from_vec(&last.y);
+        let wind = air
+            .as_ref()
+            .map_or_else(Vector3::zeros, |a| a.velocity(last.t, state.x_lab.z));
+        let (flight, _) = analyzer.push_in_air(last.t, &state, &last.aux, &wind);
         last_flight = Some(flight);
         last_analysed = k - 1;
     }

@@ -151,10 +151,16 @@ impl Rotor {
         let (y0, y1) = geo.span_range();
         let nut = geo.nut_axes()[1];
         let measured = geo.specimen.is_some();
-        let mut stations: Vec<(f64, f64, String)> = Vec::new();
+        // (station [c], angle [rad], the key that put it there, its value)
+        let mut stations: Vec<(f64, f64, String, f64)> = Vec::new();
         if cfg.fold_deg != 0.0 {
             let y = y0 + cfg.fold_station * (y1 - y0);
-            stations.push((y, cfg.fold_deg.to_radians(), "rotor.fold_station".into()));
+            stations.push((
+                y,
+                cfg.fold_deg.to_radians(),
+                "rotor.fold_station".into(),
+                cfg.fold_station,
+            ));
         }
         for (i, h) in cfg.hinges.iter().enumerate() {
             let y = y0 + h.station * (y1 - y0);
@@ -162,6 +168,7 @@ impl Rotor {
                 y,
                 h.angle_deg.to_radians(),
                 format!("rotor.hinges[{i}].station"),
+                h.station,
             ));
         }
         if let Some(sp) = &cfg.spine {
@@ -188,7 +195,12 @@ impl Rotor {
             }
             let rise = (90.0 - sp.base_angle_deg).to_radians();
             if rise != 0.0 {
-                stations.push((root, rise, "rotor.spine.root_offset_mm".into()));
+                stations.push((
+                    root,
+                    rise,
+                    "rotor.spine.root_offset_mm".into(),
+                    sp.root_offset_mm,
+                ));
             }
             let m = sp.arc_hinges as usize;
             let turn = -(sp.arc_length_mm / sp.arc_radius_mm) / m as f64;
@@ -199,20 +211,21 @@ impl Rotor {
                         arc0 + (j as f64 + 0.5) * ds,
                         turn,
                         "rotor.spine.arc_length_mm".into(),
+                        sp.arc_length_mm,
                     ));
                 }
             }
         }
-        for (y, _, key) in &stations {
+        for (y, _, key, value) in &stations {
             // The parametric wing's pieces are cut beyond its nut's half disk
             // (MODEL §14); a measured outline is cut anywhere, its part under
             // the nut taken out.
             if !measured && *y <= nut {
                 return Err(Error::invalid(
                     key.as_str(),
-                    crate::table::fmt_f64(*y),
+                    *value,
                     format!(
-                        "puts a hinge at y = {} c, on the nut (which reaches y = {} c): \
+                        "puts the fold line at y = {} c, on the nut (which reaches y = {} c): \
                          fold the wing beyond it",
                         crate::table::fmt_f64(*y),
                         crate::table::fmt_f64(nut)
@@ -224,7 +237,7 @@ impl Rotor {
             if w[1].0 <= w[0].0 {
                 return Err(Error::invalid(
                     w[1].2.as_str(),
-                    crate::table::fmt_f64(w[1].0),
+                    w[1].3,
                     format!(
                         "the hinges must be in order of station along the span, each beyond \
                          the one before (this one is at y = {} c, the one before at {} c)",
@@ -237,7 +250,7 @@ impl Rotor {
         let hinges = chain(
             &stations
                 .iter()
-                .map(|(y, a, _)| (*y, *a))
+                .map(|(y, a, ..)| (*y, *a))
                 .collect::<Vec<_>>(),
         );
         let axes = (0..n)

@@ -414,10 +414,10 @@ pub fn write_viewer(dir: &Path) -> Result<PathBuf> {
     };
     if !ours {
         return Err(Error::Request(format!(
-            "{}: not a run or dispersal folder that samara wrote (it has no `{MARKER}` \
-             marker of a run or dispersal, and no summary.json); the viewer writes \
-             flight.html only into what `samara run` or `samara disperse` wrote, and \
-             the folder is left as it is",
+            "{}: neither a run folder nor a dispersal folder that samara wrote (it has no \
+             `{MARKER}` marker of a run or dispersal, and no summary.json); the viewer \
+             writes flight.html only into what `samara run` or `samara disperse` wrote, \
+             and the folder is left as it is",
             dir.display(),
         )));
     }

@@ -81,11 +81,16 @@ impl PsiUnwrap {
 
 impl Flight {
     /// The flight quantities of a state (MODEL §7.1).
+    ///
+    /// `wind_lab` is the air's velocity at the CG (zero in still air): the
+    /// instantaneous centre of rotation is that of the motion relative to
+    /// the air (MODEL §12), so a uniform wind changes no steady value.
     pub fn compute(
         seed: &Seed,
         t: f64,
         state: &State,
         loads: &Loads,
+        wind_lab: &Vector3<f64>,
         psi: &mut PsiUnwrap,
     ) -> Flight {
         let r = state.rotation();
@@ -105,7 +110,8 @@ impl Flight {
         let psi = psi.update((-j_b.y).atan2(j_b.x));
         let lambda = (w_d.abs() > 1e-9).then(|| seed.tip_radius * omega / w_d);
         let om2 = omega_lab.norm_squared();
-        let icr_lab = (om2 > 1e-18).then(|| omega_lab.cross(&state.u_lab) / om2);
+        let u_air = state.u_lab - wind_lab;
+        let icr_lab = (om2 > 1e-18).then(|| omega_lab.cross(&u_air) / om2);
         let qs = 0.5 * w_d * w_d * seed.ref_area;
         let (cf, cm) = if qs > 1e-12 {
             (Some(loads.force / qs), Some(loads.moment / qs))
@@ -191,7 +197,19 @@ impl<'a> Analyzer<'a> {
     /// Takes one sample; returns its flight quantities and whether the run
     /// should stop early (tumbling for certain, or steady when asked).
     pub fn push(&mut self, t: f64, state: &State, loads: &Loads) -> (Flight, bool) {
-        let f = Flight::compute(self.seed, t, state, loads, &mut self.psi);
+        self.push_in_air(t, state, loads, &Vector3::zeros())
+    }
+
+    /// [`Analyzer::push`] for a seed in moving air, `wind_lab` the air's
+    /// velocity at its CG.
+    pub fn push_in_air(
+        &mut self,
+        t: f64,
+        state: &State,
+        loads: &Loads,
+        wind_lab: &Vector3<f64>,
+    ) -> (Flight, bool) {
+        let f = Flight::compute(self.seed, t, state, loads, wind_lab, &mut self.psi);
         let nan = f64::NAN;
         let mut k: Kept = [nan; NK];
         k[T] = t;

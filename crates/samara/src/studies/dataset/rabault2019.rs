@@ -146,6 +146,12 @@ fn plate_area_mm2() -> f64 {
 /// The configuration of the seed at base angle `v[0]`, radius `v[1]` and
 /// loading label `v[2]`.
 fn build(v: &[f64], cal: &Calibration) -> Result<Config> {
+    Config::from_toml_str(&config_text(v, cal), Some("thesis-geometry"))
+}
+
+/// [`build`]'s configuration as the text of a configuration file
+/// (`examples/seeds/rabault2019.toml` is the standard case's).
+pub fn config_text(v: &[f64], cal: &Calibration) -> String {
     let (psi, radius, label) = (v[0], v[1], v[2]);
     let (r, h, yc) = (POD_RADIUS_MM, 0.5 * CHORD_MM, POD_RADIUS_MM);
     // The silhouette (nut end at y = 0): the pod's circle, then the plate
@@ -214,7 +220,7 @@ fn build(v: &[f64], cal: &Calibration) -> Result<Config> {
         cal.get("drag_scale"),
         cal.get("alpha_shift_deg")
     );
-    Config::from_toml_str(&t, Some("thesis-geometry"))
+    t
 }
 
 #[cfg(test)]

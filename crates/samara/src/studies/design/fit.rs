@@ -311,13 +311,7 @@ pub fn fit(base: &Config, keys: &[String], targets: &[Target]) -> Result<Fit> {
             keys.join(", ")
         )));
     }
-    for (i, k) in keys.iter().enumerate() {
-        if keys[..i].contains(k) {
-            return Err(Error::Request(format!(
-                "--free {k}: given twice; each key is one parameter of the fit"
-            )));
-        }
-    }
+    crate::config::check_distinct("--free", keys, "parameter of the fit")?;
     for k in keys.iter() {
         base.check_continuous(k)
             .map_err(|e| Error::Request(format!("--free {e}")))?;

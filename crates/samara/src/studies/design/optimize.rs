@@ -57,14 +57,8 @@ impl Design {
                 "--stability-margin {margin}: must be >= 0"
             )));
         }
-        for (i, b) in vary.iter().enumerate() {
-            if vary[..i].iter().any(|a| a.key == b.key) {
-                return Err(Error::Request(format!(
-                    "--vary {}: given twice; each key is one dimension of the search",
-                    b.key
-                )));
-            }
-        }
+        let keys: Vec<&str> = vary.iter().map(|b| b.key.as_str()).collect();
+        crate::config::check_distinct("--vary", &keys, "dimension of the search")?;
         for b in &vary {
             base.check_continuous(&b.key)
                 .map_err(|e| Error::Request(format!("--vary {}", e)))?;

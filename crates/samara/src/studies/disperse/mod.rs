@@ -388,6 +388,8 @@ impl Ensemble {
             .iter()
             .map(|v| Vary::parse(v))
             .collect::<Result<Vec<_>>>()?;
+        let keys: Vec<&str> = varies.iter().map(|v| v.key.as_str()).collect();
+        crate::config::check_distinct("--vary", &keys, "drawn quantity of the ensemble")?;
         let h = cfg.release_height().ok_or_else(|| {
             Error::invalid(
                 "release.height",

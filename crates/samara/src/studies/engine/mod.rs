@@ -268,6 +268,8 @@ impl Sweep {
                 "a sweep needs at least one --grid or --list axis".into(),
             ));
         }
+        let keys: Vec<&str> = self.axes.iter().map(|a| a.key.as_str()).collect();
+        crate::config::check_distinct("--grid/--list", &keys, "axis of the sweep")?;
         for a in &self.axes {
             for v in a.values.representatives() {
                 point_config(&self.base, std::slice::from_ref(a), &[v]).map_err(|e| match e {
