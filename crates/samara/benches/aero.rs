@@ -90,6 +90,27 @@ fn bench_loads(c: &mut Criterion) {
         });
     }
     group.finish();
+    // A two-wing rotor whose spine has 2, 8 and 32 hinges (MODEL §15.1):
+    // the same 100 strips per wing cut into 3, 9 and 33 pieces.
+    let mut group = c.benchmark_group("spine_loads_n100");
+    for n in [2, 8, 32] {
+        let hinges: Vec<String> = (1..=n)
+            .map(|k| format!("{{station={},angle_deg=2}}", k as f64 / (n + 1) as f64))
+            .collect();
+        let cfg = Config::from_toml_str(
+            &format!(
+                "{NARROW}\n[rotor]\nwings = 2\nhinges = [{}]\n",
+                hinges.join(",")
+            ),
+            None,
+        )
+        .unwrap();
+        let seed = Seed::from_config(&cfg).unwrap();
+        group.bench_function(format!("hinges_{n}"), |b| {
+            b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
+        });
+    }
+    group.finish();
 }
 
 /// A synthetic wing narrow at the root (tests/rotor.rs): up to four fit.

@@ -202,3 +202,42 @@ fn the_example_seed_is_the_data_sets_standard_case() {
     let built = (ds.build)(&[0.0, 26.0, 2.16], &(ds.calibration)()).unwrap();
     assert_eq!(file.to_toml_string(), built.to_toml_string());
 }
+
+/// MODEL §15.5: buoyancy acts at the centre of buoyancy. For the Rabault
+/// seed (a flooded pod loaded with lead, plates of resin above it) `B` lies
+/// on the axis above `G`, so buoyancy rights a tilted seed: at a tilt `ε`
+/// its moment about `G` is `V |BG| sin ε`, turning the seed back upright.
+/// Upright it is zero, so no equilibrium of the symmetric rotor moves.
+#[test]
+fn buoyancy_at_the_centre_of_buoyancy_rights_a_tilted_seed() {
+    let ds = &rabault2019::DATASET;
+    let cfg = (ds.build)(&[0.0, 26.0, 2.16], &(ds.calibration)()).unwrap();
+    let seed = Seed::from_config(&cfg).unwrap();
+    let arm = seed
+        .buoyancy_arm
+        .expect("a given volume puts buoyancy at B");
+    // On the spin axis, above G (the wings rise toward +z_C, up in flight).
+    assert!(
+        arm.x.abs() < 1e-12 && arm.y.abs() < 1e-12 && arm.z > 0.0,
+        "{arm}"
+    );
+    // Upright: gravity along −z_C in the body.
+    let down = Vector3::new(0.0, 0.0, -1.0);
+    assert!(seed.buoyancy_moment(&down).unwrap().norm() < 1e-15);
+    // Tilted by ε about x_B: the moment is V |BG| sin ε about −x (back).
+    let e = 10f64.to_radians();
+    let tilted = Vector3::new(0.0, e.sin(), -e.cos());
+    let m = seed.buoyancy_moment(&tilted).unwrap();
+    let want = seed.mass.volume * arm.z * e.sin();
+    assert!((m.x.abs() - want).abs() < 1e-14 * want, "{m} vs {want}");
+    // Righting: the body starts to turn about the moment's direction, and
+    // gravity seen in the body then moves as `dĝ/dt = −ω × ĝ` (the
+    // reduced system's kinematics): back toward −z_C, its +y part shrinking.
+    let d_down = -m.cross(&tilted);
+    assert!(d_down.y < 0.0, "righting: {d_down}");
+    // Without a given volume buoyancy stays at G (every earlier seed).
+    assert!(Seed::from_config(&Config::preset("thesis").unwrap())
+        .unwrap()
+        .buoyancy_arm
+        .is_none());
+}

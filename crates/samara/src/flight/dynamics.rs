@@ -252,7 +252,11 @@ impl OdeSystem<STATE_DIM> for Dynamics<'_> {
         let [w, x, yq, z] = q;
         let (p, qq, rr) = (omega.x, omega.y, omega.z);
         let h = seed.inertia_dyn * omega;
-        let omega_dot = seed.inertia_dyn_inv * (loads.moment - omega.cross(&h));
+        let moment = match seed.buoyancy_moment(&down_body) {
+            Some(b) => loads.moment + b,
+            None => loads.moment,
+        };
+        let omega_dot = seed.inertia_dyn_inv * (moment - omega.cross(&h));
         let mut d = StateVec::zeros();
         d[0] = u_lab.x;
         d[1] = u_lab.y;

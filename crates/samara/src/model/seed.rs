@@ -36,6 +36,11 @@ pub struct Seed {
     /// Reference area of the coefficients, the wing area `S` [c²] (of
     /// every wing, on a rotor).
     pub ref_area: f64,
+    /// The centre of buoyancy relative to G, in B [c], when buoyancy acts
+    /// there rather than at G (MODEL §15.5: a seed whose displaced volume
+    /// was given, `measured.volume_mm3`); the buoyancy `V` then turns the
+    /// seed about G by `(B − G) × (−V ĝ)`.
+    pub buoyancy_arm: Option<Vector3<f64>>,
 }
 
 impl Seed {
@@ -97,13 +102,23 @@ impl Seed {
                  [geometry] or [mass] is too large)",
             ));
         }
-        Ok(Seed::assemble(
-            geometry,
-            mass,
-            aero,
-            rho,
-            cfg.fluid.buoyancy,
-        ))
+        // MODEL §15.5: with a given volume (a flooded pod), the nut's part
+        // of it sits at the nut centre and each wing's plate at its wing's
+        // centroid, so B lies on the line from the nut centre through G:
+        // `Σ_k c_k = m cg / m_w` (the nut's mass centred on the origin).
+        let arm = match &geometry.specimen {
+            Some(sp) if sp.volume_given && cfg.fluid.buoyancy => {
+                let n = geometry.rotor.wings as f64;
+                let m_w = (mass.m_total - mass.m_nut) / n;
+                let v_plate = sp.wing.a * sp.wing_thickness;
+                (m_w > 0.0 && mass.volume > 0.0)
+                    .then(|| mass.cg_c * (v_plate * mass.m_total / (m_w * mass.volume) - 1.0))
+            }
+            _ => None,
+        };
+        let mut seed = Seed::assemble(geometry, mass, aero, rho, cfg.fluid.buoyancy);
+        seed.buoyancy_arm = arm;
+        Ok(seed)
     }
 
     /// Puts the parts together and derives the dynamic constants.
@@ -146,7 +161,16 @@ impl Seed {
             inertia_dyn_inv,
             tip_radius,
             ref_area,
+            buoyancy_arm: None,
         }
+    }
+
+    /// The moment of buoyancy about G for the unit gravity direction
+    /// `down_b` in B (zero where buoyancy acts at G).
+    #[inline]
+    pub fn buoyancy_moment(&self, down_b: &Vector3<f64>) -> Option<Vector3<f64>> {
+        self.buoyancy_arm
+            .map(|arm| arm.cross(&(-self.mass.volume * down_b)))
     }
 
     /// What `samara inertia --json` reports: the mass properties, and for
@@ -198,12 +222,15 @@ impl Seed {
         mass.inertia_c = inertia_b + crate::model::mass::parallel_axis(mass.m_total, &mass.cg_c);
         mass.principal = crate::model::mass::Principal::of(&inertia_b);
         mass.inertia_source = crate::model::mass::Source::Override;
-        Seed::assemble(
-            self.geometry.clone(),
-            mass,
-            self.aero.clone(),
-            self.density_ratio,
-            self.buoyancy,
-        )
+        Seed {
+            buoyancy_arm: self.buoyancy_arm,
+            ..Seed::assemble(
+                self.geometry.clone(),
+                mass,
+                self.aero.clone(),
+                self.density_ratio,
+                self.buoyancy,
+            )
+        }
     }
 }

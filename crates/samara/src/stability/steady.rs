@@ -46,7 +46,11 @@ impl OdeSystem<9> for Reduced<'_> {
         let g = Vector3::new(z[6], z[7], z[8]);
         let loads = s.aero.loads(&u, &w, &g);
         let du = (loads.force + s.net_weight * g) / s.dyn_mass - w.cross(&u);
-        let dw = s.inertia_dyn_inv * (loads.moment - w.cross(&(s.inertia_dyn * w)));
+        let moment = match s.buoyancy_moment(&g) {
+            Some(b) => loads.moment + b,
+            None => loads.moment,
+        };
+        let dw = s.inertia_dyn_inv * (moment - w.cross(&(s.inertia_dyn * w)));
         let dg = -w.cross(&g);
         let mut d = Z::zeros();
         d.fixed_rows_mut::<3>(0).copy_from(&du);
