@@ -80,12 +80,10 @@ fn about_x(a: f64) -> Matrix3<f64> {
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
-/// A turn by `a` about `y` taking `x` toward `+z`... negated: nose up with
-/// `a > 0` (the leading edge, at `−x`, toward `+z`).
+/// A turn by `a` about `y` that raises the leading edge (at `−x`) toward
+/// `+z` for `a > 0`: `x` goes to `(cos a, 0, −sin a)`, the trailing edge down.
 fn about_y_nose_up(a: f64) -> Matrix3<f64> {
     let (s, c) = a.sin_cos();
-    // x → (c, 0, s): the trailing edge (+x) rises for a < 0 and falls for
-    // a > 0, so the leading edge rises.
     Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
@@ -135,9 +133,8 @@ impl Rotor {
     }
 
     /// The rotor of a configuration for the wing `geo` (the fold station is
-    /// a share of its span; how the wings fit is [`Rotor::check_fit`]).
-    /// `chord_mm` is the length unit `c` in mm, which a curved spine
-    /// (given in mm) needs.
+    /// a share of its span; how the wings fit is [`Rotor::check_fit`]); a
+    /// spine given in mm needs [`Rotor::with_chord`].
     pub fn new(cfg: &RotorConfig, geo: &Geometry) -> Result<Rotor> {
         Rotor::with_chord(cfg, geo, None)
     }
