@@ -189,8 +189,17 @@ pub fn summary_text(
             let _ = writeln!(out, $($t)*);
         }};
     }
+    let from = match plan
+        .evaluator
+        .varies
+        .iter()
+        .find(|v| v.key == "release.height")
+    {
+        Some(v) => format!("from heights drawn from {}", v.spec()),
+        None => format!("from {h} c"),
+    };
     say!(
-        "samara disperse: {} {} of `{}` from {h} c ({} landed; {})",
+        "samara disperse: {} {} of `{}` {from} ({} landed; {})",
         s.flights,
         match (particle, s.flights == 1) {
             (true, true) => "point particle",

@@ -304,6 +304,12 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
             let (k1, a, b) = range_arg(&args.params[0])?;
             let (k2, c, d) = range_arg(&args.params[1])?;
             samara::config::check_distinct("--param", &[&k1, &k2], "axis of the plane")?;
+            for k in [&k1, &k2] {
+                cfg.check_continuous(k).map_err(|e| match e {
+                    Error::Request(m) => Error::Request(format!("--param {m}")),
+                    other => other,
+                })?;
+            }
             (k1, a, b, k2, c, d)
         }
         n => {

@@ -21,16 +21,21 @@ pub struct SeedArgs {
     #[arg(long, value_name = "FILE")]
     pub image: Option<PathBuf>,
     /// The image's scale [mm per pixel].
-    #[arg(long, value_name = "MM", conflicts_with = "length_mm")]
+    #[arg(
+        long,
+        value_name = "MM",
+        conflicts_with = "length_mm",
+        requires = "image"
+    )]
     pub mm_per_pixel: Option<f64>,
     /// The seed's overall length (nut end to tip) [mm], as the image's scale.
-    #[arg(long, value_name = "MM")]
+    #[arg(long, value_name = "MM", requires = "image")]
     pub length_mm: Option<f64>,
     /// Put the nut at the other end of the image's span axis.
-    #[arg(long)]
+    #[arg(long, requires = "image")]
     pub flip_span: bool,
     /// Put the leading edge on the other side of the image's span axis.
-    #[arg(long)]
+    #[arg(long, requires = "image")]
     pub flip_chord: bool,
     /// Total mass [mg].
     #[arg(long, value_name = "MG")]
@@ -94,7 +99,22 @@ fn need(v: Option<f64>, flag: &str) -> samara::Result<f64> {
 /// The measurements the flags give, with the outline read from its file.
 fn measured_from_flags(args: &SeedArgs) -> samara::Result<Option<(MeasuredConfig, String)>> {
     let (outline, file, note) = match (&args.outline, &args.image) {
-        (Some(csv), None) => (trace::outline_from_csv(csv)?, csv, String::new()),
+        (Some(csv), None) => {
+            let image_only = [
+                ("--mm-per-pixel", args.mm_per_pixel.is_some()),
+                ("--length-mm", args.length_mm.is_some()),
+                ("--flip-span", args.flip_span),
+                ("--flip-chord", args.flip_chord),
+            ];
+            if let Some((flag, _)) = image_only.iter().find(|(_, given)| *given) {
+                return Err(Error::Request(format!(
+                    "{flag} is for --image: an outline CSV is already in mm, y along the span \
+                     from the nut end and x from the leading edge, so it has no scale or side \
+                     to choose"
+                )));
+            }
+            (trace::outline_from_csv(csv)?, csv, String::new())
+        }
         (None, Some(img)) => {
             let scale = match (args.mm_per_pixel, args.length_mm) {
                 (Some(s), None) => ImageScale::MmPerPixel(s),
@@ -160,6 +180,10 @@ fn measured_from_flags(args: &SeedArgs) -> samara::Result<Option<(MeasuredConfig
         },
     )))
 }
+
+/// Most outline points `seed.toml` holds itself; a longer outline is
+/// written to `outline.csv` beside it.
+pub const INLINE_OUTLINE_POINTS: usize = 2000;
 
 /// Runs `samara seed`.
 pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
@@ -235,6 +259,30 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
             "strips_mm": strips,
         },
     });
+    // A long outline goes into its own file beside seed.toml (read
+    // relative to it), so that seed.toml stays a file one reads and every
+    // command accepts (100 000 points inline were 4 MB, over the limit
+    // samara reads a configuration to).
+    let mut doc = doc;
+    let long = m.outline_mm.len() > INLINE_OUTLINE_POINTS;
+    if long {
+        if let Some(toml::Value::Table(t)) = doc.get_mut("measured") {
+            t.remove("outline_mm");
+            t.insert(
+                "outline_csv".into(),
+                toml::Value::String("outline.csv".into()),
+            );
+        }
+        let mut text = String::from("x_mm,y_mm\n");
+        for q in &m.outline_mm {
+            text += &format!(
+                "{},{}\n",
+                samara::table::fmt_f64(q[0]),
+                samara::table::fmt_f64(q[1])
+            );
+        }
+        samara::folder::write_file(&staged.dir().join("outline.csv"), text)?;
+    }
     let toml_text = format!(
         "# A measured seed, written by `samara seed`; fly it with\n#   samara run --config {}\n{}",
         dir.join("seed.toml").display(),
@@ -296,8 +344,9 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
         println!("  {l}");
     }
     println!(
-        "output: {} (seed.toml, seed.json{}); fly it: samara run --config {}",
+        "output: {} (seed.toml{}, seed.json{}); fly it: samara run --config {}",
         dir.display(),
+        if long { ", outline.csv" } else { "" },
         if args.no_plots {
             ""
         } else {

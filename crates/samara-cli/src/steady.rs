@@ -221,6 +221,10 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
                 return Err(bad("START and STOP must be finite and different").into());
             }
             let key = key.trim().to_string();
+            cfg.check_continuous(&key).map_err(|e| match e {
+                Error::Request(m) => Error::Request(format!("--param {m}")),
+                other => other,
+            })?;
             let start_cfg = cfg.with_number(&key, start).map_err(|e| match e {
                 Error::Config(m) => Error::Request(format!("--param {spec}: {m}")),
                 other => other,

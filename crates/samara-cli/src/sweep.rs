@@ -255,6 +255,40 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
         args.case.config.as_deref(),
         &args.case.sets,
     )?;
+    // The robustness study perturbs a measured seed: with no case given it
+    // flies the built-in Sycamore A, and a parametric case the user named is
+    // refused rather than quietly replaced.
+    let base = if study == Study::Robustness && base.measured.is_none() {
+        if args.case.preset.is_some() || args.case.config.is_some() {
+            return Err(samara::error::Error::Request(format!(
+                "the robustness study perturbs a measured seed, and `{}` has no [measured] \
+                 section: give --config SEED.toml of a measured seed (`samara seed` writes \
+                 one), or no preset for the built-in Sycamore A",
+                base.case_name()
+            ))
+            .into());
+        }
+        builtin::robustness_base(&base)?
+    } else {
+        base
+    };
+    // The robustness study perturbs a measured seed: with no case given it
+    // flies the built-in Sycamore A, and a parametric case the user named is
+    // refused rather than quietly replaced.
+    let base = if study == Study::Robustness && base.measured.is_none() {
+        if args.case.preset.is_some() || args.case.config.is_some() {
+            return Err(samara::error::Error::Request(format!(
+                "the robustness study perturbs a measured seed, and `{}` has no [measured] \
+                 section: give --config SEED.toml of a measured seed (`samara seed` writes \
+                 one), or no preset for the built-in Sycamore A",
+                base.case_name()
+            ))
+            .into());
+        }
+        builtin::robustness_base(&base)?
+    } else {
+        base
+    };
     let opts = options(&args.run)?;
     let dir = args.run.out.clone().unwrap_or_else(|| {
         let suffix = if args.run.steady { "-steady" } else { "" };
@@ -292,11 +326,7 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
-    println!(
-        "samara study {} (base preset {})",
-        study.name(),
-        base.preset
-    );
+    println!("{}", builtin::header(study, &base));
     print!("{}", report.text);
     for o in &report.sweeps {
         match opts.shard {

@@ -267,3 +267,57 @@ fn huge_numbers_are_echoed_short() {
     assert!(err.contains("t_end = 1e300"), "{err}");
     assert!(err.len() < 250, "{err}");
 }
+
+/// Issue 38, item 15: bad measurements and keys a fit cannot use are
+/// refused with exit 2, naming the line or the key. Before: 1e308 gave exit
+/// 1 ("Jacobian could not be computed"), `--free wind.speed` exit 1 ("JᵀJ is
+/// singular"), sigma 1e-300 exit 0 with `chi2 = inf`, a negative descent
+/// speed was fitted, and an unknown key was "set it first".
+#[test]
+fn a_fit_refuses_measurements_and_keys_it_cannot_use() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("f");
+    let data = root.path().join("d.csv");
+    let cases: [(&str, &str, &str); 5] = [
+        ("w_d,1e308,0.1", "aero.cm", "line 2: w_d = 1e308"),
+        (
+            "w_d,-2.8,0.1",
+            "aero.cm",
+            "line 2: w_d = -2.8: a descent speed is positive",
+        ),
+        (
+            "w_d,2.8,1e-300",
+            "aero.cm",
+            "line 2: sigma = 1e-300 is below",
+        ),
+        (
+            "w_d,2.8,0.1",
+            "wind.speed",
+            "--free wind.speed: changes none of the measured",
+        ),
+        (
+            "w_d,2.8,0.1",
+            "nonexist.key",
+            "--free nonexist: unknown key",
+        ),
+    ];
+    for (row, free, want) in cases {
+        std::fs::write(
+            &data,
+            format!("quantity,value,sigma\n{row}\nomega,1.4,0.1\n"),
+        )
+        .unwrap();
+        let (code, _, err) = samara(&[
+            "fit",
+            "--free",
+            free,
+            "--data",
+            data.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 2, "{row} {free}: {err}");
+        assert!(err.contains(want), "{want}: {err}");
+        assert!(!out.exists());
+    }
+}

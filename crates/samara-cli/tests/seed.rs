@@ -337,3 +337,129 @@ fn the_rendered_photograph_gives_the_seed_of_its_outline() {
     let length = m["length_mm"].as_f64().unwrap();
     assert!((length - 44.7).abs() < 0.6, "{length}");
 }
+
+/// Issue 38, item 13: a 100 000-point tracing (the documented maximum) was
+/// checked in 208 s, written as a 4.1 MB `seed.toml` that every command
+/// then refused. The outline goes into `outline.csv` beside a small
+/// `seed.toml`, and the seed flies from another folder, with the same
+/// morphology as its 8-point original (the points between the corners lie
+/// on its edges).
+#[test]
+fn a_seed_of_100000_points_is_written_so_that_every_command_reads_it() {
+    let root = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(example("sycamore-a.csv")).unwrap();
+    let pts: Vec<[f64; 2]> = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let mut f = l.split(',').map(|v| v.trim().parse::<f64>().unwrap());
+            [f.next().unwrap(), f.next().unwrap()]
+        })
+        .collect();
+    let n = 100_000;
+    let per = n / pts.len();
+    let mut dense = String::from("x_mm,y_mm\n");
+    let mut count = 0;
+    for i in 0..pts.len() {
+        let (a, b) = (pts[i], pts[(i + 1) % pts.len()]);
+        let k_max = if i + 1 == pts.len() { n - count } else { per };
+        for k in 0..k_max {
+            let t = k as f64 / k_max as f64;
+            dense += &format!(
+                "{},{}\n",
+                a[0] + t * (b[0] - a[0]),
+                a[1] + t * (b[1] - a[1])
+            );
+            count += 1;
+        }
+    }
+    assert_eq!(count, n);
+    let csv = root.path().join("dense.csv");
+    std::fs::write(&csv, dense).unwrap();
+    let out = root.path().join("dense");
+    let mut args = vec!["seed", "--outline", s(&csv)];
+    args.extend(MASSES);
+    args.extend(["--no-plots", "--json", "--out", s(&out)]);
+    let (code, stdout, err) = samara(&args);
+    assert_eq!(code, 0, "{err}");
+    let dense_v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert!(out.join("outline.csv").is_file());
+    let toml_len = std::fs::metadata(out.join("seed.toml")).unwrap().len();
+    assert!(toml_len < 10_000, "seed.toml is {toml_len} bytes");
+    // The original outline's seed, for its area and length.
+    let orig = root.path().join("orig");
+    let mut args = vec!["seed", "--outline"];
+    let orig_csv = example("sycamore-a.csv");
+    args.push(s(&orig_csv));
+    args.extend(MASSES);
+    args.extend(["--no-plots", "--json", "--out", s(&orig)]);
+    let (code, stdout, err) = samara(&args);
+    assert_eq!(code, 0, "{err}");
+    let orig_v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    for k in ["outline_area_mm2", "length_mm"] {
+        let (a, b) = (
+            dense_v["morphology"][k].as_f64().unwrap(),
+            orig_v["morphology"][k].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() <= 1e-9 * b.abs(), "{k}: {a} against {b}");
+    }
+    // Flown from another working directory.
+    let elsewhere = root.path().join("elsewhere");
+    std::fs::create_dir(&elsewhere).unwrap();
+    let out_seed = out.join("seed.toml");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_samara"))
+        .args(["inertia", "--config", s(&out_seed)])
+        .current_dir(&elsewhere)
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+/// Issue 38, item 18: an outline CSV with a UTF-8 byte-order mark (as
+/// spreadsheets write it) was refused for its header; it gives the seed of
+/// the same file without one. The image's flags with `--outline` were
+/// silently ignored; they are refused by name.
+#[test]
+fn an_outline_with_a_byte_order_mark_is_read_and_image_flags_are_refused() {
+    let root = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(example("sycamore-a.csv")).unwrap();
+    let bom = root.path().join("bom.csv");
+    std::fs::write(&bom, format!("\u{feff}{text}")).unwrap();
+    let json = |csv: &Path, out: &str| -> serde_json::Value {
+        let o = root.path().join(out);
+        let mut args = vec!["seed", "--outline", s(csv)];
+        args.extend(MASSES);
+        args.extend(["--no-plots", "--json", "--out", s(&o)]);
+        let (code, stdout, err) = samara(&args);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&stdout).unwrap()
+    };
+    let plain = example("sycamore-a.csv");
+    assert_eq!(
+        json(&bom, "b")["morphology"],
+        json(&plain, "p")["morphology"]
+    );
+    for extra in [
+        &["--mm-per-pixel", "0.1"][..],
+        &["--length-mm", "44"][..],
+        &["--flip-span"][..],
+        &["--flip-chord"][..],
+    ] {
+        let out = root.path().join("x");
+        let mut args = vec!["seed", "--outline", s(&plain)];
+        args.extend(MASSES);
+        args.extend(extra);
+        args.extend(["--out", s(&out)]);
+        let (code, _, err) = samara(&args);
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        assert!(err.contains(extra[0]), "{extra:?}: {err}");
+        assert!(!out.exists());
+    }
+}

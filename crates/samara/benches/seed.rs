@@ -54,6 +54,17 @@ fn bench_seed(c: &mut Criterion) {
             Seed::from_config(&cfg).unwrap()
         })
     });
+    // The outline's checks at the documented maximum of points: no edge
+    // crossing another (an R-tree of the edges) and the largest chord (one
+    // sweep up the stations); both were quadratic.
+    let big = outline(100_000);
+    group.bench_function("outline_checks_100000_points", |b| {
+        b.iter(|| {
+            let p = samara::plane::validate("bench", black_box(big.clone()), &|i| i.to_string())
+                .unwrap();
+            samara::plane::largest_chord(&p)
+        })
+    });
     // Built again with other masses only, as a search over the nut mass
     // does: the footprint is remembered.
     let mut masses = 0usize;

@@ -152,6 +152,20 @@ pub fn validate(
             q.len()
         )));
     }
+    // Points all on one line fold back over themselves, but what is wrong
+    // is that they enclose nothing: said so, not as a crossing.
+    let far = q
+        .iter()
+        .map(|v| (v[0] - q[0][0]).hypot(v[1] - q[0][1]))
+        .enumerate()
+        .fold((0, 0.0), |b, (i, d)| if d > b.1 { (i, d) } else { b });
+    if q.iter()
+        .all(|v| orient(q[0], q[far.0], *v).abs() <= 1e-12 * far.1 * far.1)
+    {
+        return Err(bad(
+            "the outline's points all lie on one line: it encloses no area".into(),
+        ));
+    }
     if let Some((i, j)) = first_crossing(&q) {
         return Err(bad(format!(
             "the outline crosses itself: the edge from {} meets the edge from {}; trace the \
@@ -201,21 +215,38 @@ fn segments_meet(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
         || (d4 == 0.0 && on_segment(a, b, d))
 }
 
-/// The first pair of non-adjacent edges that meet, by a sweep over the
-/// edges sorted by their lowest `x` (fast for traced outlines, whose edges
-/// are short).
+/// The first pair (lowest indices) of edges that meet other than at their
+/// shared end. The edges' bounding boxes go into an R-tree (the `rstar`
+/// crate, bulk-loaded); each edge is tested only against the edges whose
+/// boxes overlap its own, so a traced outline of `n` points costs
+/// `O(n log n)`, not the `n²/2` pairs (100 000 points took 208 s that way).
 fn first_crossing(p: &[[f64; 2]]) -> Option<(usize, usize)> {
+    use rstar::primitives::{GeomWithData, Rectangle};
+    use rstar::{RTree, AABB};
     let n = p.len();
     let edge = |i: usize| (p[i], p[(i + 1) % n]);
-    let mut order: Vec<usize> = (0..n).collect();
-    let lo = |i: usize| edge(i).0[0].min(edge(i).1[0]);
-    let hi = |i: usize| edge(i).0[0].max(edge(i).1[0]);
-    order.sort_by(|&a, &b| lo(a).total_cmp(&lo(b)));
+    let boxed = |i: usize| {
+        let (a, b) = edge(i);
+        [
+            [a[0].min(b[0]), a[1].min(b[1])],
+            [a[0].max(b[0]), a[1].max(b[1])],
+        ]
+    };
+    let tree = RTree::bulk_load(
+        (0..n)
+            .map(|i| {
+                let [lo, hi] = boxed(i);
+                GeomWithData::new(Rectangle::from_corners(lo, hi), i)
+            })
+            .collect(),
+    );
     let mut found: Option<(usize, usize)> = None;
-    for (k, &i) in order.iter().enumerate() {
-        for &j in &order[k + 1..] {
-            if lo(j) > hi(i) {
-                break;
+    for i in 0..n {
+        let [lo, hi] = boxed(i);
+        for other in tree.locate_in_envelope_intersecting(&AABB::from_corners(lo, hi)) {
+            let j = other.data;
+            if j <= i {
+                continue;
             }
             let adjacent = (i + 1) % n == j || (j + 1) % n == i;
             if adjacent {
@@ -373,15 +404,26 @@ fn dp(p: &[[f64; 2]], i: usize, j: usize, tol: f64, keep: &mut [bool]) {
     }
 }
 
-/// The chord (total length of the outline's intervals) at station `y`.
-fn chord_at(p: &[[f64; 2]], y: f64) -> f64 {
-    let mut xs: Vec<f64> = Vec::new();
+/// The chord (total length of the outline's intervals) at station `y`
+/// through the edges `active`: those crossing the station (`from_above`:
+/// the edges over `[y, y + ε)`; otherwise over `(y − ε, y]`).
+fn chord_through(
+    p: &[[f64; 2]],
+    active: &[usize],
+    y: f64,
+    from_above: bool,
+    xs: &mut Vec<f64>,
+) -> f64 {
     let n = p.len();
-    for i in 0..n {
+    xs.clear();
+    for &i in active {
         let ([x0, y0], [x1, y1]) = (p[i], p[(i + 1) % n]);
-        if (y0 > y) != (y1 > y) {
-            xs.push(x0 + (y - y0) / (y1 - y0) * (x1 - x0));
-        }
+        xs.push(if from_above {
+            x0 + (y - y0) / (y1 - y0) * (x1 - x0)
+        } else {
+            // The same interpolation on the outline mirrored in y.
+            x0 + (-y - -y0) / (-y1 - -y0) * (x1 - x0)
+        });
     }
     xs.sort_by(f64::total_cmp);
     xs.chunks(2)
@@ -391,15 +433,45 @@ fn chord_at(p: &[[f64; 2]], y: f64) -> f64 {
 
 /// The largest chord and where it is: the chord is linear between the
 /// vertices' stations, so its maximum is the larger of its limits from
-/// above and from below at one of them.
+/// above and from below at one of them. One sweep up the stations keeps
+/// the edges crossing the current interval between two of them (a few for
+/// a seed), so an outline of `n` points costs `O(n log n)`, not `n²`.
 pub fn largest_chord(p: &[[f64; 2]]) -> (f64, f64) {
-    let mirrored: Vec<[f64; 2]> = p.iter().map(|q| [q[0], -q[1]]).collect();
+    let n = p.len();
     let mut ys: Vec<f64> = p.iter().map(|q| q[1]).collect();
     ys.sort_by(f64::total_cmp);
     ys.dedup();
+    let at = |y: f64| ys.partition_point(|&v| v < y);
+    // Each edge that is not horizontal crosses the intervals from the
+    // station of its lower end up to that of its upper end.
+    let mut starts: Vec<Vec<usize>> = vec![Vec::new(); ys.len()];
+    let mut ends: Vec<Vec<usize>> = vec![Vec::new(); ys.len()];
+    for i in 0..n {
+        let (y0, y1) = (p[i][1], p[(i + 1) % n][1]);
+        if y0 != y1 {
+            starts[at(y0.min(y1))].push(i);
+            ends[at(y0.max(y1))].push(i);
+        }
+    }
+    let mut active: Vec<usize> = Vec::new();
+    let mut slot = vec![usize::MAX; n];
+    let mut xs = Vec::new();
     let mut best = (0.0, ys[0]);
-    for &y in &ys {
-        let c = chord_at(p, y).max(chord_at(&mirrored, -y));
+    for (k, &y) in ys.iter().enumerate() {
+        let below = chord_through(p, &active, y, false, &mut xs);
+        for &e in &ends[k] {
+            let s = slot[e];
+            active.swap_remove(s);
+            if s < active.len() {
+                slot[active[s]] = s;
+            }
+        }
+        for &e in &starts[k] {
+            slot[e] = active.len();
+            active.push(e);
+        }
+        let above = chord_through(p, &active, y, true, &mut xs);
+        let c = above.max(below);
         if c > best.0 {
             best = (c, y);
         }
@@ -421,6 +493,8 @@ pub fn outline_from_csv(path: &std::path::Path) -> Result<Vec<[f64; 2]>> {
 
 /// [`outline_from_csv`] on text already read; `name` names it in errors.
 pub fn outline_from_csv_text(name: &str, text: &str) -> Result<Vec<[f64; 2]>> {
+    // A byte-order mark (spreadsheets write one) is not part of the header.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = text
         .lines()
         .enumerate()
@@ -499,16 +573,131 @@ mod tests {
         assert!((order - 2.0).abs() < 0.02, "order {order}");
     }
 
+    /// A fixed xorshift stream in `[0, 1)`.
+    fn stream(mut s: u64) -> impl FnMut() -> f64 {
+        move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The swept largest chord is, to the bit, the chord of every station
+    /// evaluated by the direct sum over all edges (a second method, written
+    /// here), on star polygons with many edges crossing a station.
+    #[test]
+    fn the_swept_largest_chord_is_the_direct_one() {
+        let direct = |p: &[[f64; 2]]| {
+            let chord = |q: &[[f64; 2]], y: f64| {
+                let n = q.len();
+                let mut xs: Vec<f64> = (0..n)
+                    .filter_map(|i| {
+                        let ([x0, y0], [x1, y1]) = (q[i], q[(i + 1) % n]);
+                        ((y0 > y) != (y1 > y)).then(|| x0 + (y - y0) / (y1 - y0) * (x1 - x0))
+                    })
+                    .collect();
+                xs.sort_by(f64::total_cmp);
+                xs.chunks(2)
+                    .map(|c| if c.len() == 2 { c[1] - c[0] } else { 0.0 })
+                    .sum::<f64>()
+            };
+            let mirrored: Vec<[f64; 2]> = p.iter().map(|q| [q[0], -q[1]]).collect();
+            let mut best = (0.0, f64::NAN);
+            let mut ys: Vec<f64> = p.iter().map(|q| q[1]).collect();
+            ys.sort_by(f64::total_cmp);
+            ys.dedup();
+            best.1 = ys[0];
+            for &y in &ys {
+                let c = chord(p, y).max(chord(&mirrored, -y));
+                if c > best.0 {
+                    best = (c, y);
+                }
+            }
+            best
+        };
+        let mut r = stream(0x5EED_0001);
+        for n in [3usize, 4, 7, 40, 333] {
+            // A star: radius random at evenly spaced angles, some stations
+            // repeated (a horizontal edge) by rounding.
+            let p: Vec<[f64; 2]> = (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * k as f64 / n as f64;
+                    let rad = 0.2 + r();
+                    [rad * a.cos(), (rad * a.sin() * 8.0).round() / 8.0]
+                })
+                .collect();
+            let (c, y) = largest_chord(&p);
+            let (c0, y0) = direct(&p);
+            assert_eq!(
+                (c.to_bits(), y.to_bits()),
+                (c0.to_bits(), y0.to_bits()),
+                "{n}"
+            );
+        }
+        assert_eq!(largest_chord(&rect(2.0, 3.0, 0.0, 0.0)), (2.0, 0.0));
+    }
+
+    /// The R-tree search finds the same first crossing as the test of every
+    /// pair of edges (a second method, written here), on random polygons
+    /// (most of which cross themselves) and on simple ones.
+    #[test]
+    fn the_first_crossing_is_the_one_every_pair_finds() {
+        let brute = |p: &[[f64; 2]]| {
+            let n = p.len();
+            let edge = |i: usize| (p[i], p[(i + 1) % n]);
+            for i in 0..n {
+                for j in i + 1..n {
+                    if (i + 1) % n == j || (j + 1) % n == i {
+                        let (a, b) = edge(i);
+                        let (c, d) = edge(j);
+                        let (sh, oi, oj) = if b == c { (b, a, d) } else { (a, b, c) };
+                        if orient(sh, oi, oj) == 0.0
+                            && (oi[0] - sh[0]) * (oj[0] - sh[0]) + (oi[1] - sh[1]) * (oj[1] - sh[1])
+                                > 0.0
+                        {
+                            return Some((i, j));
+                        }
+                        continue;
+                    }
+                    let ((a, b), (c, d)) = (edge(i), edge(j));
+                    if segments_meet(a, b, c, d) {
+                        return Some((i, j));
+                    }
+                }
+            }
+            None
+        };
+        let mut r = stream(0x5EED_0002);
+        for n in [4usize, 5, 9, 30, 120] {
+            for _ in 0..20 {
+                let p: Vec<[f64; 2]> = (0..n).map(|_| [r(), r()]).collect();
+                assert_eq!(first_crossing(&p), brute(&p), "{p:?}");
+            }
+            let circle = ellipse_polygon(1.0, 0.5, 0.0, 0.0, n);
+            assert_eq!(first_crossing(&circle), None);
+        }
+    }
+
     #[test]
     fn bad_outlines_are_named_with_their_line() {
         let line = |i: usize| format!("line {}", i + 2);
         let bowtie = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]];
         let e = validate("o.csv", bowtie, &line).unwrap_err().to_string();
         assert!(e.contains("crosses itself") && e.contains("line 2"), "{e}");
-        // Points on a line fold back over themselves.
+        // Points on a line enclose nothing (issue 38, item 18: this was
+        // called a crossing); a point folding back over an edge crosses.
         let e = validate("o.csv", vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]], &line)
             .unwrap_err()
             .to_string();
+        assert!(e.contains("lie on one line"), "{e}");
+        let e = validate(
+            "o.csv",
+            vec![[0.0, 0.0], [2.0, 0.0], [1.0, 0.0], [1.0, 1.0]],
+            &line,
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("crosses itself"), "{e}");
         // A sliver of no area that does not cross: refused for its area.
         let e = validate("o.csv", vec![[0.0, 0.0], [1.0, 1e-20], [2.0, 0.0]], &line)

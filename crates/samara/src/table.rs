@@ -130,8 +130,55 @@ impl Table {
         self.rows.get(row)?.get(c).map(String::as_str)
     }
 
-    /// Reads a CSV file with a header.
+    /// Reads a CSV file with a header; a torn row (a killed sweep's last
+    /// line) is skipped.
     pub fn read(path: &Path) -> Result<Table> {
+        Table::read_rows(path, false)
+    }
+
+    /// Reads a CSV file samara writes whole (in one atomic replace: the
+    /// landings and paths of an ensemble): a row with another number of
+    /// fields than the header is refused, naming its line, since the file
+    /// was not left so by samara.
+    pub fn read_whole(path: &Path) -> Result<Table> {
+        Table::read_rows(path, true)
+    }
+
+    /// Refuses a cell of the columns `names` that is neither empty (a
+    /// missing value) nor a finite number within `±limit`, naming its line
+    /// and column: what samara writes is never `NaN`, `inf` or `1e308`.
+    pub fn check_numbers(&self, path: &Path, names: &[&str], limit: f64) -> Result<()> {
+        for name in names {
+            let Some(c) = self.col(name) else {
+                return Err(Error::Request(format!(
+                    "{}: no column `{name}`",
+                    path.display()
+                )));
+            };
+            for (i, r) in self.rows.iter().enumerate() {
+                let cell = r[c].trim();
+                if cell.is_empty() {
+                    continue;
+                }
+                let ok = cell
+                    .parse::<f64>()
+                    .is_ok_and(|v| v.is_finite() && v.abs() <= limit);
+                if !ok {
+                    return Err(Error::Request(format!(
+                        "{}: row {} (line {}), column `{name}`: `{}` is not a finite number \
+                         within ±{limit:e}, so the file is not as samara wrote it",
+                        path.display(),
+                        i + 1,
+                        i + 2,
+                        crate::error::abbreviate(cell)
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn read_rows(path: &Path, whole: bool) -> Result<Table> {
         let mut rdr = csv::ReaderBuilder::new()
             .flexible(true)
             .from_reader(BoundedLines::open(path)?);
@@ -147,6 +194,17 @@ impl Table {
                 Ok(r) if r.len() == header.len() => {
                     rows.push(r.iter().map(str::to_string).collect())
                 }
+                Ok(r) if whole => {
+                    return Err(Error::Request(format!(
+                        "{}: line {} has {} of the header's {} fields: the file is torn or not \
+                         as samara wrote it",
+                        path.display(),
+                        r.position().map_or(rows.len() + 2, |p| p.line() as usize),
+                        r.len(),
+                        header.len()
+                    )))
+                }
+                Err(e) if whole => return Err(Error::Request(format!("{}: {e}", path.display()))),
                 // A truncated last line of a killed sweep: skip it.
                 _ => continue,
             }
@@ -240,7 +298,8 @@ pub struct Columns {
 }
 
 impl Columns {
-    /// Reads `path` (a header, then rows; truncated rows are skipped).
+    /// Reads `path` (a header, then rows, all of its width: a torn row or
+    /// a cell that is neither empty nor a finite number is refused).
     pub fn read_decimated(path: &Path, max_rows: usize) -> Result<Columns> {
         Columns::read(path, max_rows, None)
     }
@@ -363,11 +422,18 @@ impl Columns {
         // rows, off by at most a truncated last line.
         let rows = {
             use std::io::Read;
-            let mut f = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+            // Through the line-length check, so that one endless line stops
+            // the count at the limit, not at its end.
+            let mut f = BoundedLines::open(path)?;
             let mut buf = vec![0u8; 1 << 16];
             let (mut lines, mut last) = (0usize, b'\n');
             loop {
-                let n = f.read(&mut buf).map_err(|e| Error::io(path, e))?;
+                let n = f.read(&mut buf).map_err(|e| match e.kind() {
+                    std::io::ErrorKind::InvalidData => {
+                        Error::Request(format!("{}: {e}", path.display()))
+                    }
+                    _ => Error::io(path, e),
+                })?;
                 if n == 0 {
                     break;
                 }
@@ -378,11 +444,25 @@ impl Columns {
         };
         let stride = stride_for(rows, max_rows);
         let mut cols = vec![Vec::with_capacity(rows / stride + 2); pick.len()];
-        let parse = |v: &[u8]| {
+        // An empty cell is a missing value (NaN); any other cell must be a
+        // finite number, as samara writes them.
+        let parse = |v: &[u8], line: u64, col: usize| -> Result<f64> {
+            if v.is_empty() {
+                return Ok(f64::NAN);
+            }
             std::str::from_utf8(v)
                 .ok()
-                .and_then(|t| t.parse::<f64>().ok())
-                .unwrap_or(f64::NAN)
+                .and_then(|t| t.trim().parse::<f64>().ok())
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    Error::Request(format!(
+                        "{}: line {line}: {} = {} is not a finite number, so the file is not as \
+                         samara wrote it",
+                        path.display(),
+                        header[col],
+                        crate::error::abbreviate(&String::from_utf8_lossy(v))
+                    ))
+                })
         };
         let mut rdr = open()?;
         // Two records, swapped after each row, so the last row can be added
@@ -390,14 +470,22 @@ impl Columns {
         let (mut rec, mut prev) = (csv::ByteRecord::new(), csv::ByteRecord::new());
         let mut prev_skipped = false;
         let mut i = 0usize;
+        let line_of = |r: &csv::ByteRecord| r.position().map_or(0, |p| p.line());
         while rdr.read_byte_record(&mut rec).map_err(bad)? {
             if rec.len() != width {
-                continue;
+                // samara writes these files whole: a torn row is damage.
+                return Err(Error::Request(format!(
+                    "{}: line {} has {} of the header's {width} fields: the file is torn or not \
+                     as samara wrote it",
+                    path.display(),
+                    line_of(&rec),
+                    rec.len()
+                )));
             }
             let keep = i.is_multiple_of(stride);
             if keep {
                 for (c, &j) in cols.iter_mut().zip(&pick) {
-                    c.push(parse(&rec[j]));
+                    c.push(parse(&rec[j], line_of(&rec), j)?);
                 }
             }
             prev_skipped = !keep;
@@ -407,7 +495,7 @@ impl Columns {
         // The last row is always kept.
         if prev_skipped {
             for (c, &j) in cols.iter_mut().zip(&pick) {
-                c.push(parse(&prev[j]));
+                c.push(parse(&prev[j], line_of(&prev), j)?);
             }
         }
         Ok(Columns {
@@ -506,7 +594,24 @@ mod tests {
         for i in 0..1001 {
             text += &format!("{i},{}\n", 2 * i);
         }
-        text += "10"; // a truncated last line (one cell short) is skipped
+        // A torn last line (one cell short) is refused, naming its line:
+        // samara writes a time series whole (issue 38, item 12).
+        std::fs::write(&path, format!("{text}10")).unwrap();
+        let e = Columns::read_decimated(&path, 5000)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("line 1003 has 1 of the header's 2 fields"),
+            "{e}"
+        );
+        std::fs::write(&path, format!("{text}10,NaN\n")).unwrap();
+        let e = Columns::read_decimated(&path, 5000)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("line 1003: x = NaN is not a finite number"),
+            "{e}"
+        );
         std::fs::write(&path, &text).unwrap();
         let all = Columns::read_decimated(&path, 5000).unwrap();
         assert_eq!(all.col("t").unwrap().len(), 1001);

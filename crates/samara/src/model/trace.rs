@@ -17,6 +17,81 @@ pub const MAX_PIXELS: u64 = 120_000_000;
 
 pub use crate::plane::{outline_from_csv, MAX_CSV_BYTES};
 
+/// Most decoded bytes of an image: the `image` crate's own default limit.
+pub const DECODE_LIMIT_BYTES: u64 = 512 * 1024 * 1024;
+
+/// Most pixels a JPEG can hold per byte of its file: an 8 × 8 block of one
+/// grey level takes at least two bits of entropy-coded data (its DC
+/// difference and the end of block, each at least one bit of a Huffman
+/// code), so no JPEG holds more than 256 pixels a byte, colour or grey.
+pub const JPEG_PIXELS_PER_BYTE: u64 = 256;
+
+/// Whether `bytes` are a whole JPEG: its marker segments walked from the
+/// start of image to the end-of-image marker (`FF D9`), the entropy-coded
+/// data after each start of scan skipped up to the next marker (inside it
+/// `FF` is followed by `00` or a restart marker `D0`–`D7`). A file that
+/// stops before its end-of-image marker was cut short.
+pub fn jpeg_is_whole(bytes: &[u8]) -> std::result::Result<(), String> {
+    let early =
+        || Err("the JPEG ends early (no end-of-image marker): the file is cut short".into());
+    if bytes.len() < 4 || bytes[0] != 0xFF || bytes[1] != 0xD8 {
+        return Err("not a JPEG image (no start-of-image marker)".into());
+    }
+    let mut i = 2usize;
+    loop {
+        // The next marker: 0xFF (fill bytes allowed), then its code.
+        if i < bytes.len() && bytes[i] != 0xFF {
+            return Err(format!(
+                "a JPEG marker was expected at byte {i}: the file is damaged"
+            ));
+        }
+        while i < bytes.len() && bytes[i] == 0xFF {
+            i += 1;
+        }
+        let Some(&code) = bytes.get(i) else {
+            return early();
+        };
+        i += 1;
+        match code {
+            0xD9 => return Ok(()),
+            // Markers without a length: restart markers, TEM.
+            0xD0..=0xD7 | 0x01 => continue,
+            _ => {}
+        }
+        let Some(len) = bytes
+            .get(i..i + 2)
+            .map(|b| u16::from_be_bytes([b[0], b[1]]) as usize)
+        else {
+            return early();
+        };
+        if len < 2 {
+            return Err(format!(
+                "a JPEG segment at byte {i} has length {len}: the file is damaged"
+            ));
+        }
+        i += len;
+        if i > bytes.len() {
+            return early();
+        }
+        if code == 0xDA {
+            // Entropy-coded data up to the next marker that is not a
+            // stuffed byte or a restart.
+            loop {
+                match bytes.get(i) {
+                    None => return early(),
+                    Some(0xFF) => match bytes.get(i + 1) {
+                        None => return early(),
+                        Some(0x00) | Some(0xD0..=0xD7) => i += 2,
+                        Some(0xFF) => i += 1,
+                        Some(_) => break,
+                    },
+                    Some(_) => i += 1,
+                }
+            }
+        }
+    }
+}
+
 /// The scale of an image.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ImageScale {
@@ -81,12 +156,36 @@ pub fn outline_from_image(
             "{name}: {w} x {h} pixels, more than {MAX_PIXELS}; scale the image down"
         )));
     }
-    let img = image::ImageReader::open(path)
+    let reader = image::ImageReader::open(path)
         .map_err(|e| Error::io(path, e))?
         .with_guessed_format()
-        .map_err(|e| Error::io(path, e))?
+        .map_err(|e| Error::io(path, e))?;
+    if reader.format() == Some(image::ImageFormat::Jpeg) {
+        // A JPEG decoder fills the part of a truncated file it never got
+        // with grey, which would be traced as seed; and a JPEG's header can
+        // claim any size. Both are checked before decoding.
+        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        jpeg_is_whole(&bytes).map_err(|why| Error::Request(format!("{name}: {why}")))?;
+        let most = JPEG_PIXELS_PER_BYTE * bytes.len() as u64;
+        if w as u64 * h as u64 > most {
+            return Err(Error::Request(format!(
+                "{name}: its header claims {w} x {h} pixels, more than a JPEG of {} bytes can \
+                 hold (at most {JPEG_PIXELS_PER_BYTE} pixels a byte): the file is damaged",
+                bytes.len()
+            )));
+        }
+    }
+    let img = reader
         .decode()
-        .map_err(|e| Error::Request(format!("{name}: not a PNG or JPEG image ({e})")))?
+        .map_err(|e| match e {
+            image::ImageError::Limits(_) => Error::Request(format!(
+                "{name}: {w} x {h} pixels is too large to decode: samara decodes at most \
+                 {} MB of pixels (a 16-bit RGBA image takes 8 bytes a pixel, 8-bit grey one); \
+                 save it as 8-bit grey or scale it down",
+                DECODE_LIMIT_BYTES / 1_000_000
+            )),
+            other => Error::Request(format!("{name}: not a PNG or JPEG image ({other})")),
+        })?
         .to_luma8();
     trace_gray(&name, &img, scale, flip_span, flip_chord)
 }
@@ -204,9 +303,18 @@ pub fn trace_gray(
             "the largest region has only {largest} pixels: no seed found"
         )));
     }
+    // A region that reaches the image's edge is cut by it: its traced
+    // edge there is the frame, not the seed's outline.
+    let [bx0, bx1, by0, by1] = boxes[best];
+    if bx0 == 0 || by0 == 0 || bx1 == w - 1 || by1 == h - 1 {
+        return Err(bad(
+            "the seed touches the image's edge: the photograph must show all of it, with \
+             background on every side"
+                .into(),
+        ));
+    }
     // The region alone, cropped to its box with a margin of one pixel:
     // the moments and the contour look at nothing else.
-    let [bx0, bx1, by0, by1] = boxes[best];
     let (cw, ch) = ((bx1 - bx0 + 3) as usize, (by1 - by0 + 3) as usize);
     let mut region = vec![false; cw * ch];
     for (k, &(y, x0, x1)) in runs.iter().enumerate() {

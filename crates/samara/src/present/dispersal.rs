@@ -3,24 +3,123 @@
 //! with the fitted and the predicted kernels.
 
 use super::*;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::studies::kernels::{lognormal_ln_pdf, two_dt_ln_pdf, wald_ln_pdf};
 use crate::table::Table;
 use plotters::coord::Shift;
 use std::path::Path;
 
-fn record(dir: &Path) -> Result<serde_json::Value> {
-    read_json(&dir.join("dispersal.json"))
+/// No coordinate of a landing or a path samara writes comes near this (in
+/// chords: 10⁷ km for a 1 cm chord); a larger one is damage.
+pub const MAX_COORDINATE: f64 = 1e12;
+
+/// Largest `paths.csv` drawn: samara writes the paths of a few flights,
+/// thinned (a few hundred kB); a larger file is not one of its own.
+const MAX_PATHS_BYTES: u64 = 20_000_000;
+
+/// What a dispersal folder holds, read with the checks a run folder's
+/// files get: its summary, the landing points `(x, y, time)` of the flights
+/// that landed, and the kept flight paths `(x, y, z)`.
+#[derive(Debug, Clone)]
+pub struct Ensemble {
+    /// `dispersal.json`.
+    pub summary: serde_json::Value,
+    /// The rows of `landings.csv` (flights).
+    pub flights: usize,
+    /// `(x, y, time)` of every flight that landed.
+    pub points: Vec<[f64; 3]>,
+    /// The paths of `paths.csv`, by flight.
+    pub paths: Vec<Vec<[f64; 3]>>,
+}
+
+/// Reads a dispersal folder: `dispersal.json`, `landings.csv` (whole, every
+/// number finite and within [`MAX_COORDINATE`], as many flights and
+/// landings as the summary says) and `paths.csv` when present (whole,
+/// finite, each flight one of the ensemble's). A missing, torn or corrupt
+/// file is refused, naming it.
+pub fn read_ensemble(dir: &Path) -> Result<Ensemble> {
+    let summary = read_json(&dir.join("dispersal.json"))?;
+    let path = dir.join("landings.csv");
+    if !path.is_file() {
+        return Err(Error::Request(format!(
+            "{}: a dispersal folder without landings.csv beside its dispersal.json: not a \
+             complete ensemble (run its command again)",
+            dir.display()
+        )));
+    }
+    let t = Table::read_whole(&path)?;
+    t.check_numbers(&path, &["x", "y", "distance", "time"], MAX_COORDINATE)?;
+    let landed_col = t
+        .col("landed")
+        .ok_or_else(|| Error::Request(format!("{}: no column `landed`", path.display())))?;
+    let mut points = Vec::new();
+    for r in 0..t.rows.len() {
+        if t.rows[r][landed_col] != "true" {
+            continue;
+        }
+        match (t.num(r, "x"), t.num(r, "y"), t.num(r, "time")) {
+            (Some(x), Some(y), Some(time)) => points.push([x, y, time]),
+            _ => {
+                return Err(Error::Request(format!(
+                    "{}: row {} landed but has no x, y or time: the file is not as samara wrote it",
+                    path.display(),
+                    r + 1
+                )))
+            }
+        }
+    }
+    let said = |k: &str| summary[k].as_u64().map(|n| n as usize);
+    if said("flights") != Some(t.rows.len()) || said("landed") != Some(points.len()) {
+        return Err(Error::Request(format!(
+            "{}: landings.csv holds {} flights ({} landed), but dispersal.json says {} ({} \
+             landed): the folder's files do not belong together (run its command again)",
+            dir.display(),
+            t.rows.len(),
+            points.len(),
+            summary["flights"],
+            summary["landed"]
+        )));
+    }
+    let mut paths: Vec<Vec<[f64; 3]>> = Vec::new();
+    let paths_csv = dir.join("paths.csv");
+    let small =
+        std::fs::metadata(&paths_csv).is_ok_and(|m| m.is_file() && m.len() <= MAX_PATHS_BYTES);
+    if small {
+        let p = Table::read_whole(&paths_csv)?;
+        p.check_numbers(&paths_csv, &["flight", "t", "x", "y", "z"], MAX_COORDINATE)?;
+        for i in 0..p.rows.len() {
+            let k = p.num(i, "flight").unwrap_or(f64::NAN);
+            if !(k >= 0.0 && k.fract() == 0.0 && (k as usize) < t.rows.len()) {
+                return Err(Error::Request(format!(
+                    "{}: row {}: flight `{}` is not one of the ensemble's {} flights",
+                    paths_csv.display(),
+                    i + 1,
+                    p.text(i, "flight").unwrap_or(""),
+                    t.rows.len()
+                )));
+            }
+            let k = k as usize;
+            if paths.len() <= k {
+                paths.resize(k + 1, Vec::new());
+            }
+            if let (Some(x), Some(y), Some(z)) = (p.num(i, "x"), p.num(i, "y"), p.num(i, "z")) {
+                paths[k].push([x, y, z]);
+            }
+        }
+    }
+    Ok(Ensemble {
+        summary,
+        flights: t.rows.len(),
+        points,
+        paths,
+    })
 }
 
 /// Both figures of a dispersal folder.
 pub fn dispersal_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
-    let v = record(dir)?;
-    let t = Table::read(&dir.join("landings.csv"))?;
-    let pts: Vec<(f64, f64, f64)> = (0..t.rows.len())
-        .filter(|&r| t.text(r, "landed") == Some("true"))
-        .filter_map(|r| Some((t.num(r, "x")?, t.num(r, "y")?, t.num(r, "time")?)))
-        .collect();
+    let e = read_ensemble(dir)?;
+    let v = e.summary;
+    let pts: Vec<(f64, f64, f64)> = e.points.iter().map(|p| (p[0], p[1], p[2])).collect();
     let figs = vec![landings_figure(dir, &v, &pts)?, kernel_figure(dir, &v)?];
     write_index(dir, &figs)?;
     Ok(figs)

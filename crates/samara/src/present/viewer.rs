@@ -348,39 +348,22 @@ pub fn run_page(dir: &Path) -> Result<RunPage> {
     })
 }
 
-/// The page's data for a dispersal folder.
+/// The page's data for a dispersal folder (read and checked by
+/// [`crate::present::dispersal::read_ensemble`]).
 pub fn dispersal_data(dir: &Path) -> Result<Value> {
-    let summary = crate::present::read_json(&dir.join("dispersal.json"))?;
-    let h = summary["release_height"].as_f64().unwrap_or(0.0);
-    let t = crate::table::Table::read(&dir.join("landings.csv"))?;
-    let mut points = Vec::new();
+    let e = crate::present::dispersal::read_ensemble(dir)?;
+    let h = e.summary["release_height"].as_f64().unwrap_or(0.0);
     let (mut t_min, mut t_max, mut r_max) = (f64::INFINITY, f64::NEG_INFINITY, 1.0f64);
-    for i in 0..t.rows.len() {
-        if let (Some(x), Some(y), Some(time)) = (t.num(i, "x"), t.num(i, "y"), t.num(i, "time")) {
-            t_min = t_min.min(time);
-            t_max = t_max.max(time);
-            r_max = r_max.max(x.hypot(y));
-            points.push([num(x, false), num(y, false), num(time, false)]);
-        }
+    let mut points = Vec::new();
+    for &[x, y, time] in &e.points {
+        t_min = t_min.min(time);
+        t_max = t_max.max(time);
+        r_max = r_max.max(x.hypot(y));
+        points.push([num(x, false), num(y, false), num(time, false)]);
     }
-    let mut paths: Vec<Vec<[f64; 3]>> = Vec::new();
-    // samara writes the paths of a few flights, thinned (a few hundred kB):
-    // a larger file is not one of its own and is not drawn.
-    let paths_csv = dir.join("paths.csv");
-    let small = std::fs::metadata(&paths_csv).is_ok_and(|m| m.is_file() && m.len() <= 20_000_000);
-    if let Some(Ok(p)) = small.then(|| crate::table::Table::read(&paths_csv)) {
-        for i in 0..p.rows.len() {
-            let k = p.num(i, "flight").unwrap_or(0.0) as usize;
-            if paths.len() <= k {
-                paths.resize(k + 1, Vec::new());
-            }
-            if let (Some(x), Some(y), Some(z)) = (p.num(i, "x"), p.num(i, "y"), p.num(i, "z")) {
-                paths[k].push([x, y, z]);
-            }
-        }
-    }
+    let paths = e.paths;
     Ok(json!({
-        "title": format!("dispersal: {} flights from {h} c", t.rows.len()),
+        "title": format!("dispersal: {} flights from {h} c", e.flights),
         "geometry": Value::Null,
         "frames": Value::Null,
         "units": Value::Null,

@@ -187,6 +187,25 @@ pub struct Kernels {
     pub two_dt: Fit,
 }
 
+/// Landing distances below this share of the release height are the
+/// integration's round-off, not dispersal: a symmetric seed in still air
+/// lands on its release point, and its computed distance is a sum of
+/// rounding errors (about 2e-9 c from 100 c, growing like the height times
+/// the number of steps). They count as landing on the release point.
+pub const ROUND_OFF_SHARE: f64 = 1e-8;
+
+/// The distances of `r` farther from the release point than round-off
+/// (see [`ROUND_OFF_SHARE`]) for a release `height` above the ground.
+pub fn away_from_release(r: &[f64], height: f64) -> Vec<f64> {
+    let floor = ROUND_OFF_SHARE
+        * if height.is_finite() {
+            height.max(1.0)
+        } else {
+            1.0
+        };
+    r.iter().copied().filter(|x| *x > floor).collect()
+}
+
 /// Fits WALD, lognormal and 2Dt to positive distances, or says why none
 /// can be: a kernel has a spread, and fewer than two distinct distances
 /// (one flight; still air, where every seed lands on the same spot) or a
@@ -196,7 +215,8 @@ pub fn fit_kernels(r: &[f64]) -> std::result::Result<Kernels, String> {
     let hi = r.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     if r.len() < 2 {
         return Err(format!(
-            "no kernel fitted: it needs two or more distinct distances, and {} landed away from the release point",
+            "no kernel fitted: it needs two or more distinct distances, and {} landed away from the release point \
+             (farther than the integration's round-off, 1e-8 of the release height)",
             r.len()
         ));
     }

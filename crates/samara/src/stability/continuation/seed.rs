@@ -401,26 +401,10 @@ pub fn branch_summary(
             serde_json::Value::Object(m)
         })
         .collect();
-    // Stability along the branch as intervals of the parameter, in branch
-    // order. The intervals meet: each begins where the one before ended (at
-    // the fold or Hopf point between them), so every part of the branch has
-    // a verdict, however far apart its computed points are.
-    let mut segments = Vec::new();
-    let mut start = 0;
-    let mut from = branch.points.first().map_or(f64::NAN, |p| p.p);
-    for i in 1..=branch.points.len() {
-        let stable = |k: usize| branch.points[k].unstable == 0;
-        if i == branch.points.len() || stable(i) != stable(start) {
-            let to = branch.points[i - 1].p;
-            segments.push(serde_json::json!({
-                "stable": stable(start),
-                "from": from,
-                "to": to,
-            }));
-            start = i;
-            from = to;
-        }
-    }
+    let segments: Vec<serde_json::Value> = stability_segments(&branch.points)
+        .into_iter()
+        .map(|(stable, from, to)| serde_json::json!({"stable": stable, "from": from, "to": to}))
+        .collect();
     serde_json::json!({
         "command": command,
         "parameter": name,
@@ -431,6 +415,44 @@ pub fn branch_summary(
         "stability_segments": segments,
         "wall_s": wall_s,
     })
+}
+
+/// Stability along a branch as intervals of the parameter, in branch order:
+/// `(stable, from, to)`. The intervals meet: each begins where the one
+/// before ended, so every part of the branch has a verdict however far apart
+/// its computed points are. Where the verdict changes next to a located
+/// bifurcation (fold, Hopf or branch point) the interval ends exactly there,
+/// whichever side of it the located point's own verdict fell on; a change
+/// with no located point between ends at the last point of the old verdict.
+pub fn stability_segments(points: &[super::BranchPoint]) -> Vec<(bool, f64, f64)> {
+    let special = |k: usize| {
+        matches!(
+            points[k].kind,
+            PointKind::Fold | PointKind::Hopf | PointKind::BranchPoint
+        )
+    };
+    let stable = |k: usize| points[k].unstable == 0;
+    let mut segments = Vec::new();
+    let Some(first) = points.first() else {
+        return segments;
+    };
+    let mut from = first.p;
+    let mut verdict = stable(0);
+    for i in 1..points.len() {
+        if stable(i) == verdict {
+            continue;
+        }
+        let at = if special(i) {
+            points[i].p
+        } else {
+            points[i - 1].p
+        };
+        segments.push((verdict, from, at));
+        from = at;
+        verdict = stable(i);
+    }
+    segments.push((verdict, from, points[points.len() - 1].p));
+    segments
 }
 
 /// The inertia homotopy of a case: from its imposed inertia (`s = 0`) to

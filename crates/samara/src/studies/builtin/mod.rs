@@ -117,6 +117,19 @@ impl Study {
     }
 }
 
+/// The first line of a study's summary: the study and the case it flew
+/// (a named seed by its name, otherwise the preset it starts from).
+pub fn header(study: Study, base: &Config) -> String {
+    match &base.name {
+        Some(name) => format!("samara study {} (seed {name})", study.name()),
+        None => format!(
+            "samara study {} (base preset {})",
+            study.name(),
+            base.preset
+        ),
+    }
+}
+
 /// What a study produced.
 #[derive(Debug, Clone)]
 pub struct StudyReport {
@@ -157,6 +170,9 @@ pub fn run_with(
     command: &str,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<StudyReport> {
+    // The base case is a seed before any of its variants is flown: a study
+    // of an invalid base would fill its tables with invalid rows.
+    Seed::from_config(base)?;
     let mut report = run_inner(study, base, dir, opts, sim, command, progress)?;
     if let Some(sh) = opts.shard {
         // A shard holds a slice of the points: no summary of it would be true.
@@ -175,12 +191,7 @@ pub fn run_with(
     }
     for o in &report.sweeps {
         let path = o.dir.join("summary.txt");
-        let text = format!(
-            "samara study {} (base preset {})\n{}",
-            study.name(),
-            base.preset,
-            report.text
-        );
+        let text = format!("{}\n{}", header(study, base), report.text);
         crate::folder::write_file(&path, text)?;
     }
     Ok(report)

@@ -81,6 +81,11 @@ pub fn measured_targets(name: &str) -> Result<(String, Vec<Target>)> {
     Ok((label(m), t))
 }
 
+/// The smallest `sigma` a target may have, as a share of its value: the
+/// steady solver converges the equilibrium to about 1e-10, so a narrower
+/// uncertainty would weigh its round-off as data.
+pub const SIGMA_RESOLUTION: f64 = 1e-9;
+
 /// Reads targets from a CSV with the columns `quantity,value,sigma`.
 pub fn targets_from_csv(path: &std::path::Path) -> Result<Vec<Target>> {
     let name = path.display();
@@ -128,6 +133,23 @@ pub fn targets_from_csv(path: &std::path::Path) -> Result<Vec<Target>> {
         let num = |k: usize| rec.get(k).and_then(|c| c.parse::<f64>().ok());
         let value = num(iv).filter(|v| v.is_finite());
         let sigma = num(is).filter(|s| s.is_finite() && *s > 0.0);
+        if let Some(v) = value {
+            if let Some(why) = q.implausible(v) {
+                return Err(Error::Request(format!(
+                    "{name}: line {line}: {} = {}: {why}",
+                    q.name(),
+                    crate::table::fmt_f64(v)
+                )));
+            }
+            if let Some(s) = sigma.filter(|s| *s < SIGMA_RESOLUTION * v.abs()) {
+                return Err(Error::Request(format!(
+                    "{name}: line {line}: sigma = {} is below {SIGMA_RESOLUTION:e} of the value, \
+                     finer than the steady solver resolves the model: give the measurement's \
+                     own uncertainty",
+                    crate::table::fmt_f64(s)
+                )));
+            }
+        }
         match (value, sigma) {
             (Some(value), Some(sigma)) => out.push(Target {
                 quantity: q,
@@ -320,9 +342,16 @@ pub fn fit(base: &Config, keys: &[String], targets: &[Target]) -> Result<Fit> {
         .iter()
         .map(|k| {
             base.get_number(k).ok_or_else(|| {
-                Error::Request(format!(
-                    "--free {k}: not a number in this configuration (set it first, e.g. --set {k}=...)"
-                ))
+                // A key the configuration does not have is named as such;
+                // only an unset optional key is worth setting first.
+                match base.with_number(k, 1.0) {
+                    Err(Error::Config(m)) if m.contains("unknown key") => {
+                        Error::Request(format!("--free {m}"))
+                    }
+                    _ => Error::Request(format!(
+                        "--free {k}: not a number in this configuration (set it first, e.g. --set {k}=...)"
+                    )),
+                }
             })
         })
         .collect::<Result<_>>()?;
@@ -369,6 +398,22 @@ pub fn fit(base: &Config, keys: &[String], targets: &[Target]) -> Result<Fit> {
     })?;
     let j = levenberg_marquardt::LeastSquaresProblem::jacobian(&problem)
         .ok_or_else(|| Error::Numerical("the Jacobian at the fit could not be computed".into()))?;
+    // A key that moves none of the fitted quantities cannot be fitted:
+    // named, rather than left to a singular matrix.
+    for (k, key) in keys.iter().enumerate() {
+        let scale = j.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        if (0..j.nrows()).all(|i| j[(i, k)].abs() <= 1e-12 * scale.max(f64::MIN_POSITIVE)) {
+            return Err(Error::Request(format!(
+                "--free {key}: changes none of the measured quantities ({}) of this case, so the \
+                 measurements cannot fix it; free another key",
+                targets
+                    .iter()
+                    .map(|t| t.quantity.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+    }
     let jtj = j.transpose() * &j;
     let cov = jtj.clone().try_inverse().ok_or_else(|| {
         Error::Numerical(

@@ -85,6 +85,32 @@ pub enum Quantity {
     WdOmega,
 }
 
+impl Quantity {
+    /// Why a measured value of this quantity cannot be one of a seed's, in
+    /// the units of MODEL §1 (`None` when it can be): a descent speed is
+    /// positive, angles lie within ±180°, and no seed descends or spins a
+    /// thousand times its scale (the thesis seed: `w_d` 2.8, `Ω` 1.4).
+    pub fn implausible(self, v: f64) -> Option<&'static str> {
+        const MOST: f64 = 1e3;
+        match self {
+            Quantity::WD if v <= 0.0 => Some("a descent speed is positive (downward)"),
+            Quantity::RGyration if v < 0.0 => Some("a radius is not negative"),
+            Quantity::BetaDeg | Quantity::ThetaDeg if v.abs() > 180.0 => {
+                Some("an angle lies within -180..180 deg")
+            }
+            Quantity::WdOmega if v.abs() > MOST * MOST => {
+                Some("beyond any seed's (at most 1e6 in the units of MODEL §1)")
+            }
+            Quantity::WD | Quantity::Omega | Quantity::Lambda | Quantity::RGyration
+                if v.abs() > MOST =>
+            {
+                Some("beyond any seed's (at most 1000 in the units of MODEL §1)")
+            }
+            _ => None,
+        }
+    }
+}
+
 /// The quantities by name, as the command line writes them.
 pub const QUANTITY_NAMES: &[(&str, Quantity)] = &[
     ("w_d", Quantity::WD),

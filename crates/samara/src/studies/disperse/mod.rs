@@ -94,6 +94,26 @@ impl Vary {
         })
     }
 
+    /// A value the draws stay below but for one in a billion or so: the
+    /// top of a uniform range, six standard deviations above a normal
+    /// mean, `exp(μ + 6σ)` of a lognormal.
+    pub fn practical_max(&self) -> f64 {
+        match self.draw {
+            Draw::Normal(m, s) => m + 6.0 * s,
+            Draw::Uniform(_, b) => b,
+            Draw::LogNormal(m, s) => (m + 6.0 * s).exp(),
+        }
+    }
+
+    /// The distribution as it was written (`uniform(20,200)`).
+    pub fn spec(&self) -> String {
+        match self.draw {
+            Draw::Normal(m, s) => format!("normal({},{})", fmt_f64(m), fmt_f64(s)),
+            Draw::Uniform(a, b) => format!("uniform({},{})", fmt_f64(a), fmt_f64(b)),
+            Draw::LogNormal(m, s) => format!("lognormal({},{})", fmt_f64(m), fmt_f64(s)),
+        }
+    }
+
     fn sample(&self, rng: &mut ChaCha8Rng) -> f64 {
         match self.draw {
             Draw::Normal(m, s) => Normal::new(m, s).expect("checked").sample(rng),
@@ -138,13 +158,32 @@ impl Disperse {
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.wind.seed);
         rng.set_stream(1 << 40);
         let vals: Vec<f64> = self.varies.iter().map(|v| v.sample(&mut rng)).collect();
-        let sets: Vec<String> = self
-            .varies
-            .iter()
-            .zip(&vals)
-            .map(|(v, x)| format!("{}={}", v.key, fmt_f64(*x)))
-            .collect();
-        Ok((cfg.with_overrides(&sets)?, vals))
+        let flight = cfg.wind.seed;
+        let mut drawn = cfg.clone();
+        // One key at a time, so that a draw the case cannot take is named
+        // with its key, its value and its flight.
+        for (v, x) in self.varies.iter().zip(&vals) {
+            let said = |why: String| {
+                Error::Request(format!(
+                    "--vary {}={}: flight {flight} drew {} = {}: {why}",
+                    v.key,
+                    v.spec(),
+                    v.key,
+                    if x.is_finite() {
+                        fmt_f64(*x)
+                    } else {
+                        x.to_string()
+                    }
+                ))
+            };
+            if !x.is_finite() {
+                return Err(said("not a finite number".into()));
+            }
+            drawn = drawn
+                .with_overrides(&[format!("{}={}", v.key, fmt_f64(*x))])
+                .map_err(|e| said(e.to_string()))?;
+        }
+        Ok((drawn, vals))
     }
 
     fn flight(&self, cfg: &Config) -> Result<Vec<String>> {
@@ -293,7 +332,7 @@ pub fn particle_twin(cfg: &Config, f: f64, n: usize) -> Option<ParticleCompariso
         return None;
     }
     r.sort_by(f64::total_cmp);
-    let positive: Vec<f64> = r.iter().copied().filter(|x| *x > 0.0).collect();
+    let positive = away_from_release(&r, h);
     Some(ParticleComparison {
         landed: r.len(),
         mean: r.iter().sum::<f64>() / r.len() as f64,
@@ -390,6 +429,12 @@ impl Ensemble {
             .collect::<Result<Vec<_>>>()?;
         let keys: Vec<&str> = varies.iter().map(|v| v.key.as_str()).collect();
         crate::config::check_distinct("--vary", &keys, "drawn quantity of the ensemble")?;
+        for k in &keys {
+            cfg.check_continuous(k).map_err(|e| match e {
+                Error::Request(m) => Error::Request(format!("--vary {m}")),
+                other => other,
+            })?;
+        }
         let h = cfg.release_height().ok_or_else(|| {
             Error::invalid(
                 "release.height",
@@ -407,7 +452,25 @@ impl Ensemble {
                 "--beyond {b}: must be a distance >= 0"
             )));
         }
-        let t_end_raised_from = cfg.room_to_land()?;
+        // A drawn release height: room to land from the highest draw.
+        let highest = varies
+            .iter()
+            .filter(|v| v.key == "release.height")
+            .map(Vary::practical_max)
+            .fold(h, f64::max);
+        let t_end_raised_from = if highest > h {
+            let mut top = cfg.with_number("release.height", highest)?;
+            let raised = top.room_to_land().map_err(|e| {
+                Error::Request(format!(
+                    "--vary release.height reaches about {} c: {e}",
+                    fmt_f64(highest)
+                ))
+            })?;
+            cfg.integrator.t_end = top.integrator.t_end;
+            raised
+        } else {
+            cfg.room_to_land()?
+        };
         let (flown, accuracy_sets) = self.accuracy.apply(&cfg)?;
         let reference = own_values(&cfg, &accuracy_sets);
         let cfg = flown;

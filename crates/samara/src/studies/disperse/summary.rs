@@ -211,7 +211,7 @@ pub fn summarize(
     let n = l.flights;
     let h = cfg.release_height().unwrap_or(f64::NAN);
     let not_auto = l.not_autorotating;
-    let positive: Vec<f64> = r.iter().copied().filter(|x| *x > 0.0).collect();
+    let positive = away_from_release(&r, h);
     let fits = fit_kernels(&positive);
     let wind = Wind::from_config(&cfg.wind);
     let predicted = match (settling, &wind.turbulence) {
