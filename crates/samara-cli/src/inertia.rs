@@ -82,11 +82,11 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
             s,
             "rotor: {} wing(s), dihedral {} deg{} (MODEL §14): the nut once, the rest of the seed once per wing",
             rotor.wings,
-            samara::table::fmt_f64(rotor.dihedral.to_degrees()),
+            samara::table::fmt_sig(rotor.dihedral.to_degrees(), 12),
             match (rotor.fold(), rotor.hinges.len()) {
                 (Some(f), _) => format!(
                     ", folded by {} deg at y = {} c",
-                    samara::table::fmt_f64(f.angle.to_degrees()),
+                    samara::table::fmt_sig(f.angle.to_degrees(), 12),
                     samara::table::fmt_f64(f.y)
                 ),
                 (None, 0) => String::new(),

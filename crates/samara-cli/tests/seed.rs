@@ -463,3 +463,89 @@ fn an_outline_with_a_byte_order_mark_is_read_and_image_flags_are_refused() {
         assert!(!out.exists());
     }
 }
+
+/// Issue 38, item 18: sizes no seed has are named where they come from. An
+/// outline in metres read as mm (×1e6 here) or scaled by 1e300, a mass of
+/// 1e308 mg, a scale of 1e300 or 1e-300 mm per pixel all blamed "a density
+/// or size under [geometry] or [mass]" or "encloses no area" before.
+#[test]
+fn sizes_no_seed_has_are_named_at_their_source() {
+    let root = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(example("sycamore-a.csv")).unwrap();
+    let scaled = |k: f64| {
+        let mut out = String::from("x_mm,y_mm\n");
+        for l in text
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .skip(1)
+            .filter(|l| !l.trim().is_empty())
+        {
+            let v: Vec<f64> = l.split(',').map(|c| c.trim().parse().unwrap()).collect();
+            out += &format!("{:e},{:e}\n", v[0] * k, v[1] * k);
+        }
+        let p = root.path().join(format!("x{k:e}.csv"));
+        std::fs::write(&p, out).unwrap();
+        p
+    };
+    let (m6, m300) = (scaled(1e6), scaled(1e300));
+    let plain = example("sycamore-a.csv");
+    let img = example("rendered-seed.png");
+    let masses: Vec<&str> = MASSES.to_vec();
+    let with_mass = |m: &str| {
+        let mut v = masses.clone();
+        v[1] = m;
+        v.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            ["--outline", s(&m6)]
+                .iter()
+                .map(|a| a.to_string())
+                .chain(with_mass("232"))
+                .collect(),
+            "measured.outline_mm = 44700000.0 mm long",
+        ),
+        (
+            ["--outline", s(&m300)]
+                .iter()
+                .map(|a| a.to_string())
+                .chain(with_mass("232"))
+                .collect(),
+            "far outside any seed",
+        ),
+        (
+            ["--outline", s(&plain)]
+                .iter()
+                .map(|a| a.to_string())
+                .chain(with_mass("1e308"))
+                .collect(),
+            "measured.mass_mg = 1e308",
+        ),
+        (
+            ["--image", s(&img), "--mm-per-pixel", "1e300"]
+                .iter()
+                .map(|a| a.to_string())
+                .chain(with_mass("232"))
+                .collect(),
+            "at 1e300 mm per pixel the seed would be",
+        ),
+        (
+            ["--image", s(&img), "--mm-per-pixel", "1e-300"]
+                .iter()
+                .map(|a| a.to_string())
+                .chain(with_mass("232"))
+                .collect(),
+            "at 1e-300 mm per pixel the seed would be",
+        ),
+    ];
+    let out = root.path().join("o");
+    for (flags, want) in cases {
+        let mut a: Vec<&str> = vec!["seed"];
+        a.extend(flags.iter().map(String::as_str));
+        a.extend(["--out", s(&out)]);
+        let (code, _, err) = samara(&a);
+        assert_eq!(code, 2, "{a:?}: {err}");
+        assert!(err.contains(want), "{want}: {err}");
+        assert!(!out.exists());
+    }
+}

@@ -472,3 +472,60 @@ fn drawn_values_are_named_and_drawn_heights_have_room_to_land() {
     );
     assert!(stdout.contains("to 3 H = 600.0"), "{stdout}");
 }
+
+/// Item 17: physical keys are bounded (a chord of 1e-300 m flew and printed
+/// a spin of hundreds of digits), a stability margin too (a 301-digit
+/// margin was printed), and a derived angle prints the digits it merits
+/// ("folded by 29.999999999999996 deg").
+#[test]
+fn numbers_without_bounds_are_refused_and_angles_print_plainly() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("o");
+    for (args, want) in [
+        (
+            vec!["run", "--set", "units.chord_m=1e-300"],
+            "units.chord_m = 1e-300: must lie in 0.00001..=100 m",
+        ),
+        (
+            vec!["run", "--set", "units.fluid_density=1e9"],
+            "units.fluid_density",
+        ),
+        (vec!["steady", "--set", "units.g=0"], "units.g = 0"),
+        // Item 18: the key the user set is named, not `initial.state`.
+        (
+            vec!["run", "--set", "initial.omega0=1e6"],
+            "initial.omega0 = the spin is beyond any flight",
+        ),
+        (
+            vec![
+                "optimize",
+                "--vary",
+                "geometry.rod.dx=0:0.3",
+                "--stability-margin",
+                "1e300",
+            ],
+            "--stability-margin 1e300: must lie in 0..=1000",
+        ),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--out", s(&out)]);
+        if args[0] == "steady" {
+            a.truncate(a.len() - 2);
+        }
+        let (code, _, err) = samara(&a);
+        assert_eq!(code, 2, "{a:?}: {err}");
+        assert!(err.contains(want), "{want}: {err}");
+        assert!(!out.exists());
+    }
+    let (code, text, err) = samara(&[
+        "inertia",
+        "--preset",
+        "thesis-geometry",
+        "--set",
+        "rotor.wings=2",
+        "--set",
+        "rotor.fold_deg=30",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("folded by 30.0 deg"), "{text}");
+}

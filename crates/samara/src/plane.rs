@@ -134,6 +134,18 @@ pub fn validate(
     {
         return Err(bad(format!("{}: the point is not finite", line(i))));
     }
+    // Beyond this the products of the checks below overflow; no outline of
+    // a seed reaches it, whatever its origin.
+    const FAR: f64 = 1e12;
+    if let Some(i) = p.iter().position(|q| q[0].abs() > FAR || q[1].abs() > FAR) {
+        return Err(bad(format!(
+            "{}: ({:e}, {:e}) lies beyond {FAR:e} of the origin, far outside any seed: check \
+             the outline's units",
+            line(i),
+            p[i][0],
+            p[i][1]
+        )));
+    }
     if p.len() > 1 && p[0] == p[p.len() - 1] {
         p.pop();
     }
@@ -478,6 +490,11 @@ pub fn largest_chord(p: &[[f64; 2]]) -> (f64, f64) {
     }
     best
 }
+
+/// The lengths a seed's outline may have, nut end to tip [mm]: a tenth of
+/// a millimetre to ten metres (seeds are 5–150 mm; a small rotor blade is
+/// inside). Outside, the outline's units or scale are wrong.
+pub const SEED_LENGTH_MM: (f64, f64) = (0.1, 1e4);
 
 /// Largest outline CSV accepted [bytes].
 pub const MAX_CSV_BYTES: u64 = 10_000_000;

@@ -48,6 +48,19 @@ pub fn push_shortest(out: &mut String, buf: &mut zmij::Buffer, x: f64) {
     }
 }
 
+/// `x` rounded to `digits` significant digits and written shortest: a
+/// derived value (an angle turned from radians) without the round-off of
+/// its last digits (`29.999999999999996` prints `30.0`).
+pub fn fmt_sig(x: f64, digits: usize) -> String {
+    if !x.is_finite() || x == 0.0 {
+        return fmt_f64(x);
+    }
+    let rounded: f64 = format!("{:.*e}", digits.saturating_sub(1), x)
+        .parse()
+        .unwrap_or(x);
+    fmt_f64(rounded)
+}
+
 /// `v`, or 0 when it prints as zero at `decimals` places: a value zero to
 /// rounding (a symmetric rotor's sideways speed) prints as 0, not -0.
 pub fn zero_at(v: f64, decimals: i32) -> f64 {
@@ -531,6 +544,9 @@ mod tests {
             assert_eq!(fmt_f64(x), text);
         }
         assert_eq!(fmt_f64(f64::NAN), "");
+        assert_eq!(fmt_sig(30f64.to_radians().to_degrees(), 12), "30.0");
+        assert_eq!(fmt_sig(-0.1234567890123456, 12), "-0.123456789012");
+        assert_eq!(fmt_sig(2.5e-7, 12), "2.5e-7");
         let check = |x: f64| {
             let t = fmt_f64(x);
             assert!(!t.contains('+'), "{t}");

@@ -245,6 +245,16 @@ impl Config {
         if p.iter().any(|q| !q[0].is_finite() || !q[1].is_finite()) {
             return None;
         }
+        // An outline of no seed's length: its own check names it.
+        let (y0, y1) = p
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
+                (a.min(q[1]), b.max(q[1]))
+            });
+        let (lo, hi) = crate::plane::SEED_LENGTH_MM;
+        if !(lo..=hi).contains(&(y1 - y0)) {
+            return None;
+        }
         let (c, _) = crate::plane::largest_chord(&p);
         (c.is_finite() && c > 0.0).then_some(c * 1e-3)
     }

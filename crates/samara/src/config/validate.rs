@@ -47,6 +47,27 @@ fn positive(key: &str, v: f64) -> Result<()> {
     }
 }
 
+/// The range of `units.chord_m` [m]: a 10 µm chord to a 100 m blade.
+pub const UNITS_CHORD_M: (f64, f64) = (1e-5, 100.0);
+/// The range of `units.g` [m/s²]: a small moon's to a thousand metres a
+/// second squared (Earth 9.81).
+pub const UNITS_G: (f64, f64) = (0.01, 1000.0);
+/// The range of `units.fluid_density` [kg/m³]: thin air high up to
+/// mercury (13 530) and beyond.
+pub const UNITS_FLUID_DENSITY: (f64, f64) = (1e-4, 3e4);
+
+fn within(key: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<()> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            key,
+            v,
+            format!("must lie in {lo}..={hi} {unit} (the range samara flies)"),
+        ))
+    }
+}
+
 fn non_negative(key: &str, v: f64) -> Result<()> {
     if v.is_finite() && v >= 0.0 {
         Ok(())
@@ -135,9 +156,17 @@ impl AnalysisConfig {
 impl UnitsConfig {
     /// Checks every `[units]` key.
     pub fn validate(&self) -> Result<()> {
-        positive("units.chord_m", self.chord_m)?;
-        positive("units.g", self.g)?;
-        positive("units.fluid_density", self.fluid_density)
+        // Bounds generous beyond any seed or small rotor, so that a typo
+        // (a chord of 1e-300 m) is refused instead of flown into numbers
+        // of hundreds of digits.
+        within("units.chord_m", self.chord_m, UNITS_CHORD_M, "m")?;
+        within("units.g", self.g, UNITS_G, "m/s²")?;
+        within(
+            "units.fluid_density",
+            self.fluid_density,
+            UNITS_FLUID_DENSITY,
+            "kg/m³",
+        )
     }
 }
 

@@ -142,8 +142,14 @@ fn initial_state(cfg: &Config, member: u64) -> Result<State> {
         state0.q = crate::model::wind::random_attitude(cfg.wind.seed, member);
     }
     if let Some(why) = unbounded(&state0, 0.0) {
+        // Name the key the user set: the full state, or the initial spin.
+        let key = if cfg.initial.state.is_some() {
+            "initial.state"
+        } else {
+            "initial.omega0"
+        };
         return Err(Error::invalid(
-            "initial.state",
+            key,
             why.replace("grew without bound", "is beyond any flight"),
             format!(
                 "a seed starts within |u| <= {MAX_SPEED}, |omega| <= {MAX_RATE} [non-dimensional]"

@@ -128,6 +128,10 @@ fn middle_at(p: &[[f64; 2]], y: f64) -> Option<f64> {
     (lo <= hi).then_some(0.5 * (lo + hi))
 }
 
+/// The heaviest seed accepted [mg]: a tonne, far beyond any seed or small
+/// rotor (a maple seed is 30–250 mg).
+pub const MAX_MASS_MG: f64 = 1e9;
+
 impl Specimen {
     /// Resolves and checks the measurements. The outline is in the seed's
     /// own frame (`y` along the span towards the tip, `x` from the leading
@@ -142,6 +146,13 @@ impl Specimen {
         }
         positive("scale", m.scale)?;
         positive("mass_mg", m.mass_mg)?;
+        if m.mass_mg > MAX_MASS_MG {
+            return Err(bad(
+                "mass_mg",
+                m.mass_mg,
+                format!("at most {MAX_MASS_MG:e} mg (a tonne); check the units (mg)"),
+            ));
+        }
         positive("nut_length_mm", m.nut_length_mm)?;
         positive("nut_width_mm", m.nut_width_mm)?;
         positive("nut_thickness_mm", m.nut_thickness_mm)?;
@@ -177,6 +188,17 @@ impl Specimen {
         let y_end = mm.iter().map(|q| q[1]).fold(f64::INFINITY, f64::min);
         let y_top = mm.iter().map(|q| q[1]).fold(f64::NEG_INFINITY, f64::max);
         let length_mm = y_top - y_end;
+        let (lo, hi) = crate::plane::SEED_LENGTH_MM;
+        if !(lo..=hi).contains(&length_mm) {
+            return Err(bad(
+                "outline_mm",
+                format!("{} mm long", crate::table::fmt_sig(length_mm, 6)),
+                format!(
+                    "a seed's length (nut end to tip) must lie in {lo}..={hi} mm: check the \
+                     outline's units, measured.scale, or the image's scale"
+                ),
+            ));
+        }
         let (nl, nw, nt) = (
             k * m.nut_length_mm,
             k * m.nut_width_mm,

@@ -413,6 +413,16 @@ pub fn trace_gray(
             "the scale must be a finite number > 0, not {mm_per_px}"
         )));
     }
+    let length = (y1 - y0) * mm_per_px;
+    let (lo, hi) = plane::SEED_LENGTH_MM;
+    if !(lo..=hi).contains(&length) {
+        return Err(bad(format!(
+            "at {} mm per pixel the seed would be {} mm long, outside the {lo}..={hi} mm of \
+             any seed: check --mm-per-pixel or --length-mm",
+            crate::table::fmt_sig(mm_per_px, 6),
+            crate::table::fmt_sig(length, 6)
+        )));
+    }
     let outline: Vec<[f64; 2]> = seed_frame
         .iter()
         .map(|q| [q[0] * mm_per_px, (q[1] - y0) * mm_per_px])

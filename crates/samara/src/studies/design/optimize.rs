@@ -52,9 +52,18 @@ impl Design {
                 "nothing to vary: give at least one --vary KEY=LO:HI".into(),
             ));
         }
-        if !(margin.is_finite() && margin >= 0.0) {
+        // Eigenvalues are of order one in the units of MODEL §1 (the
+        // thesis seed's least damped: -0.05): a margin beyond 1000 asks for
+        // a damping no seed has.
+        if !(margin.is_finite() && (0.0..=1000.0).contains(&margin)) {
             return Err(Error::Request(format!(
-                "--stability-margin {margin}: must be >= 0"
+                "--stability-margin {}: must lie in 0..=1000 (eigenvalues are of order 1 in the \
+                 units of MODEL §1)",
+                if margin.is_finite() {
+                    crate::table::fmt_f64(margin)
+                } else {
+                    margin.to_string()
+                }
             )));
         }
         let keys: Vec<&str> = vary.iter().map(|b| b.key.as_str()).collect();
