@@ -266,7 +266,8 @@ fn ensembles_that_cannot_land_say_why_naming_the_input() {
     let dir = tempfile::tempdir().unwrap();
     for (i, (set, want)) in [
         ("integrator.dt=1", "all 3 flights diverged"),
-        ("initial.omega0=1e6", "invalid: initial.state"),
+        // The key the user set (issue 38, item 18: `initial.state` before).
+        ("initial.omega0=1e6", "invalid: initial.omega0"),
     ]
     .into_iter()
     .enumerate()

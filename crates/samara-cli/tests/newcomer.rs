@@ -216,3 +216,85 @@ fn a_key_given_twice_to_optimize_or_fit_is_refused() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--free aero.cm: given twice"), "{err}");
 }
+
+/// Issue 40, bug 1: a run's `config.toml` repeats the run from any folder.
+/// A polar table given relative to the working directory was written as
+/// it was given (`polar.csv`) and could not be read back from beside the
+/// run (`R/polar.csv: cannot read`); it is held as an absolute path. (A
+/// seed's long outline, `outline.csv` beside `seed.toml`, is read relative
+/// to that file: tests/seed.rs.)
+#[test]
+fn a_runs_configuration_replays_from_any_folder() {
+    let root = tempfile::tempdir().unwrap();
+    let work = root.path().join("work");
+    std::fs::create_dir(&work).unwrap();
+    // A flat plate over [0, 90] deg (folded to the circle by samara).
+    let mut polar = String::from("alpha_deg,cl,cd\n");
+    for a in 0..=90 {
+        let r = (a as f64).to_radians();
+        polar += &format!(
+            "{a},{},{}\n",
+            2.0 * r.sin() * r.cos(),
+            2.0 * r.sin() * r.sin()
+        );
+    }
+    std::fs::write(work.join("polar.csv"), polar).unwrap();
+    let bin = env!("CARGO_BIN_EXE_samara");
+    let run_in = |dir: &std::path::Path, args: &[&str]| {
+        let o = std::process::Command::new(bin)
+            .args(args)
+            .current_dir(dir)
+            .output()
+            .unwrap();
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let common = ["--set", "integrator.t_end=2", "--no-plots", "--quiet"];
+    let mut first = vec![
+        "run",
+        "--set",
+        "aero.polar=table",
+        "--set",
+        "aero.table=polar.csv",
+    ];
+    first.extend(common);
+    first.extend(["--out", "R"]);
+    let (code, err) = run_in(&work, &first);
+    assert_eq!(code, Some(0), "{err}");
+    let elsewhere = root.path().join("elsewhere");
+    std::fs::create_dir(&elsewhere).unwrap();
+    let cfg = work.join("R/config.toml");
+    let out = root.path().join("R2");
+    let mut again = vec!["run", "--config", cfg.to_str().unwrap()];
+    again.extend(common);
+    again.extend(["--out", out.to_str().unwrap()]);
+    let (code, err) = run_in(&elsewhere, &again);
+    assert_eq!(code, Some(0), "{err}");
+    let a = std::fs::read_to_string(work.join("R/timeseries.csv")).unwrap();
+    let b = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    assert_eq!(a, b, "the replay flies the same flight");
+}
+
+/// Issue 40, bug 2: `fluid.density_ratio` set for a measured seed was
+/// silently ignored (its ratio follows from the weighings and
+/// `units.fluid_density`); it is refused, naming the key that is used.
+#[test]
+fn a_density_ratio_for_a_measured_seed_is_refused_naming_the_key_used() {
+    let seed = common::example_seed("sycamore-a.toml");
+    let (code, _, err) = samara(&[
+        "steady",
+        "--config",
+        seed.to_str().unwrap(),
+        "--set",
+        "fluid.density_ratio=1.5",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("fluid.density_ratio = 1.5") && err.contains("units.fluid_density"),
+        "{err}"
+    );
+    let (code, _, err) = samara(&["steady", "--config", seed.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+}

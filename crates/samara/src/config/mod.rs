@@ -422,7 +422,18 @@ pub fn resolve_with(
         }
         None => Config::preset(preset.unwrap_or("thesis"))?.with_overrides(defaults)?,
     };
-    base.with_overrides(sets)
+    let mut cfg = base.with_overrides(sets)?;
+    // A polar table named relative to the working directory is held as an
+    // absolute path, so that the `config.toml` a command writes replays
+    // from any folder (issue 40: a run's own file could not be read back).
+    if let Some(t) = cfg.aero.table.as_mut() {
+        if t.is_relative() {
+            if let Ok(abs) = std::path::absolute(&*t) {
+                *t = abs;
+            }
+        }
+    }
+    Ok(cfg)
 }
 
 /// A TOML document (`label` names it in errors) laid over its preset with

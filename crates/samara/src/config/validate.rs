@@ -267,6 +267,17 @@ impl Config {
             check_case_name(name)?;
         }
         positive("fluid.density_ratio", self.fluid.density_ratio)?;
+        // A measured seed's density ratio follows from its weighings and
+        // the fluid's density; a ratio set for it would be ignored.
+        let default_ratio = crate::config::FluidConfig::default().density_ratio;
+        if self.measured.is_some() && self.fluid.density_ratio != default_ratio {
+            return Err(Error::invalid(
+                "fluid.density_ratio",
+                self.fluid.density_ratio,
+                "a measured seed takes its density ratio from its weighings ([measured]) and \
+                 units.fluid_density; set units.fluid_density (kg/m³) for another fluid",
+            ));
+        }
         self.aero.validate()?;
         self.rotor.validate()?;
         self.initial.validate()?;
