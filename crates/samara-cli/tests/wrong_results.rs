@@ -529,3 +529,31 @@ fn numbers_without_bounds_are_refused_and_angles_print_plainly() {
     assert_eq!(code, 0, "{err}");
     assert!(text.contains("folded by 30.0 deg"), "{text}");
 }
+
+/// Item 18: an image of noise was traced and then blamed on the nut; its
+/// largest region is refused as no seed's silhouette (4πA/P² far below any
+/// seed's).
+#[test]
+fn an_image_of_noise_is_not_taken_for_a_seed() {
+    let root = tempfile::tempdir().unwrap();
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let img = image::GrayImage::from_fn(300, 300, |_, _| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        image::Luma([(state >> 56) as u8])
+    });
+    let path = root.path().join("noise.png");
+    img.save(&path).unwrap();
+    let out = root.path().join("n");
+    let (code, _, err) = seed_from_image(&path, &out);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("not a seed's silhouette"), "{err}");
+    assert!(!out.exists());
+    // The rendered photograph of a seed is still traced.
+    let (code, _, err) = seed_from_image(
+        &common::example_seed("rendered-seed.png"),
+        &root.path().join("r"),
+    );
+    assert_eq!(code, 0, "{err}");
+}

@@ -17,6 +17,15 @@ pub const MAX_PIXELS: u64 = 120_000_000;
 
 pub use crate::plane::{outline_from_csv, MAX_CSV_BYTES};
 
+/// The least isoperimetric quotient `4πA/P²` of a traced region taken
+/// for a seed (a disc has 1, a maple seed about 0.4, a 50 : 1 strip 0.06
+/// with its pixel staircase; noise far below).
+pub const MIN_COMPACTNESS: f64 = 0.02;
+
+/// The least share of what a traced region's outer edge encloses that its
+/// pixels fill (an opaque seed's silhouette: all of it).
+pub const MIN_SOLIDITY: f64 = 0.7;
+
 /// Most decoded bytes of an image: the `image` crate's own default limit.
 pub const DECODE_LIMIT_BYTES: u64 = 512 * 1024 * 1024;
 
@@ -303,16 +312,7 @@ pub fn trace_gray(
             "the largest region has only {largest} pixels: no seed found"
         )));
     }
-    // A region that reaches the image's edge is cut by it: its traced
-    // edge there is the frame, not the seed's outline.
     let [bx0, bx1, by0, by1] = boxes[best];
-    if bx0 == 0 || by0 == 0 || bx1 == w - 1 || by1 == h - 1 {
-        return Err(bad(
-            "the seed touches the image's edge: the photograph must show all of it, with \
-             background on every side"
-                .into(),
-        ));
-    }
     // The region alone, cropped to its box with a margin of one pixel:
     // the moments and the contour look at nothing else.
     let (cw, ch) = ((bx1 - bx0 + 3) as usize, (by1 - by0 + 3) as usize);
@@ -339,6 +339,40 @@ pub fn trace_gray(
         .map(|q| [q[0] + ox, q[1] + oy])
         .collect();
     let traced_points = boundary.len();
+    // A silhouette is compact: its isoperimetric quotient 4πA/P² is about
+    // 0.4 for a maple seed and above 0.1 for a wing fifty times longer than
+    // wide. The largest region of noise or texture is a ragged cluster far
+    // below; it is refused for what it is, before any later check blames
+    // the nut or the vein.
+    let perimeter: f64 = (0..boundary.len())
+        .map(|i| {
+            let (a, b) = (boundary[i], boundary[(i + 1) % boundary.len()]);
+            (a[0] - b[0]).hypot(a[1] - b[1])
+        })
+        .sum();
+    let quotient = 4.0 * std::f64::consts::PI * largest as f64 / (perimeter * perimeter);
+    // And solid: its pixels fill what its outer edge encloses (a seed's
+    // silhouette 1.0; the largest cluster of noise about half).
+    let solidity = largest as f64 / (0.5 * plane::signed_area2(&boundary).abs());
+    if quotient < MIN_COMPACTNESS || solidity < MIN_SOLIDITY {
+        return Err(bad(format!(
+            "the largest region is not a seed's silhouette: its edge is {:.0} pixels long for \
+             {largest} pixels of area (4πA/P² = {quotient:.3}, a seed's is above 0.1) and they \
+             fill {:.0} % of what its edge encloses, as in noise or a textured background; \
+             photograph the seed on a plain, contrasting background",
+            perimeter,
+            100.0 * solidity
+        )));
+    }
+    // A region that reaches the image's edge is cut by it: its traced
+    // edge there is the frame, not the seed's outline.
+    if bx0 == 0 || by0 == 0 || bx1 == w - 1 || by1 == h - 1 {
+        return Err(bad(
+            "the seed touches the image's edge: the photograph must show all of it, with \
+             background on every side"
+                .into(),
+        ));
+    }
     let simplified = plane::simplify(&boundary, 0.5);
 
     // Principal axes and skews from the region's pixels (image frame).
