@@ -272,23 +272,6 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
     } else {
         base
     };
-    // The robustness study perturbs a measured seed: with no case given it
-    // flies the built-in Sycamore A, and a parametric case the user named is
-    // refused rather than quietly replaced.
-    let base = if study == Study::Robustness && base.measured.is_none() {
-        if args.case.preset.is_some() || args.case.config.is_some() {
-            return Err(samara::error::Error::Request(format!(
-                "the robustness study perturbs a measured seed, and `{}` has no [measured] \
-                 section: give --config SEED.toml of a measured seed (`samara seed` writes \
-                 one), or no preset for the built-in Sycamore A",
-                base.case_name()
-            ))
-            .into());
-        }
-        builtin::robustness_base(&base)?
-    } else {
-        base
-    };
     let opts = options(&args.run)?;
     let dir = args.run.out.clone().unwrap_or_else(|| {
         let suffix = if args.run.steady { "-steady" } else { "" };
