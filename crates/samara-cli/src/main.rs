@@ -167,7 +167,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", samara::folder::public_paths(&format!("{e:#}")));
             ExitCode::from(exit_code(&e))
         }
     }

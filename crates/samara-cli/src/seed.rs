@@ -181,6 +181,66 @@ fn measured_from_flags(args: &SeedArgs) -> samara::Result<Option<(MeasuredConfig
     )))
 }
 
+/// The `[measured]` keys `samara seed` fills from its flags, by flag.
+const FLAG_KEYS: [(&str, &str); 9] = [
+    ("--mass-mg", "mass_mg"),
+    ("--nut-length-mm", "nut_length_mm"),
+    ("--nut-width-mm", "nut_width_mm"),
+    ("--nut-thickness-mm", "nut_thickness_mm"),
+    ("--nut-mass-mg", "nut_mass_mg"),
+    ("--cg-mm", "cg_mm"),
+    ("--vein-diameter-mm", "vein_diameter_mm"),
+    ("--vein-share", "vein_share"),
+    ("--wing-thickness-mm", "wing_thickness_mm"),
+];
+
+/// `e` with each `measured.*` key the flags filled named by the flag the
+/// user typed first (`--outline FILE (measured.outline_mm)`), so that a
+/// message points at the command line rather than at a key of a file not
+/// yet written.
+fn flags_named(e: Error, args: &SeedArgs) -> Error {
+    let source = match (&args.outline, &args.image) {
+        (Some(p), _) => format!("--outline {}", p.display()),
+        (_, Some(p)) => format!("--image {}", p.display()),
+        _ => return e,
+    };
+    let flag_of = |key: &str| -> Option<String> {
+        let leaf = key.strip_prefix("measured.")?;
+        if leaf == "outline_mm" {
+            return Some(source.clone());
+        }
+        FLAG_KEYS
+            .iter()
+            .find(|(_, k)| *k == leaf)
+            .map(|(f, _)| f.to_string())
+    };
+    let in_text = |text: String| {
+        let mut t = text;
+        let keys = std::iter::once("outline_mm").chain(FLAG_KEYS.iter().map(|(_, k)| *k));
+        for leaf in keys {
+            let key = format!("measured.{leaf}");
+            if t.contains(&key) && !t.contains(&format!("({key})")) {
+                let flag = flag_of(&key).expect("a key of the list");
+                t = t.replacen(&key, &format!("{flag} ({key})"), 1);
+            }
+        }
+        t
+    };
+    match e {
+        Error::Invalid { key, value, rule } => match flag_of(&key) {
+            Some(flag) => Error::Invalid {
+                key: format!("{flag} ({key})"),
+                value,
+                rule,
+            },
+            None => Error::Invalid { key, value, rule },
+        },
+        Error::Config(t) => Error::Config(in_text(t)),
+        Error::Request(t) => Error::Request(in_text(t)),
+        other => other,
+    }
+}
+
 /// Most outline points `seed.toml` holds itself; a longer outline is
 /// written to `outline.csv` beside it.
 pub const INLINE_OUTLINE_POINTS: usize = 2000;
@@ -188,7 +248,9 @@ pub const INLINE_OUTLINE_POINTS: usize = 2000;
 /// Runs `samara seed`.
 pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
     let spin = crate::progress::Spinner::new("building the seed", args.quiet);
-    let (cfg, note, doc) = match measured_from_flags(args)? {
+    let from_flags = args.outline.is_some() || args.image.is_some();
+    let named = |e: Error| if from_flags { flags_named(e, args) } else { e };
+    let (cfg, note, doc) = match measured_from_flags(args).map_err(named)? {
         Some((m, stem_note)) => {
             let (stem, note) = stem_note.split_once('\u{0}').unwrap_or((&stem_note, ""));
             let mut t = toml::Table::new();
@@ -197,7 +259,9 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
                 toml::Value::String(args.name.clone().unwrap_or_else(|| stem.to_string())),
             );
             t.insert("measured".into(), toml::Value::try_from(&m)?);
-            let cfg = samara::Config::from_table(&t, None)?.with_overrides(&args.case.sets)?;
+            let cfg = samara::Config::from_table(&t, None)
+                .and_then(|c| c.with_overrides(&args.case.sets))
+                .map_err(named)?;
             (cfg, note.to_string(), t)
         }
         None => {
@@ -220,9 +284,9 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
         }
     };
     // Every check of the seed before anything is written.
-    let seed = samara::Seed::from_config(&cfg)?;
+    let seed = samara::Seed::from_config(&cfg).map_err(named)?;
     let m = cfg.measured.as_ref().expect("a measured seed");
-    let sp = Specimen::new(m)?;
+    let sp = Specimen::new(m).map_err(named)?;
     let units = cfg.units.clone().unwrap_or_default();
     let morph = sp.morphology(units.fluid_density, units.g);
     let dir = args

@@ -217,6 +217,46 @@ fn a_failed_command_leaves_no_new_folder() {
     );
 }
 
+/// Item 18, last part: a write that fails inside the hidden staging folder
+/// (here the file-size limit of a full disk, 1 kB) names the folder the user
+/// asked for, not `.fit.staging-PID`, which is gone when they read it; the
+/// exit status is 1 (the machine's fault) and nothing is left behind.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_failed_write_names_the_folder_asked_for_not_the_staging_folder() {
+    use std::os::unix::process::CommandExt;
+    let root = tempfile::tempdir().unwrap();
+    let x = root.path().join("fit");
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_samara"));
+    cmd.args(["fit", "--quiet", "--no-plots"])
+        .args(common::SUGAR_MAPLE_FIT)
+        .args(["--out", s(&x)]);
+    // SAFETY: only async-signal-safe calls between fork and exec.
+    unsafe {
+        cmd.pre_exec(|| {
+            libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+            let lim = libc::rlimit {
+                rlim_cur: 1000,
+                rlim_max: 1000,
+            };
+            if libc::setrlimit(libc::RLIMIT_FSIZE, &lim) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    let out = cmd.output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains(&format!("{}/fit.json", x.display())),
+        "the file as the user will look for it: {err}"
+    );
+    assert!(!err.contains("staging"), "{err}");
+    let left: Vec<_> = std::fs::read_dir(root.path()).unwrap().flatten().collect();
+    assert!(left.is_empty(), "{left:?}");
+}
+
 /// Item 3: a `--fresh` rerun that fails (every flight diverges) leaves no
 /// summary of the old ensemble beside its new record, and the folder is
 /// then not shown as a complete ensemble.

@@ -265,7 +265,11 @@ fn full_disk_run(plots: bool, limit: libc::rlim_t) {
     let out = cmd.output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "plots {plots}: {err}");
-    assert!(err.contains("timeseries.csv"), "plots {plots}: {err}");
+    assert!(
+        err.contains(&format!("{}/timeseries.csv", d.display())),
+        "the file named in the folder asked for: plots {plots}: {err}"
+    );
+    assert!(!err.contains("staging"), "plots {plots}: {err}");
     assert_eq!(
         snapshot(&d),
         before,

@@ -467,7 +467,8 @@ fn an_outline_with_a_byte_order_mark_is_read_and_image_flags_are_refused() {
 /// Issue 38, item 18: sizes no seed has are named where they come from. An
 /// outline in metres read as mm (×1e6 here) or scaled by 1e300, a mass of
 /// 1e308 mg, a scale of 1e300 or 1e-300 mm per pixel all blamed "a density
-/// or size under [geometry] or [mass]" or "encloses no area" before.
+/// or size under [geometry] or [mass]" or "encloses no area" before; each
+/// is named by the flag the user typed, with the key it fills.
 #[test]
 fn sizes_no_seed_has_are_named_at_their_source() {
     let root = tempfile::tempdir().unwrap();
@@ -503,7 +504,7 @@ fn sizes_no_seed_has_are_named_at_their_source() {
                 .map(|a| a.to_string())
                 .chain(with_mass("232"))
                 .collect(),
-            "measured.outline_mm = 44700000.0 mm long",
+            "x1e6.csv (measured.outline_mm) = 44700000.0 mm long",
         ),
         (
             ["--outline", s(&m300)]
@@ -519,7 +520,7 @@ fn sizes_no_seed_has_are_named_at_their_source() {
                 .map(|a| a.to_string())
                 .chain(with_mass("1e308"))
                 .collect(),
-            "measured.mass_mg = 1e308",
+            "--mass-mg (measured.mass_mg) = 1e308",
         ),
         (
             ["--image", s(&img), "--mm-per-pixel", "1e300"]

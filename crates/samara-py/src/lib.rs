@@ -42,10 +42,11 @@ create_exception!(
 );
 
 fn to_py(e: samara::Error) -> PyErr {
+    let text = samara::folder::public_paths(&e.to_string());
     match &e {
-        samara::Error::Io { .. } => PyOSError::new_err(e.to_string()),
-        e if e.is_input() => ConfigError::new_err(e.to_string()),
-        _ => SamaraError::new_err(e.to_string()),
+        samara::Error::Io { .. } => PyOSError::new_err(text),
+        e if e.is_input() => ConfigError::new_err(text),
+        _ => SamaraError::new_err(text),
     }
 }
 

@@ -217,6 +217,44 @@ impl Drop for AtomicFile {
     }
 }
 
+/// `text` (an error message) with every hidden staging folder named as
+/// the folder it stands for: `out/.fit-a.staging-4121/fit.json` becomes
+/// `out/fit-a/fit.json`, so that a failure while writing names the folder
+/// the user asked for rather than a name they never typed (and which is
+/// gone by the time they read it). The old run's name during a swap
+/// (`….staging-4121.old`) is named the same way.
+pub fn public_paths(text: &str) -> String {
+    const TAG: &str = ".staging-";
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find(TAG) {
+        let (before, after) = rest.split_at(at);
+        let digits = after[TAG.len()..]
+            .find(|c: char| !c.is_ascii_digit())
+            .unwrap_or(after.len() - TAG.len());
+        // The component's start: after the last separator before the tag.
+        let start = before
+            .rfind(|c: char| c == '/' || c == '\\' || c.is_whitespace() || c == '`')
+            .map_or(0, |i| i + 1);
+        let component = &before[start..];
+        if digits == 0 || !component.starts_with('.') || component.len() < 2 {
+            out.push_str(before);
+            out.push_str(TAG);
+            rest = &after[TAG.len()..];
+            continue;
+        }
+        out.push_str(&before[..start]);
+        out.push_str(&component[1..]);
+        let mut tail = &after[TAG.len() + digits..];
+        if let Some(t) = tail.strip_prefix(".old") {
+            tail = t;
+        }
+        rest = tail;
+    }
+    out.push_str(rest);
+    out
+}
+
 /// A run folder being written: everything goes into a hidden staging
 /// folder beside the target, which [`Staged::commit`] swaps into place in
 /// one rename. A run that is killed or fails leaves the target as it was.
@@ -463,6 +501,37 @@ fn same_file(_file: &File, path: &Path) -> bool {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn staging_names_are_reported_as_the_folder_they_stand_for() {
+        let pid = std::process::id();
+        let cases = [
+            (
+                format!("out/.fit-a.staging-{pid}/fit.json: File too large"),
+                "out/fit-a/fit.json: File too large".to_string(),
+            ),
+            (
+                "cannot write `.r.staging-7.old` or /t/.x.y.staging-12".to_string(),
+                "cannot write `r` or /t/x.y".to_string(),
+            ),
+            // Not a staging folder: left alone.
+            (
+                "a.staging-12 and .b.staging-x".to_string(),
+                "a.staging-12 and .b.staging-x".to_string(),
+            ),
+        ];
+        for (text, want) in cases {
+            assert_eq!(public_paths(&text), want, "{text}");
+        }
+        // The name `Staged` really uses is the one recognised.
+        let root = std::env::temp_dir().join(format!("samara-public-{pid}"));
+        let target = root.join("fit-a");
+        let staged = Staged::folder(&target, FolderKind::Fit).unwrap();
+        let shown = public_paths(&staged.dir().join("fit.json").display().to_string());
+        assert_eq!(shown, target.join("fit.json").display().to_string());
+        drop(staged);
+        let _ = std::fs::remove_dir_all(&root);
+    }
+
     use super::*;
 
     #[test]

@@ -310,6 +310,40 @@ pub struct Columns {
     pub stride: usize,
 }
 
+/// Whether `v` is empty or, by its bytes alone, a finite decimal number
+/// as samara writes them (`-12.5`, `3e-7`): an optional sign, digits with
+/// at most one point, an optional exponent of one or two digits. A `false`
+/// is not a refusal, only "parse it to know" (a three-digit exponent may
+/// still be finite); this is the cheap check of the cells a reader skips.
+fn plainly_finite(v: &[u8]) -> bool {
+    let mut i = usize::from(matches!(v.first(), Some(b'-' | b'+')));
+    let (mut digits, mut point) = (0usize, false);
+    while let Some(&b) = v.get(i) {
+        match b {
+            b'0'..=b'9' => digits += 1,
+            b'.' if !point => point = true,
+            _ => break,
+        }
+        i += 1;
+    }
+    if v.is_empty() {
+        return true;
+    }
+    if digits == 0 || digits > 300 {
+        return false;
+    }
+    if i == v.len() {
+        return true;
+    }
+    if !matches!(v[i], b'e' | b'E') {
+        return false;
+    }
+    i += 1;
+    i += usize::from(matches!(v.get(i), Some(b'-' | b'+')));
+    let exp = v.len().saturating_sub(i);
+    (1..=2).contains(&exp) && v[i..].iter().all(u8::is_ascii_digit)
+}
+
 impl Columns {
     /// Reads `path` (a header, then rows, all of its width: a torn row or
     /// a cell that is neither empty nor a finite number is refused).
@@ -457,6 +491,10 @@ impl Columns {
         };
         let stride = stride_for(rows, max_rows);
         let mut cols = vec![Vec::with_capacity(rows / stride + 2); pick.len()];
+        let mut picked = vec![false; width];
+        for &j in &pick {
+            picked[j] = true;
+        }
         // An empty cell is a missing value (NaN); any other cell must be a
         // finite number, as samara writes them.
         let parse = |v: &[u8], line: u64, col: usize| -> Result<f64> {
@@ -501,6 +539,14 @@ impl Columns {
                     c.push(parse(&rec[j], line_of(&rec), j)?);
                 }
             }
+            // Every other cell is checked too (not kept): a damaged cell in
+            // a column or a row the reader skips is damage all the same.
+            for j in 0..width {
+                let read = keep && picked[j];
+                if !read && !plainly_finite(&rec[j]) {
+                    parse(&rec[j], line_of(&rec), j)?;
+                }
+            }
             prev_skipped = !keep;
             std::mem::swap(&mut rec, &mut prev);
             i += 1;
@@ -527,6 +573,27 @@ impl Columns {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_cheap_check_accepts_only_what_parses_to_a_finite_number() {
+        let yes = [
+            "", "0", "-12.5", "+3", "3e-7", "1E+05", ".5", "5.", "-0.0e0", "1e99",
+        ];
+        let no = [
+            "NaN", "inf", "-inf", "abc", "0x10", "1.2.3", "1e400", "1e", "e5", "-", ".", " 1",
+            "1e-", "1.0f", "1e5.0",
+        ];
+        for v in yes {
+            assert!(super::plainly_finite(v.as_bytes()), "{v}");
+            assert!(
+                v.is_empty() || v.parse::<f64>().is_ok_and(f64::is_finite),
+                "{v}"
+            );
+        }
+        for v in no {
+            assert!(!super::plainly_finite(v.as_bytes()), "{v}");
+        }
+    }
+
     use super::*;
 
     #[test]

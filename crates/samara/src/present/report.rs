@@ -630,6 +630,12 @@ pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
     // while the figures are drawn, and written once they are.
     let viewer = dir.join("dispersal.json").exists()
         || (dir.join("summary.json").exists() && dir.join("timeseries.csv").exists());
+    // A run's configuration is checked before any figure is drawn: the
+    // viewer reads it beside the figures, and a refusal found there would
+    // come after they had replaced the folder's old ones.
+    if viewer && !dir.join("dispersal.json").exists() {
+        crate::present::viewer::run_config(dir)?;
+    }
     let (figs, page) = rayon::join(
         || crate::present::plot_dir(dir),
         || viewer.then(|| crate::present::viewer::viewer_page(dir)),

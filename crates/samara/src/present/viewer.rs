@@ -306,8 +306,10 @@ pub fn run_data(dir: &Path) -> Result<Value> {
     Ok(serde_json::to_value(run_page(dir)?).expect("viewer data serialises"))
 }
 
-/// The page's data for a run folder.
-pub fn run_page(dir: &Path) -> Result<RunPage> {
+/// The configuration of the run folder `dir` and its seed, refused
+/// (naming `config.toml`) when the file is missing, not TOML, or not a
+/// configuration samara can fly.
+pub fn run_config(dir: &Path) -> Result<(Config, Seed)> {
     let cfg_path = dir.join("config.toml");
     let text = crate::config::read_input_file(&cfg_path, 1_000_000).map_err(|e| {
         Error::Request(format!(
@@ -318,7 +320,14 @@ pub fn run_page(dir: &Path) -> Result<RunPage> {
     })?;
     let cfg = Config::from_toml_str(&text, None)
         .map_err(|e| Error::Request(format!("{}: {e}", cfg_path.display())))?;
-    let seed = Seed::from_config(&cfg)?;
+    let seed = Seed::from_config(&cfg)
+        .map_err(|e| Error::Request(format!("{}: {e}", cfg_path.display())))?;
+    Ok((cfg, seed))
+}
+
+/// The page's data for a run folder.
+pub fn run_page(dir: &Path) -> Result<RunPage> {
+    let (cfg, seed) = run_config(dir)?;
     let summary = crate::present::read_json(&dir.join("summary.json")).unwrap_or(Value::Null);
     let frames = frames(&dir.join("timeseries.csv"))?;
     // Where the page's first frame is (there is one).
