@@ -311,31 +311,91 @@ fn bad_measurements_exit_2_naming_the_input_and_write_nothing() {
     }
 }
 
+/// Issue 40, item 3: the photograph and the CSV of one outline are one
+/// seed. `rendered-seed.png` is `sycamore-a.csv` drawn at 12 px/mm and
+/// turned by 35° (scripts/render-seed.py); traced, it gave `γ` 4.78° for
+/// the CSV's 1.63° and `θ` −5.21° for −7.11°, because its span axis was
+/// the area's principal axis, 4° off the CSV's leading edge, and the vein
+/// then lay outside the leading edge near the nut. Every reported
+/// quantity now agrees within the pixel size `δ` = 1/12 mm: lengths within
+/// `δ`; the area within `δ` times the perimeter; angles within `δ / L`;
+/// moments (∝ length²) within `2 δ / c` relative; SI speeds, spin and the
+/// steady angles within `δ / c` relative or `δ / L` rad.
 #[test]
 fn the_rendered_photograph_gives_the_seed_of_its_outline() {
     let root = tempfile::tempdir().unwrap();
-    let img = example("rendered-seed.png");
-    let out = root.path().join("img");
-    let mut args = vec![
-        "seed",
-        "--image",
-        s(&img),
-        "--mm-per-pixel",
-        "0.0833333333",
-        "--json",
-    ];
-    args.extend(MASSES);
-    args.extend(["--out", s(&out)]);
-    let (code, text, err) = samara(&args);
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let m = &v["morphology"];
-    // scripts/render-seed.py drew the 514.0 mm² outline at 12 px/mm:
-    // within a few tenths of a pixel along its ~130 mm perimeter.
-    let area = m["outline_area_mm2"].as_f64().unwrap();
-    assert!((area - 514.0).abs() < 0.3 * 130.0 / 12.0, "{area}");
-    let length = m["length_mm"].as_f64().unwrap();
-    assert!((length - 44.7).abs() < 0.6, "{length}");
+    let seed = |input: &[&str], out: &Path| -> serde_json::Value {
+        let mut args = vec!["seed", "--json", "--no-plots"];
+        args.extend(input);
+        args.extend(MASSES);
+        args.extend(["--out", s(out)]);
+        let (code, text, err) = samara(&args);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&text).unwrap()
+    };
+    let (csv, img) = (root.path().join("csv"), root.path().join("img"));
+    let a = seed(&["--outline", s(&example("sycamore-a.csv"))], &csv);
+    let b = seed(
+        &[
+            "--image",
+            s(&example("rendered-seed.png")),
+            "--mm-per-pixel",
+            "0.0833333333",
+        ],
+        &img,
+    );
+    let (ma, mb) = (&a["morphology"], &b["morphology"]);
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+    let delta = 1.0 / 12.0;
+    let (length, chord) = (f(ma, "length_mm"), f(ma, "chord_mm"));
+    let angle = (delta / length).to_degrees();
+    for k in ["length_mm", "chord_mm"] {
+        assert!((f(ma, k) - f(mb, k)).abs() <= delta, "{k}: {ma} {mb}");
+    }
+    for i in 0..2 {
+        let (x, y) = (
+            ma["cg_mm"][i].as_f64().unwrap(),
+            mb["cg_mm"][i].as_f64().unwrap(),
+        );
+        assert!((x - y).abs() <= delta, "cg_mm[{i}]: {x} {y}");
+    }
+    // The outline's perimeter is about 130 mm (scripts/render-seed.py).
+    for k in ["outline_area_mm2", "wing_area_mm2"] {
+        assert!(
+            (f(ma, k) - f(mb, k)).abs() <= 130.0 * delta,
+            "{k}: {ma} {mb}"
+        );
+    }
+    let (ga, gb) = (f(ma, "gamma_deg"), f(mb, "gamma_deg"));
+    assert!(
+        (ga - gb).abs() <= angle,
+        "gamma {ga} {gb} (within {angle} deg)"
+    );
+    for i in 0..3 {
+        let (x, y) = (
+            ma["principal_kg_m2"][i].as_f64().unwrap(),
+            mb["principal_kg_m2"][i].as_f64().unwrap(),
+        );
+        assert!(
+            (x - y).abs() <= 2.0 * delta / chord * x,
+            "principal[{i}]: {x} {y}"
+        );
+    }
+    let steady = |dir: &Path| -> serde_json::Value {
+        let (code, text, err) =
+            samara(&["steady", "--json", "--config", s(&dir.join("seed.toml"))]);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&text).unwrap()
+    };
+    let (sa, sb) = (steady(&csv), steady(&img));
+    for k in ["w_d_m_s", "omega_rad_s"] {
+        let (x, y) = (f(&sa["si"], k), f(&sb["si"], k));
+        assert!((x - y).abs() <= delta / chord * x, "{k}: {x} {y}");
+    }
+    for k in ["theta_deg", "beta_deg"] {
+        let (x, y) = (f(&sa, k), f(&sb, k));
+        assert!((x - y).abs() <= angle, "{k}: {x} {y} (within {angle} deg)");
+    }
 }
 
 /// Issue 38, item 13: a 100 000-point tracing (the documented maximum) was
