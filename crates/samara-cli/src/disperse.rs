@@ -52,8 +52,8 @@ pub struct DisperseArgs {
     /// case keeps the default integrator and strips (a measured seed keeps
     /// its strips), measured to land within 0.028 % (median) of
     /// `reference`, the case's own integrator and strips (by default AB4
-    /// at dt = 0.01 on 100 midpoint strips), at about a fifteenth of the
-    /// cost.
+    /// at dt = 0.01 on 100 midpoint strips), at about a sixteenth of the
+    /// cost (README, "Accuracy and large ensembles").
     #[arg(long, default_value = "fast", value_name = "fast|reference")]
     pub accuracy: String,
     /// Fly only the K-th of N slices of the flights (0 <= K < N) into the

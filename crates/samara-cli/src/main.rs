@@ -100,13 +100,20 @@ enum Command {
     Config {
         #[command(flatten)]
         case: CaseArgs,
+        /// Print the configuration as one JSON document instead of TOML.
+        #[arg(long)]
+        json: bool,
+        /// Accepted as by every command (config shows no progress).
+        #[arg(long)]
+        quiet: bool,
     },
 }
 
 /// How a case is described: preset, then file, then overrides.
 #[derive(Args, Clone, Default)]
 pub struct CaseArgs {
-    /// Built-in preset to start from: thesis (default), thesis-geometry or
+    /// Built-in preset to start from: thesis (the default; thesis-geometry
+    /// for a measured seed, whose inertia is its own), thesis-geometry or
     /// samara-plus (exact inertia with the optional physics of MODEL §11).
     #[arg(long, value_name = "NAME")]
     pub preset: Option<String>,
@@ -126,6 +133,9 @@ impl CaseArgs {
         let cfg =
             samara::config::resolve(self.preset.as_deref(), self.config.as_deref(), &self.sets)?;
         let seed = samara::Seed::from_config(&cfg)?;
+        if let Some(note) = seed.dense_fluid_note() {
+            eprintln!("note: {note}");
+        }
         Ok((cfg, seed))
     }
 }
@@ -159,10 +169,19 @@ fn main() -> ExitCode {
         Command::Inertia { case, json, .. } => inertia::run(&case, json),
         Command::Seed(args) => seed::seed(&args),
         Command::Plot { dir, quiet, json } => plot(&dir, quiet, json),
-        Command::Config { case } => case
-            .resolve()
-            .map(|(c, _)| print!("{}", c.to_toml_string()))
-            .map_err(anyhow::Error::from),
+        Command::Config { case, json, .. } => {
+            case.resolve()
+                .map_err(anyhow::Error::from)
+                .and_then(|(c, _)| {
+                    if json {
+                        let t: toml::Table = c.to_toml_string().parse()?;
+                        println!("{}", serde_json::to_string_pretty(&t)?);
+                    } else {
+                        print!("{}", c.to_toml_string());
+                    }
+                    Ok(())
+                })
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -238,6 +257,9 @@ pub fn count(n: usize, noun: &str) -> String {
 
 /// 2 for the user's input, 1 for everything else.
 fn exit_code(e: &anyhow::Error) -> u8 {
+    if e.downcast_ref::<run::Diverged>().is_some() {
+        return 3;
+    }
     match e.downcast_ref::<samara::Error>() {
         Some(se) if se.is_input() => 2,
         Some(_) => 1,

@@ -96,13 +96,28 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         }
     }
     if report.outcome == Outcome::Diverged {
-        eprintln!(
-            "warning: the run diverged: {}",
-            report.reason.as_deref().unwrap_or("non-finite state")
-        );
+        return Err(Diverged(format!(
+            "the run diverged: {}; what it computed is in {} (exit status 3)",
+            report.reason.as_deref().unwrap_or("non-finite state"),
+            dir.display()
+        ))
+        .into());
     }
     Ok(())
 }
+
+/// A run that diverged: its folder is written (outcome `diverged`), and
+/// the command exits with status 3 so that a script notices.
+#[derive(Debug)]
+pub struct Diverged(pub String);
+
+impl std::fmt::Display for Diverged {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Diverged {}
 
 /// Picks one row of a comparison.
 type Pick = fn(&samara::flight::output::Comparison) -> Option<&samara::flight::output::Compare>;

@@ -253,11 +253,22 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
     let (cfg, note, doc) = match measured_from_flags(args).map_err(named)? {
         Some((m, stem_note)) => {
             let (stem, note) = stem_note.split_once('\u{0}').unwrap_or((&stem_note, ""));
+            if let Some(c) = &args.case.config {
+                return Err(Error::Request(format!(
+                    "--config {} with --outline or --image: give the seed one way, by its \
+                     measurements on the command line or by the [measured] section of a file",
+                    c.display()
+                ))
+                .into());
+            }
             let mut t = toml::Table::new();
             t.insert(
                 "name".into(),
                 toml::Value::String(args.name.clone().unwrap_or_else(|| stem.to_string())),
             );
+            if let Some(p) = &args.case.preset {
+                t.insert("preset".into(), toml::Value::String(p.clone()));
+            }
             t.insert("measured".into(), toml::Value::try_from(&m)?);
             let cfg = samara::Config::from_table(&t, None)
                 .and_then(|c| c.with_overrides(&args.case.sets))

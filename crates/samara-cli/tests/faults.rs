@@ -449,7 +449,7 @@ fn divergence_at_a_large_step_is_diverged_with_no_nan_anywhere_in_the_folder() {
         "--set",
         "integrator.dt=30",
     ]);
-    assert_eq!(code, 0, "{err}");
+    assert_eq!(code, 3, "diverged: {err}");
     assert!(out.contains("outcome: diverged"), "{out}");
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).unwrap()).unwrap();

@@ -298,3 +298,117 @@ fn a_density_ratio_for_a_measured_seed_is_refused_naming_the_key_used() {
     let (code, _, err) = samara(&["steady", "--config", seed.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
 }
+
+/// Issue 40, item 8: liquids said plainly. A seed lighter than the fluid
+/// rises, and samara says so (exit 2, naming the key) instead of
+/// integrating: a ratio below 1 on the parametric seed, a fluid denser
+/// than Sycamore A's mean 1100 kg/m³ (its `samara seed` line) on the
+/// measured one. Between 1 and 10 the fluid's left-out added mass is
+/// named (MODEL §15.5: "important below ~10"); at the default 300 nothing
+/// is said.
+#[test]
+fn a_seed_lighter_than_the_fluid_is_refused_and_a_dense_fluid_named() {
+    let (code, _, err) = samara(&["steady", "--set", "fluid.density_ratio=0.8"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("fluid.density_ratio = 0.8") && err.contains("rises"),
+        "{err}"
+    );
+    let sycamore = common::example_seed("sycamore-a.toml");
+    let cfg = sycamore.to_str().unwrap();
+    let (code, _, err) = samara(&[
+        "steady",
+        "--config",
+        cfg,
+        "--set",
+        "units.fluid_density=1200",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("units.fluid_density = 1200") && err.contains("rises"),
+        "{err}"
+    );
+    // Just denser than the seed's mean in the other direction: it sinks,
+    // slowly, and the note is given.
+    let (code, _, err) = samara(&[
+        "steady",
+        "--config",
+        cfg,
+        "--set",
+        "units.fluid_density=1000",
+    ]);
+    assert!(
+        err.contains("note: ") && err.contains("added mass"),
+        "{code}: {err}"
+    );
+    let (_, _, err) = samara(&["steady", "--set", "fluid.density_ratio=5"]);
+    // The mean density of the thesis seed (nut, rod and lamina) is not
+    // its lamina's: 5.43 times the fluid's at a ratio of 5.
+    assert!(err.contains("only 5.43 times as dense"), "{err}");
+    let (code, _, err) = samara(&["steady"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("note:"), "{err}");
+}
+
+/// Issue 40, item 6: smaller mismatches. `samara config` takes `--json`
+/// and `--quiet` as every command does (its JSON is the TOML it prints);
+/// `disperse --help` quotes the README's "sixteenth"; `--preset` says a
+/// measured seed starts from thesis-geometry, and `samara seed` honours
+/// the preset it is given, refusing `thesis` (whose tabulated moments are
+/// the thesis seed's, which made Sycamore A's γ −6.75°) and a `--config`
+/// beside the measurement flags (ignored before).
+#[test]
+fn config_takes_json_and_help_texts_and_seed_presets_say_what_is_done() {
+    let (code, json, err) = samara(&["config", "--json", "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let (_, toml_text, _) = samara(&["config"]);
+    let t: toml::Table = toml_text.parse().unwrap();
+    assert_eq!(v, serde_json::to_value(&t).unwrap());
+    let (_, help, _) = samara(&["disperse", "--help"]);
+    assert!(help.contains("a sixteenth of the"), "{help}");
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")).unwrap();
+    assert!(readme.contains("at a sixteenth of the cost"));
+    let (_, help, _) = samara(&["seed", "--help"]);
+    assert!(
+        help.contains("thesis-geometry for a measured seed"),
+        "{help}"
+    );
+    let csv = common::example_seed("sycamore-a.csv");
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("s");
+    let seed = |extra: &[&str]| {
+        let mut a = vec!["seed", "--no-plots", "--outline", csv.to_str().unwrap()];
+        a.extend(common::SYCAMORE_MASSES);
+        a.extend(extra);
+        a.extend(["--out", out.to_str().unwrap()]);
+        samara(&a)
+    };
+    let (code, _, err) = seed(&["--preset", "thesis"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("preset = thesis") && err.contains("tabulated"),
+        "{err}"
+    );
+    let rotor = common::example_seed("sycamore-a.toml");
+    let (code, _, err) = seed(&["--config", rotor.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("give the seed one way"), "{err}");
+    assert!(!out.exists());
+    let (code, text, err) = seed(&["--preset", "samara-plus"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("gamma 1.63 deg"), "{text}");
+    let written = std::fs::read_to_string(out.join("seed.toml")).unwrap();
+    assert!(written.contains("preset = \"samara-plus\""), "{written}");
+    // The same refusal for any command given a measured seed and `thesis`.
+    let (code, _, err) = samara(&[
+        "steady",
+        "--preset",
+        "thesis",
+        "--config",
+        rotor.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("preset = thesis"), "{err}");
+}

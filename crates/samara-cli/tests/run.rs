@@ -116,7 +116,7 @@ fn thesis_geometry_is_not_autorotating_with_a_reason() {
 }
 
 #[test]
-fn diverged_run_exits_0_with_a_message_and_no_nan() {
+fn diverged_run_exits_3_with_a_message_its_results_and_no_nan() {
     let dir = tempfile::tempdir().unwrap();
     let (code, out, err) = samara(&[
         "run",
@@ -127,7 +127,9 @@ fn diverged_run_exits_0_with_a_message_and_no_nan() {
         "--json",
         "--no-plots",
     ]);
-    assert_eq!(code, 0, "a completed-but-diverged run is a result");
+    // Issue 40, item 8: a diverged run says so in its exit status too; its
+    // folder is written, the outcome in it.
+    assert_eq!(code, 3, "a diverged run: {err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["outcome"], "diverged");
     assert!(err.contains("diverged"), "{err}");

@@ -278,6 +278,20 @@ impl Config {
                  units.fluid_density; set units.fluid_density (kg/m³) for another fluid",
             ));
         }
+        // The thesis preset imposes the thesis seed's tabulated principal
+        // moments; on a measured seed they would be another seed's.
+        if self.measured.is_some()
+            && self.mass.inertia == crate::config::InertiaSource::Principal
+            && self.mass.principal == crate::config::MassConfig::default().principal
+        {
+            return Err(Error::invalid(
+                "preset",
+                &self.preset,
+                "imposes the thesis seed's tabulated principal moments (mass.inertia = \
+                 \"principal\"), not this measured seed's own: use preset thesis-geometry (the \
+                 default for a measured seed) or samara-plus, or give [mass.principal] values",
+            ));
+        }
         self.aero.validate()?;
         self.rotor.validate()?;
         self.initial.validate()?;

@@ -10,6 +10,10 @@ use crate::model::mass::{with_rod_mass_fraction, MassProperties};
 use crate::model::specimen::Specimen;
 use nalgebra::{Matrix3, Vector3};
 
+/// Below this mean density ratio (seed over fluid) the fluid's added mass,
+/// which samara leaves out, matters (MODEL §15.5: "important below ~10").
+pub const DENSE_FLUID_RATIO: f64 = 10.0;
+
 /// A seed ready to fly. Nothing in it changes during a simulation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Seed {
@@ -118,7 +122,53 @@ impl Seed {
         };
         let mut seed = Seed::assemble(geometry, mass, aero, rho, cfg.fluid.buoyancy);
         seed.buoyancy_arm = arm;
+        // A seed no denser than the fluid rises: there is no descent to
+        // simulate, and saying so beats integrating one.
+        if seed.buoyancy && seed.net_weight <= 0.0 {
+            let (key, value) = if cfg.measured.is_some() {
+                let u = cfg.units.clone().unwrap_or_default();
+                ("units.fluid_density", u.fluid_density)
+            } else {
+                ("fluid.density_ratio", cfg.fluid.density_ratio)
+            };
+            return Err(Error::invalid(
+                key,
+                value,
+                format!(
+                    "the seed is lighter than the fluid (its mean density is {} of the                      fluid's): buoyancy exceeds its weight and it rises, while samara models a                      descent",
+                    crate::table::fmt_sig(seed.mean_density_ratio(), 4)
+                ),
+            ));
+        }
         Ok(seed)
+    }
+
+    /// The seed's mean density over the fluid's, `ρ m / V` (its mass over
+    /// the fluid's mass in the seed's volume); the configured ratio where
+    /// the volume is not known.
+    pub fn mean_density_ratio(&self) -> f64 {
+        if self.mass.volume > 0.0 {
+            self.dyn_mass / self.mass.volume
+        } else {
+            self.density_ratio
+        }
+    }
+
+    /// What the model leaves out for this seed and fluid, in a sentence,
+    /// or `None`: below a mean density ratio of [`DENSE_FLUID_RATIO`] the
+    /// fluid's added mass (MODEL §15.5, not built) changes transients and
+    /// stability, and the explicit default step may not be stable.
+    pub fn dense_fluid_note(&self) -> Option<String> {
+        let r = self.mean_density_ratio();
+        (r < DENSE_FLUID_RATIO).then(|| {
+            format!(
+                "the seed is only {} times as dense as the fluid: samara leaves out the fluid's \
+                 added mass (docs/MODEL.md §15.5), which at this ratio changes transients and \
+                 stability though no steady state; a time simulation may also need a smaller \
+                 integrator.dt or integrator.method = \"adaptive\"",
+                crate::table::fmt_sig(r, 3)
+            )
+        })
     }
 
     /// Puts the parts together and derives the dynamic constants.

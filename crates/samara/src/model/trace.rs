@@ -673,7 +673,10 @@ mod tests {
         let mut wing: Vec<[f64; 2]> = vec![[-1.0, -5.0], [-1.0, 5.0]];
         for k in 0..=20 {
             let y = 5.0 - 10.0 * k as f64 / 20.0;
-            wing.push([-1.0 + 3.0 * (1.0 - (y / 5.0) * (y / 5.0)).max(0.0).sqrt() + 0.5, y]);
+            wing.push([
+                -1.0 + 3.0 * (1.0 - (y / 5.0) * (y / 5.0)).max(0.0).sqrt() + 0.5,
+                y,
+            ]);
         }
         for turn_deg in [-7.0f64, 0.0, 3.0, 15.0] {
             let (s, c) = turn_deg.to_radians().sin_cos();
@@ -682,7 +685,10 @@ mod tests {
                 .map(|q| [q[0] * c + q[1] * s, -q[0] * s + q[1] * c])
                 .collect();
             let (ux, uy) = super::leading_edge_direction(&turned);
-            assert!((ux - s).abs() < 1e-12 && (uy - c).abs() < 1e-12, "{turn_deg}: {ux} {uy}");
+            assert!(
+                (ux - s).abs() < 1e-12 && (uy - c).abs() < 1e-12,
+                "{turn_deg}: {ux} {uy}"
+            );
         }
         // A leading edge of two straight halves at ±30°: no long straight
         // edge within 20°, so the principal axis stays.

@@ -209,8 +209,9 @@ fn velocities_figure(dir: &Path, data: &RunData, u: &Units) -> Result<FigureInfo
 fn angles_figure(dir: &Path, data: &RunData, u: &Units) -> Result<FigureInfo> {
     let (tf, tl) = u.time;
     // Flight angles.
-    let beta = data.xy("t", tf, "beta_deg", 1.0);
-    let theta = data.xy("t", tf, "theta_deg", 1.0);
+    // Angles wrap at ±180°: the line breaks there.
+    let beta = break_wraps(&data.xy("t", tf, "beta_deg", 1.0), 360.0);
+    let theta = break_wraps(&data.xy("t", tf, "theta_deg", 1.0), 360.0);
     let mut marks = Vec::new();
     if let Some(b) = data.steady("beta_deg") {
         marks.push(("steady beta".to_string(), b));
