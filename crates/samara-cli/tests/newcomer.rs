@@ -412,3 +412,43 @@ fn config_takes_json_and_help_texts_and_seed_presets_say_what_is_done() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("preset = thesis"), "{err}");
 }
+
+/// Issue 40, item 9: a sweep of `measured.scale` named a "slowest
+/// descent" among identical length-free `w_d`. The summary now says the
+/// axis leaves `w_d` as it is and compares in SI, where the exact scaling
+/// of MODEL §13.6 holds: speeds as `sqrt(k)`, so the smallest seed is the
+/// slowest, at `sqrt(0.5)` of the unscaled one's speed.
+#[test]
+fn a_sweep_of_the_seed_scale_compares_descent_in_si() {
+    let root = tempfile::tempdir().unwrap();
+    let out = root.path().join("sw");
+    let cfg = common::example_seed("sycamore-a.toml");
+    let (code, text, err) = samara(&[
+        "sweep",
+        "--quiet",
+        "--no-plots",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--grid",
+        "measured.scale=0.5:2:4",
+        "--set",
+        "integrator.t_end=30",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("at every point"), "{text}");
+    assert!(!text.contains("slowest descent: w_d"), "{text}");
+    assert!(
+        text.contains("slowest descent in SI:") && text.contains("m/s at measured.scale = 0.5"),
+        "{text}"
+    );
+    let mut rdr = csv::Reader::from_path(out.join("results.csv")).unwrap();
+    let h = rdr.headers().unwrap().clone();
+    let col = |n: &str| h.iter().position(|c| c == n).unwrap();
+    let rows: Vec<csv::StringRecord> = rdr.records().map(Result::unwrap).collect();
+    let num = |r: usize, n: &str| rows[r][col(n)].parse::<f64>().unwrap();
+    // Scales 0.5, 1, 1.5, 2.
+    let ratio = num(0, "w_m_s") / num(1, "w_m_s");
+    assert!((ratio - 0.5f64.sqrt()).abs() < 1e-9, "{ratio}");
+}

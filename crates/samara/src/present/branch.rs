@@ -75,6 +75,10 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                 (data.iter().any(|d| d.3 == "fold"), "fold"),
                 (data.iter().any(|d| d.3 == "hopf"), "Hopf"),
                 (data.iter().any(|d| d.3 == "branch_point"), "branch point"),
+                (
+                    data.iter().any(|d| d.1 < y0p || d.1 > y1p),
+                    "off scale (cut at the frame)",
+                ),
             ]
             .into_iter()
             .filter_map(|(shown, l)| shown.then_some(l))
@@ -99,14 +103,27 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                 .map_err(de)?;
             let mut first_s = true;
             let mut first_u = true;
+            // Where the branch leaves the frame: the line stops at the edge
+            // and the point is marked "off scale" (it was drawn squashed
+            // along the edge, as if the branch turned flat).
+            let frame = (x0, x1, y0p, y1p);
+            let mut exits: Vec<(f64, f64)> = Vec::new();
             for w in data.windows(2) {
                 let stable = w[1].2 && w[0].2;
                 let color = if stable { BLUE_ } else { STEADY_COLOR };
+                let (a, b) = ((w[0].0, w[0].1), (w[1].0, w[1].1));
+                let Some(piece) = pieces(&[a, b], frame).into_iter().next() else {
+                    continue;
+                };
+                let (start, end) = (piece[0], piece[piece.len() - 1]);
+                if end != b {
+                    exits.push(end);
+                }
+                if start != a {
+                    exits.push(start);
+                }
                 let series = chart
-                    .draw_series(LineSeries::new(
-                        vec![(w[0].0, w[0].1), (w[1].0, w[1].1)],
-                        color.stroke_width(2),
-                    ))
+                    .draw_series(LineSeries::new(piece, color.stroke_width(2)))
                     .map_err(de)?;
                 if stable && first_s {
                     series.label("stable").legend(|(x, y)| {
@@ -138,6 +155,17 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
                     .label(label)
                     .legend(move |(x, y)| TriangleMarker::new((x + 9, y), 6, color.filled()));
             }
+            if !exits.is_empty() {
+                chart
+                    .draw_series(
+                        exits
+                            .iter()
+                            .map(|&p| Circle::new(p, 5, STEADY_COLOR.stroke_width(2))),
+                    )
+                    .map_err(de)?
+                    .label("off scale (cut at the frame)")
+                    .legend(|(x, y)| Circle::new((x + 9, y), 4, STEADY_COLOR.stroke_width(2)));
+            }
             legend(&mut chart, corner)?;
             let (xr, yr) = chart.plotting_area().get_pixel_range();
             panels.push(Panel::at(
@@ -152,7 +180,7 @@ pub fn branch_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
         Ok(FigureInfo {
             name: name.into(),
             caption: format!(
-                "Steady autorotation branch against {xlabel}: stable (blue) and unstable (red) parts, with the located bifurcations; each frame shows the stable part and the bifurcations, and an unstable part running beyond them is cut at its edge"
+                "Steady autorotation branch against {xlabel}: stable (blue) and unstable (red) parts, with the located bifurcations; each frame shows the stable part and the bifurcations, and an unstable part running beyond them is cut at its edge, marked off scale by an open circle"
             ),
             panels,
             masked: vec![],

@@ -50,12 +50,39 @@ pub(crate) fn optima(t: &Table, at: &dyn Fn(usize) -> String) -> String {
                 }
             })
     };
+    // A quantity the same at every point (a sweep of `measured.scale`
+    // leaves every length-free result as it is) has no best point: say so,
+    // and compare in SI where the table has it.
+    let same = |key: &str| {
+        let v: Vec<f64> = auto.iter().filter_map(|&r| t.num(r, key)).collect();
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        v.len() > 1 && hi - lo <= 1e-9 * hi.abs().max(lo.abs())
+    };
     let mut s = String::new();
     if let Some((r, v)) = best("w_d", true) {
-        let _ = writeln!(s, "  slowest descent: w_d = {v:.4} at {}", at(r));
+        if same("w_d") {
+            let _ = writeln!(
+                s,
+                "  descent: w_d = {v:.4} at every point (the axis does not change the length-free \
+                 descent)"
+            );
+            if let Some((r, w)) = best("w_m_s", true).filter(|_| !same("w_m_s")) {
+                let _ = writeln!(s, "  slowest descent in SI: {w:.4} m/s at {}", at(r));
+            }
+        } else {
+            let _ = writeln!(s, "  slowest descent: w_d = {v:.4} at {}", at(r));
+        }
     }
     if let Some((r, v)) = best("lambda", false) {
-        let _ = writeln!(s, "  highest tip speed ratio: lambda = {v:.4} at {}", at(r));
+        if same("lambda") {
+            let _ = writeln!(s, "  tip speed ratio: lambda = {v:.4} at every point");
+        } else {
+            let _ = writeln!(s, "  highest tip speed ratio: lambda = {v:.4} at {}", at(r));
+        }
     }
     s
 }
