@@ -41,6 +41,14 @@ fn bench(c: &mut Criterion) {
         b.iter(|| samara::present::viewer::write_viewer(&dir).unwrap())
     });
     group.finish();
+    // Reading a series back from disk, as `view` and `plot` do in a new
+    // process: 8 columns kept of the 40, every cell of every row checked.
+    let ts = dir.join("timeseries.csv");
+    samara::table::Columns::forget(&ts);
+    let names = ["t", "x", "y", "z", "qw", "qx", "qy", "qz"];
+    c.bench_function("series_read/default_run_8_of_40_columns", |b| {
+        b.iter(|| samara::table::Columns::read_selected(&ts, &names, 20_000).unwrap())
+    });
 }
 
 /// The numbers of `timeseries.csv`, shortest round trip: 240 000 of them
