@@ -416,6 +416,50 @@ fn sweep_matches(dir: &Path, k1: &str, k2: &str) -> bool {
         .is_some_and(|v| v["axes"][0]["key"] == k1 && v["axes"][1]["key"] == k2)
 }
 
+/// Where a regime map's frontier comes from.
+enum Frontier {
+    /// The folder whose `frontier.json` is drawn.
+    Found(PathBuf),
+    /// None: the folder `samara frontier` would have written it to.
+    Missing(PathBuf),
+}
+
+/// The stability frontier of a sweep folder's plane and case: its own
+/// `frontier.json`, or else the one `samara frontier` writes beside it
+/// for the same keys and case (`frontier-<k1>-<k2>-<case>`), copied into
+/// the sweep folder so that its maps draw it, whichever command ran first.
+fn find_frontier(dir: &Path) -> anyhow::Result<Frontier> {
+    if dir.join("frontier.json").exists() {
+        return Ok(Frontier::Found(dir.to_path_buf()));
+    }
+    let rec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("sweep.json"))?)?;
+    let key = |i: usize| rec["axes"][i]["key"].as_str().unwrap_or("").to_string();
+    let (k1, k2) = (key(0), key(1));
+    let case = samara::Config::from_toml_str(rec["base_config"].as_str().unwrap_or(""), None)?
+        .case_name()
+        .to_string();
+    let short = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
+    let parent = match dir.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let beside = parent.join(format!("frontier-{}-{}-{case}", short(&k1), short(&k2)));
+    let same_plane = std::fs::read_to_string(beside.join("frontier.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .is_some_and(|v| v["key1"] == k1.as_str() && v["key2"] == k2.as_str());
+    if !same_plane || !beside.join("frontier.csv").is_file() {
+        return Ok(Frontier::Missing(beside));
+    }
+    for file in ["frontier.json", "frontier.csv"] {
+        let bytes =
+            std::fs::read(beside.join(file)).map_err(|e| Error::io(beside.join(file), e))?;
+        samara::folder::write_file(&dir.join(file), bytes)?;
+    }
+    Ok(Frontier::Found(beside))
+}
+
 /// Options of `samara regime`.
 #[derive(clap::Args)]
 pub struct RegimeArgs {
@@ -435,6 +479,7 @@ pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
     let clock = std::time::Instant::now();
     let pts = samara::studies::regime::regime_map(&args.dir, &|n, t| bar.set(n as u64, t as u64))?;
     bar.finish();
+    let frontier = find_frontier(&args.dir)?;
     samara::studies::regime::write_regime(&args.dir, &pts)?;
     let (_, html) = samara::present::report::plot_and_report(&args.dir)?;
     let count = |r: &str| pts.iter().filter(|p| p.regime == r).count();
@@ -448,6 +493,10 @@ pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
             "points": pts.len(),
             "counts": counts,
             "outside_basin": pts.iter().filter(|p| p.outside_basin).count(),
+            "frontier": match &frontier {
+                Frontier::Found(from) => serde_json::json!(from.display().to_string()),
+                Frontier::Missing(_) => serde_json::Value::Null,
+            },
             "report": html,
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
@@ -463,6 +512,17 @@ pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
         count("none"),
         count("invalid")
     );
+    match &frontier {
+        Frontier::Found(from) if from == &args.dir => {
+            println!("  frontier: drawn from this folder's frontier.json")
+        }
+        Frontier::Found(from) => println!("  frontier: drawn from {}", from.display()),
+        Frontier::Missing(look) => println!(
+            "  frontier: none found for this plane and case (samara frontier with the same \
+             keys writes it to {}; run it, then regime again)",
+            look.display()
+        ),
+    }
     let outside: Vec<&samara::studies::regime::RegimePoint> =
         pts.iter().filter(|p| p.outside_basin).collect();
     if !outside.is_empty() {

@@ -452,3 +452,59 @@ fn a_sweep_of_the_seed_scale_compares_descent_in_si() {
     let ratio = num(0, "w_m_s") / num(1, "w_m_s");
     assert!((ratio - 0.5f64.sqrt()).abs() < 1e-9, "{ratio}");
 }
+
+/// Issue 40, item 5: `samara frontier`, then a sweep of the same plane and
+/// case, then `samara regime` (the README's order) left the regime map
+/// without the frontier, which `frontier` copies only into a sweep that
+/// already exists. `regime` now finds it beside the sweep, draws it, and
+/// says where it came from; with none there it says so.
+#[test]
+fn regime_finds_the_frontier_written_before_the_sweep() {
+    let root = tempfile::tempdir().unwrap();
+    let sweep = root.path().join("sweep");
+    let grid = |out: &std::path::Path| {
+        samara(&[
+            "sweep",
+            "--quiet",
+            "--no-plots",
+            "--preset",
+            "thesis-geometry",
+            "--grid",
+            "geometry.rod.dx=0:0.1:2",
+            "--grid",
+            "geometry.rod.dy=0.4:0.6:2",
+            "--set",
+            "integrator.t_end=2",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    let (code, _, err) = grid(&sweep);
+    assert_eq!(code, 0, "{err}");
+    let (code, text, err) = samara(&["regime", "--quiet", sweep.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("frontier: none found"), "{text}");
+    assert!(text.contains("frontier-dx-dy-thesis-geometry"), "{text}");
+    let frontier = root.path().join("frontier-dx-dy-thesis-geometry");
+    let (code, _, err) = samara(&[
+        "frontier",
+        "--quiet",
+        "--lines",
+        "2",
+        "--preset",
+        "thesis-geometry",
+        "--out",
+        frontier.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (code, text, err) = samara(&["regime", "--quiet", sweep.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains(&format!("frontier: drawn from {}", frontier.display())),
+        "{text}"
+    );
+    assert_eq!(
+        std::fs::read(sweep.join("frontier.json")).unwrap(),
+        std::fs::read(frontier.join("frontier.json")).unwrap()
+    );
+}
