@@ -16,6 +16,26 @@ fn example(name: &str) -> PathBuf {
 
 use common::SYCAMORE_MASSES as MASSES;
 
+/// Issue 40, item 12: `outline.png` uses the CSV's origin along the span,
+/// the nut end, as `--cg-mm` and the printed CG do (it was drawn from the
+/// nut centre, y from −5 mm): its y range is the outline's 0..44.7 mm with
+/// the figure's 6 % margin of the longer extent.
+#[test]
+fn the_outline_figure_measures_the_span_from_the_nut_end() {
+    let root = tempfile::tempdir().unwrap();
+    let out = seed_folder(root.path());
+    let f: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("figures.json")).unwrap()).unwrap();
+    let y = &f[0]["panels"][0]["y_range"];
+    let pad = 0.06 * 44.7;
+    assert!((y[0].as_f64().unwrap() + pad).abs() < 1e-9, "{y}");
+    assert!((y[1].as_f64().unwrap() - 44.7 - pad).abs() < 1e-9, "{y}");
+    assert!(f[0]["caption"]
+        .as_str()
+        .unwrap()
+        .contains("y from the nut end"));
+}
+
 fn seed_folder(root: &Path) -> PathBuf {
     let out = root.join("seed");
     let csv = example("sycamore-a.csv");

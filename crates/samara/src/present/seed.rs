@@ -43,6 +43,16 @@ pub fn seed_figure(dir: &Path) -> Result<FigureInfo> {
     );
     let gamma = d["gamma_deg"].as_f64().unwrap_or(0.0).to_radians();
     let vein = pairs(&d["vein_mm"]);
+    // One origin with the outline CSV, `--cg-mm` and the printed "CG … from
+    // the nut end": y from the nut end (the drawing is in C, from the nut
+    // centre); x stays from the nut centre, as "ahead of the nut centre".
+    let y_end = outline.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let y_end = if y_end.is_finite() { y_end } else { 0.0 };
+    let from_end =
+        |p: &[(f64, f64)]| -> Vec<(f64, f64)> { p.iter().map(|&(x, y)| (x, y - y_end)).collect() };
+    let (outline, vein) = (from_end(&outline), from_end(&vein));
+    let strips: Vec<(f64, f64, f64)> = strips.iter().map(|&(y, x, c)| (y - y_end, x, c)).collect();
+    let cg = (cg.0, cg.1 - y_end);
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -96,8 +106,8 @@ pub fn seed_figure(dir: &Path) -> Result<FigureInfo> {
             .configure_mesh()
             .x_label_formatter(&|v| tick_label(*v))
             .y_label_formatter(&|v| tick_label(*v))
-            .x_desc("x (leading to trailing edge) [mm]")
-            .y_desc("y (along the span) [mm]")
+            .x_desc("x from the nut centre [mm]")
+            .y_desc("y from the nut end [mm]")
             .light_line_style(TRANSPARENT)
             .label_style(("sans-serif", 12))
             .draw()
@@ -125,7 +135,7 @@ pub fn seed_figure(dir: &Path) -> Result<FigureInfo> {
         let ellipse: Vec<(f64, f64)> = (0..=96)
             .map(|k| {
                 let t = std::f64::consts::TAU * k as f64 / 96.0;
-                (nut[0] * t.cos(), nut[1] * t.sin())
+                (nut[0] * t.cos(), nut[1] * t.sin() - y_end)
             })
             .collect();
         chart
@@ -168,7 +178,7 @@ pub fn seed_figure(dir: &Path) -> Result<FigureInfo> {
         legend_row(&bottom, 14, &items)?;
         Ok(FigureInfo::new(
             name,
-            "The measured outline in the seed frame (mm, origin at the nut centre), with the nut's \
+            "The measured outline in the seed frame (mm: y from the nut end, as the outline CSV and the printed CG; x from the nut centre), with the nut's \
              footprint, the vein, the strips, the centre of gravity and the principal axes",
             vec![panel],
         ))
