@@ -539,3 +539,51 @@ fn the_checker_catches_clipped_overlapping_unitless_and_badly_ticked_text() {
         "{all}"
     );
 }
+
+/// Issue 40, item 13 (kernel.png): the README's maple ensemble drives the
+/// 2Dt search to its edge (p = 1e6: no 2Dt kernel is that narrow), which
+/// was still drawn and labelled "2Dt (fitted)". A fit at the edge of its
+/// search is not drawn, and the caption says which and why.
+#[test]
+fn a_kernel_fit_at_the_edge_of_its_search_is_not_drawn() {
+    let root = tempfile::tempdir().unwrap();
+    let d = root.path().join("maple");
+    let (code, _, err) = common::samara(&[
+        "disperse",
+        "--n",
+        "200",
+        "--set",
+        "units.chord_m=0.03",
+        "--set",
+        "release.height_m=15",
+        "--set",
+        "wind.model=log",
+        "--set",
+        "wind.u_star=0.55",
+        "--set",
+        "wind.turbulence=ou",
+        "--quiet",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let read = |f: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(d.join(f)).unwrap()).unwrap()
+    };
+    let v = read("dispersal.json");
+    assert_eq!(v["two_dt"]["at_search_bound"], true, "{}", v["two_dt"]);
+    assert_ne!(v["wald"]["at_search_bound"], true);
+    let figs = read("figures.json");
+    let kernel = figs
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["name"] == "kernel")
+        .unwrap();
+    let caption = kernel["caption"].as_str().unwrap();
+    assert!(
+        caption.contains("not drawn: 2Dt (its likelihood"),
+        "{caption}"
+    );
+    assert!(!caption.contains("not drawn: WALD"), "{caption}");
+}

@@ -299,6 +299,11 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
             ));
         }
         for (key, label, pdf, color) in &curves {
+            // A fit whose likelihood is highest at the edge of its search is
+            // no fit (no member of the family is this narrow): not drawn.
+            if v[key]["at_search_bound"] == true {
+                continue;
+            }
             if let (Some(a), Some(b)) = fit(key) {
                 let line: Vec<(f64, f64)> = (0..=400)
                     .map(|i| xa * (xb / xa).powf(i as f64 / 400.0))
@@ -320,10 +325,33 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
         }
         legend_row(&bottom, 20, &items)?;
         let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+        let unfit: Vec<&str> = curves
+            .iter()
+            .filter(|c| v[c.0]["at_search_bound"] == true)
+            .map(|c| c.1.trim_end_matches(" (fitted)"))
+            .collect();
+        let caption = format!(
+            "Landing-distance density of the ensemble with the maximum-likelihood WALD, lognormal and 2Dt kernels and the WALD kernel predicted without fitting{}",
+            if unfit.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    "; not drawn: {} (its likelihood is highest at the edge of the search, so no kernel of that family fits)",
+                    unfit.join(", ")
+                )
+            }
+        );
         Ok(FigureInfo::new(
             name,
-            "Landing-distance density of the ensemble with the maximum-likelihood WALD, lognormal and 2Dt kernels and the WALD kernel predicted without fitting",
-            vec![Panel::at("kernel", (pxr, pyr), [xa, xb], [ya, yb], true, [d0, d1])],
+            &caption,
+            vec![Panel::at(
+                "kernel",
+                (pxr, pyr),
+                [xa, xb],
+                [ya, yb],
+                true,
+                [d0, d1],
+            )],
         ))
     });
     Ok(info)
