@@ -274,8 +274,8 @@ pub fn summary_text(
     if let Some(t0) = s.t_end_raised_from {
         say!(
             "  integrator.t_end raised from {} to 3 H = {} so that every seed has room to land",
-            samara::table::fmt_f64(t0),
-            samara::table::fmt_f64(s.t_end)
+            samara::table::fmt_sig(t0, 12),
+            samara::table::fmt_sig(s.t_end, 12)
         );
     }
     if let Some((d, f)) = s.beyond {

@@ -81,8 +81,8 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         if let Some(t0) = raised {
             println!(
                 "integrator.t_end raised from {} to 3 H = {} so that the seed has room to land",
-                samara::table::fmt_f64(t0),
-                samara::table::fmt_f64(cfg.integrator.t_end)
+                samara::table::fmt_sig(t0, 12),
+                samara::table::fmt_sig(cfg.integrator.t_end, 12)
             );
         }
         match &figures {
@@ -165,7 +165,7 @@ pub fn table(r: &RunReport) -> String {
         s,
         "flight:  t = {:.2}, {:.2} revolutions, {} steps of {} ({} right-hand sides), {:.1} ms wall with output",
         r.t_final,
-        r.revolutions,
+        samara::table::zero_at(r.revolutions, 2),
         r.timing.steps,
         r.timing.method,
         r.timing.rhs_evals,
@@ -244,7 +244,10 @@ pub fn table(r: &RunReport) -> String {
                 let _ = writeln!(
                     s,
                     "  judged window t = {:.2}..{:.2}: max |beta| = {:.1} deg, {:.2} revolutions",
-                    w.t_start, w.t_end, w.max_abs_beta_deg, w.revolutions
+                    w.t_start,
+                    w.t_end,
+                    w.max_abs_beta_deg,
+                    samara::table::zero_at(w.revolutions, 2)
                 );
             }
         }

@@ -508,3 +508,25 @@ fn regime_finds_the_frontier_written_before_the_sweep() {
         std::fs::read(frontier.join("frontier.json")).unwrap()
     );
 }
+
+/// Issue 40, item 14 (numbers with the digits they merit): a release height
+/// of 333.33… c raised `t_end` to "3 H = 1000.0000000000001"; it prints
+/// 1000.0. (A revolution count that rounds to zero prints 0.00, not -0.00.)
+#[test]
+fn a_raised_end_time_prints_without_round_off() {
+    let root = tempfile::tempdir().unwrap();
+    let (code, text, err) = samara(&[
+        "run",
+        "--no-plots",
+        "--quiet",
+        "--set",
+        &format!("release.height={}", 1000.0f64 / 3.0),
+        "--set",
+        "integrator.output_every=100",
+        "--out",
+        root.path().join("r").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("to 3 H = 1000.0 so that"), "{text}");
+    assert!(!text.contains("-0.00 revolutions"), "{text}");
+}
