@@ -224,27 +224,13 @@ fn a_failed_command_leaves_no_new_folder() {
 #[cfg(target_os = "linux")]
 #[test]
 fn a_failed_write_names_the_folder_asked_for_not_the_staging_folder() {
-    use std::os::unix::process::CommandExt;
     let root = tempfile::tempdir().unwrap();
     let x = root.path().join("fit");
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_samara"));
     cmd.args(["fit", "--quiet", "--no-plots"])
         .args(common::SUGAR_MAPLE_FIT)
         .args(["--out", s(&x)]);
-    // SAFETY: only async-signal-safe calls between fork and exec.
-    unsafe {
-        cmd.pre_exec(|| {
-            libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
-            let lim = libc::rlimit {
-                rlim_cur: 1000,
-                rlim_max: 1000,
-            };
-            if libc::setrlimit(libc::RLIMIT_FSIZE, &lim) != 0 {
-                return Err(std::io::Error::last_os_error());
-            }
-            Ok(())
-        });
-    }
+    common::limit_file_size(&mut cmd, 1000);
     let out = cmd.output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");

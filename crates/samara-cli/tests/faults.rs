@@ -237,8 +237,7 @@ fn a_full_disk_leaves_no_partial_summary_and_the_old_run_intact() {
 }
 
 #[cfg(target_os = "linux")]
-fn full_disk_run(plots: bool, limit: libc::rlim_t) {
-    use std::os::unix::process::CommandExt;
+fn full_disk_run(plots: bool, limit: u64) {
     let root = tempfile::tempdir().unwrap();
     let d = root.path().join("run");
     old_run(&d);
@@ -248,20 +247,7 @@ fn full_disk_run(plots: bool, limit: libc::rlim_t) {
     if !plots {
         cmd.arg("--no-plots");
     }
-    // SAFETY: only async-signal-safe calls between fork and exec.
-    unsafe {
-        cmd.pre_exec(move || {
-            libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
-            let lim = libc::rlimit {
-                rlim_cur: limit,
-                rlim_max: limit,
-            };
-            if libc::setrlimit(libc::RLIMIT_FSIZE, &lim) != 0 {
-                return Err(std::io::Error::last_os_error());
-            }
-            Ok(())
-        });
-    }
+    common::limit_file_size(&mut cmd, limit);
     let out = cmd.output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "plots {plots}: {err}");

@@ -314,6 +314,7 @@ fn a_seed_lighter_than_the_fluid_is_refused_and_a_dense_fluid_named() {
         err.contains("fluid.density_ratio = 0.8") && err.contains("rises"),
         "{err}"
     );
+    assert!(!err.contains("  "), "one line, single-spaced: {err}");
     let sycamore = common::example_seed("sycamore-a.toml");
     let cfg = sycamore.to_str().unwrap();
     let (code, _, err) = samara(&[

@@ -83,3 +83,26 @@ pub const SUGAR_MAPLE_FIT: [&str; 6] = [
     "--measured",
     "Acer saccharum",
 ];
+
+/// Makes `cmd` run as on a full disk: no file it writes may grow past
+/// `bytes` (`RLIMIT_FSIZE`), and a write beyond that fails with "File too
+/// large" instead of killing the process.
+#[cfg(target_os = "linux")]
+#[allow(dead_code)] // not every test file needs one
+pub fn limit_file_size(cmd: &mut Command, bytes: u64) {
+    use std::os::unix::process::CommandExt;
+    // SAFETY: only async-signal-safe calls between fork and exec.
+    unsafe {
+        cmd.pre_exec(move || {
+            libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+            let lim = libc::rlimit {
+                rlim_cur: bytes as libc::rlim_t,
+                rlim_max: bytes as libc::rlim_t,
+            };
+            if libc::setrlimit(libc::RLIMIT_FSIZE, &lim) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+}

@@ -135,7 +135,9 @@ impl Seed {
                 key,
                 value,
                 format!(
-                    "the seed is lighter than the fluid (its mean density is {} of the                      fluid's): buoyancy exceeds its weight and it rises, while samara models a                      descent",
+                    "the seed is lighter than the fluid (its mean density is {} of the \
+                     fluid's): buoyancy exceeds its weight and it rises, while samara models a \
+                     descent",
                     crate::table::fmt_sig(seed.mean_density_ratio(), 4)
                 ),
             ));

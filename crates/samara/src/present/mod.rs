@@ -23,6 +23,8 @@ use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
 mod chart;
+mod polyline;
+use polyline::*;
 mod pixels;
 pub use chart::*;
 mod axes;
