@@ -1,7 +1,7 @@
 //! Where a legend goes in a panel so that it hides no data: the sizes of
 //! the legend and of the plot in pixels, known before a chart is built, and
-//! the corners no segment of the data crosses. Uses plotters only, so that
-//! every figure module can use it.
+//! the corners no segment of the data crosses. Uses plotters and
+//! `polyline.rs` only, so that every figure module can use it.
 
 use plotters::coord::Shift;
 use plotters::element::MultiLineText;
@@ -93,25 +93,7 @@ pub(crate) fn segment_enters(
     b: (f64, f64),
     (x0, x1, y0, y1): (f64, f64, f64, f64),
 ) -> bool {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [
-        (-dx, a.0 - x0),
-        (dx, x1 - a.0),
-        (-dy, a.1 - y0),
-        (dy, y1 - a.1),
-    ] {
-        if p == 0.0 {
-            if q <= 0.0 {
-                return false;
-            }
-        } else if p < 0.0 {
-            t0 = t0.max(q / p);
-        } else {
-            t1 = t1.min(q / p);
-        }
-    }
-    t0 < t1
+    super::polyline::clip_interval(a, b, (x0, x1, y0, y1), true).is_some()
 }
 
 /// Where the legend of a panel goes so that it hides no data: a free

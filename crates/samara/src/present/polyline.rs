@@ -36,6 +36,38 @@ pub(crate) fn break_wraps(p: &[(f64, f64)], period: f64) -> Vec<(f64, f64)> {
     out
 }
 
+/// The part `[t0, t1]` of the segment `a + t (b − a)`, `0 ≤ t ≤ 1`, inside
+/// the box `(x0, x1, y0, y1)` (Liang–Barsky), or `None` when it misses the
+/// box. With `open`, the box's edges are not in it: a segment along an
+/// edge or touching it at one point misses.
+pub(crate) fn clip_interval(
+    a: (f64, f64),
+    b: (f64, f64),
+    (x0, x1, y0, y1): (f64, f64, f64, f64),
+    open: bool,
+) -> Option<(f64, f64)> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, a.0 - x0),
+        (dx, x1 - a.0),
+        (-dy, a.1 - y0),
+        (dy, y1 - a.1),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 || (open && q == 0.0) {
+                return None;
+            }
+        } else if p < 0.0 {
+            t0 = t0.max(q / p);
+        } else {
+            t1 = t1.min(q / p);
+        }
+    }
+    let inside = if open { t0 < t1 } else { t0 <= t1 };
+    inside.then_some((t0, t1))
+}
+
 /// The pieces of the polyline `p` inside the box `[x0, x1] × [y0, y1]`:
 /// broken at every point that is not finite, and each segment clipped to
 /// the box (Liang–Barsky), a new piece starting where the line comes back
@@ -45,30 +77,9 @@ pub(crate) fn pieces(
     p: &[(f64, f64)],
     (x0, x1, y0, y1): (f64, f64, f64, f64),
 ) -> Vec<Vec<(f64, f64)>> {
-    let clip = |a: (f64, f64), b: (f64, f64)| -> Option<((f64, f64), (f64, f64))> {
-        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        for (q, r) in [
-            (-dx, a.0 - x0),
-            (dx, x1 - a.0),
-            (-dy, a.1 - y0),
-            (dy, y1 - a.1),
-        ] {
-            if q == 0.0 {
-                if r < 0.0 {
-                    return None;
-                }
-            } else {
-                let t = r / q;
-                if q < 0.0 {
-                    t0 = t0.max(t);
-                } else {
-                    t1 = t1.min(t);
-                }
-            }
-        }
-        (t0 <= t1).then(|| {
-            let at = |t: f64| (a.0 + t * dx, a.1 + t * dy);
+    let clip = |a: (f64, f64), b: (f64, f64)| {
+        clip_interval(a, b, (x0, x1, y0, y1), false).map(|(t0, t1)| {
+            let at = |t: f64| (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
             (
                 if t0 > 0.0 { at(t0) } else { a },
                 if t1 < 1.0 { at(t1) } else { b },
