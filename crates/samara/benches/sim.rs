@@ -34,6 +34,15 @@ fn bench(c: &mut Criterion) {
     c.bench_function("rhs_eval_sinusoidal_n100", |b| {
         b.iter(|| sin_sys.eval(0.0, black_box(&y)))
     });
+    // The same right-hand side with the fluid's added mass (MODEL §15.5):
+    // the cost of the one 6 × 6 solve beside the plain one.
+    let mut am_cfg = Config::default();
+    am_cfg.fluid.added_mass = samara::config::AddedMassRule::On;
+    let am_seed = Seed::from_config(&am_cfg).unwrap();
+    let am_sys = Dynamics::new(&am_seed);
+    c.bench_function("rhs_eval_dickinson_n100_added_mass", |b| {
+        b.iter(|| am_sys.eval(0.0, black_box(&y)))
+    });
 
     let state = State::from_vec(&y);
     let (_, loads) = sys.eval(0.0, &y);

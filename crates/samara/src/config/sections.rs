@@ -14,6 +14,32 @@ pub struct FluidConfig {
     pub density_ratio: f64,
     /// Whether buoyancy (`V_s` in fluid units) offsets gravity. Default true.
     pub buoyancy: bool,
+    /// The fluid's added mass (MODEL §15.5): `"auto"` (the default: on
+    /// when the seed's mean density is under 10 times the fluid's), `"on"`
+    /// or `"off"`.
+    #[serde(skip_serializing_if = "AddedMassRule::is_auto")]
+    pub added_mass: AddedMassRule,
+}
+
+/// `fluid.added_mass`: when the fluid's added mass joins the seed's
+/// inertia.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum AddedMassRule {
+    /// On when the seed's mean density is under 10 times the fluid's
+    /// (water), off in air.
+    #[default]
+    Auto,
+    /// Always.
+    On,
+    /// Never.
+    Off,
+}
+
+impl AddedMassRule {
+    fn is_auto(&self) -> bool {
+        *self == AddedMassRule::Auto
+    }
 }
 
 impl Default for FluidConfig {
@@ -21,6 +47,7 @@ impl Default for FluidConfig {
         FluidConfig {
             density_ratio: 300.0,
             buoyancy: true,
+            added_mass: AddedMassRule::Auto,
         }
     }
 }

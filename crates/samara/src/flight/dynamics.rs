@@ -229,7 +229,9 @@ impl OdeSystem<STATE_DIM> for Dynamics<'_> {
     type Aux = Loads;
 
     /// `dx/dt = u`; `rho m du/dt = Q F + (rho m − V) ẑ_L`;
-    /// `dq/dt = ½ q ⊗ (0, ω)`; `rho I dω/dt = M − ω × (rho I ω)`.
+    /// `dq/dt = ½ q ⊗ (0, ω)`; `rho I dω/dt = M − ω × (rho I ω)`; with the
+    /// fluid's added mass (MODEL §15.5) the two rates come from one 6 × 6
+    /// solve in the body frame.
     #[inline]
     fn eval(&self, t: f64, y: &StateVec) -> (StateVec, Loads) {
         let seed = self.seed;
@@ -246,17 +248,26 @@ impl OdeSystem<STATE_DIM> for Dynamics<'_> {
         // Gravity (lab z, down) seen in the body: the third row of r.
         let down_body = Vector3::new(r[(2, 0)], r[(2, 1)], r[(2, 2)]);
         let loads = seed.aero.loads(&u_body, &omega, &down_body);
-        let mut acc = r * loads.force;
-        acc.z += seed.net_weight;
-        acc /= seed.dyn_mass;
-        let [w, x, yq, z] = q;
-        let (p, qq, rr) = (omega.x, omega.y, omega.z);
-        let h = seed.inertia_dyn * omega;
         let moment = match seed.buoyancy_moment(&down_body) {
             Some(b) => loads.moment + b,
             None => loads.moment,
         };
-        let omega_dot = seed.inertia_dyn_inv * (moment - omega.cross(&h));
+        let (acc, omega_dot) =
+            match seed.added_mass_rates(&loads.force, &moment, &u_body, &omega, &down_body) {
+                None => {
+                    let mut acc = r * loads.force;
+                    acc.z += seed.net_weight;
+                    acc /= seed.dyn_mass;
+                    let h = seed.inertia_dyn * omega;
+                    (acc, seed.inertia_dyn_inv * (moment - omega.cross(&h)))
+                }
+                // MODEL §15.5: the rate of the body-frame velocity relative
+                // to the air (its own acceleration left out) turned back to
+                // the lab's acceleration of G.
+                Some((du_b, dw)) => (r * (du_b + omega.cross(&u_body)), dw),
+            };
+        let [w, x, yq, z] = q;
+        let (p, qq, rr) = (omega.x, omega.y, omega.z);
         let mut d = StateVec::zeros();
         d[0] = u_lab.x;
         d[1] = u_lab.y;

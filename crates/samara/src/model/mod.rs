@@ -13,6 +13,7 @@
 //! May use: [`crate::config`], [`crate::error`], [`crate::table`]. Nothing
 //! here knows about time, flights, sweeps or files of results.
 
+pub mod added_mass;
 pub mod aero;
 pub mod dickinson;
 pub mod geometry;

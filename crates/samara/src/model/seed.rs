@@ -4,6 +4,7 @@
 
 use crate::config::Config;
 use crate::error::{Error, Result};
+use crate::model::added_mass::{self, AddedMass, Vector6};
 use crate::model::aero::Aero;
 use crate::model::geometry::Geometry;
 use crate::model::mass::{with_rod_mass_fraction, MassProperties};
@@ -45,6 +46,9 @@ pub struct Seed {
     /// was given, `measured.volume_mm3`); the buoyancy `V` then turns the
     /// seed about G by `(B − G) × (−V ĝ)`.
     pub buoyancy_arm: Option<Vector3<f64>>,
+    /// The fluid's added mass, when it acts (MODEL §15.5,
+    /// `fluid.added_mass`).
+    pub added_mass: Option<AddedMass>,
 }
 
 impl Seed {
@@ -122,6 +126,10 @@ impl Seed {
         };
         let mut seed = Seed::assemble(geometry, mass, aero, rho, cfg.fluid.buoyancy);
         seed.buoyancy_arm = arm;
+        if seed.aero.enabled && added_mass::applies(cfg.fluid.added_mass, seed.mean_density_ratio())
+        {
+            seed = seed.with_added_mass()?;
+        }
         // A seed no denser than the fluid rises: there is no descent to
         // simulate, and saying so beats integrating one.
         if seed.buoyancy && seed.net_weight <= 0.0 {
@@ -156,18 +164,27 @@ impl Seed {
         }
     }
 
-    /// What the model leaves out for this seed and fluid, in a sentence,
+    /// What a user should know about this seed and fluid, in a sentence,
     /// or `None`: below a mean density ratio of [`DENSE_FLUID_RATIO`] the
-    /// fluid's added mass (MODEL §15.5, not built) changes transients and
-    /// stability, and the explicit default step may not be stable.
+    /// fluid's added mass (MODEL §15.5) matters, and the explicit default
+    /// step may not be stable.
     pub fn dense_fluid_note(&self) -> Option<String> {
         let r = self.mean_density_ratio();
         (r < DENSE_FLUID_RATIO).then(|| {
+            let added = match &self.added_mass {
+                Some(a) => format!(
+                    "the fluid's added mass ({} of the seed's mass along the wing normal, \
+                     docs/MODEL.md §15.5) is in its inertia",
+                    crate::table::fmt_sig((a.strips + a.pod) / self.dyn_mass, 3)
+                ),
+                None => "fluid.added_mass = \"off\" leaves out the fluid's added mass \
+                         (docs/MODEL.md §15.5), which at this ratio changes transients and \
+                         stability though no steady state"
+                    .to_string(),
+            };
             format!(
-                "the seed is only {} times as dense as the fluid: samara leaves out the fluid's \
-                 added mass (docs/MODEL.md §15.5), which at this ratio changes transients and \
-                 stability though no steady state; a time simulation may also need a smaller \
-                 integrator.dt or integrator.method = \"adaptive\"",
+                "the seed is only {} times as dense as the fluid: {added}; a time simulation \
+                 may need a smaller integrator.dt or integrator.method = \"adaptive\"",
                 crate::table::fmt_sig(r, 3)
             )
         })
@@ -214,7 +231,52 @@ impl Seed {
             tip_radius,
             ref_area,
             buoyancy_arm: None,
+            added_mass: None,
         }
+    }
+
+    /// The same seed with the fluid's added mass in its inertia (MODEL
+    /// §15.5): the strips of every wing and the pod, a sphere of the nut's
+    /// volume at the nut centre.
+    pub fn with_added_mass(mut self) -> Result<Seed> {
+        let pod = -self.mass.cg_c;
+        let am = AddedMass::new(
+            &self.aero,
+            &pod,
+            self.geometry.volume_nut(),
+            self.dyn_mass,
+            &self.inertia_dyn,
+        )
+        .ok_or_else(|| {
+            Error::invalid(
+                "fluid.added_mass",
+                "on",
+                "the seed's mass matrix with the fluid's added mass cannot be inverted",
+            )
+        })?;
+        self.added_mass = Some(am);
+        Ok(self)
+    }
+
+    /// With the fluid's added mass (MODEL §15.5), the body-frame rates
+    /// `(du_B/dt, dω/dt)` under the loads `force`, `moment` (about G, the
+    /// buoyancy's moment in it) at the velocities `u` (relative to the
+    /// fluid), `w` and the gravity direction `down`, all in B: one solve of
+    /// `(M + A) ν̇ = (F + W g − ρ m ω × u, M − ω × ρ I ω)`. `None` without
+    /// added mass.
+    #[inline]
+    pub fn added_mass_rates(
+        &self,
+        force: &Vector3<f64>,
+        moment: &Vector3<f64>,
+        u: &Vector3<f64>,
+        w: &Vector3<f64>,
+        down: &Vector3<f64>,
+    ) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        let a = self.added_mass.as_ref()?;
+        let f = force + self.net_weight * down - self.dyn_mass * w.cross(u);
+        let m = moment - w.cross(&(self.inertia_dyn * w));
+        Some(a.rates(&Vector6::from_column_slice(&[f.x, f.y, f.z, m.x, m.y, m.z])))
     }
 
     /// The moment of buoyancy about G for the unit gravity direction
@@ -274,7 +336,7 @@ impl Seed {
         mass.inertia_c = inertia_b + crate::model::mass::parallel_axis(mass.m_total, &mass.cg_c);
         mass.principal = crate::model::mass::Principal::of(&inertia_b);
         mass.inertia_source = crate::model::mass::Source::Override;
-        Seed {
+        let seed = Seed {
             buoyancy_arm: self.buoyancy_arm,
             ..Seed::assemble(
                 self.geometry.clone(),
@@ -283,6 +345,13 @@ impl Seed {
                 self.density_ratio,
                 self.buoyancy,
             )
+        };
+        // The fluid's share is the same; the body's part of the matrix
+        // changed. An inertia the homotopy passes through that cannot be
+        // inverted with it keeps the seed without it.
+        match self.added_mass {
+            Some(_) => seed.clone().with_added_mass().unwrap_or(seed),
+            None => seed,
         }
     }
 }

@@ -45,12 +45,19 @@ impl OdeSystem<9> for Reduced<'_> {
         let w = Vector3::new(z[3], z[4], z[5]);
         let g = Vector3::new(z[6], z[7], z[8]);
         let loads = s.aero.loads(&u, &w, &g);
-        let du = (loads.force + s.net_weight * g) / s.dyn_mass - w.cross(&u);
         let moment = match s.buoyancy_moment(&g) {
             Some(b) => loads.moment + b,
             None => loads.moment,
         };
-        let dw = s.inertia_dyn_inv * (moment - w.cross(&(s.inertia_dyn * w)));
+        // MODEL §15.5: with the fluid's added mass, one solve.
+        let (du, dw) = s
+            .added_mass_rates(&loads.force, &moment, &u, &w, &g)
+            .unwrap_or_else(|| {
+                (
+                    (loads.force + s.net_weight * g) / s.dyn_mass - w.cross(&u),
+                    s.inertia_dyn_inv * (moment - w.cross(&(s.inertia_dyn * w))),
+                )
+            });
         let dg = -w.cross(&g);
         let mut d = Z::zeros();
         d.fixed_rows_mut::<3>(0).copy_from(&du);
