@@ -195,7 +195,13 @@ fn write_predictions(
     let mut f = samara::folder::AtomicFile::create(&path)?;
     {
         let mut w = csv::Writer::from_writer(&mut f);
-        let added = ["descent_m_s", "rotation_hz", "outcome", "stable"];
+        let added = [
+            "descent_m_s",
+            "rotation_hz",
+            "outcome",
+            "stable",
+            "reynolds",
+        ];
         let mut h: Vec<String> = header
             .iter()
             .map(|c| {
@@ -221,6 +227,7 @@ fn write_predictions(
             rec.push(num(p.rotation_hz));
             rec.push(p.outcome.to_string());
             rec.push(p.stable.to_string());
+            rec.push(num(p.reynolds));
             w.write_record(&rec)
                 .map_err(|e| Error::io(&path, e.into()))?;
         }

@@ -82,12 +82,22 @@ pub fn steady(args: &SteadyArgs) -> anyhow::Result<()> {
             let from_rest = rest.summary.outcome.as_str();
             let st = &r.steady;
             let groups = r.groups;
+            // MODEL §15.4: the strips' chord Reynolds numbers at the
+            // equilibrium, where the units give them.
+            let reynolds = cfg
+                .units
+                .as_ref()
+                .and_then(|u| steady::reynolds(&seed, &eq, u));
             let si = samara::flight::output::scales_of(&cfg)?.map(|sc| {
-                serde_json::json!({
+                let mut v = serde_json::json!({
                     "w_d_m_s": st.w_d * sc.velocity_m_s,
                     "omega_rad_s": st.omega * sc.rate_rad_s,
                     "omega_rev_s": st.omega * sc.rate_rad_s / std::f64::consts::TAU,
-                })
+                });
+                if let Some(re) = &reynolds {
+                    v["reynolds"] = serde_json::json!(re);
+                }
+                v
             });
             if args.json {
                 let mut v = serde_json::to_value(&r)?;
@@ -107,6 +117,17 @@ pub fn steady(args: &SteadyArgs) -> anyhow::Result<()> {
                         si["w_d_m_s"].as_f64().unwrap_or(f64::NAN),
                         si["omega_rad_s"].as_f64().unwrap_or(f64::NAN),
                         si["omega_rev_s"].as_f64().unwrap_or(f64::NAN)
+                    );
+                }
+                if let Some(re) = &reynolds {
+                    let _ = writeln!(
+                        extra,
+                        "  Reynolds number |W| c/nu of the strips: {} to {} over 90 % of the \
+                         wing's area, mean {} (nu = {:.2e} m^2/s)",
+                        fmt_re(re.p5),
+                        fmt_re(re.p95),
+                        fmt_re(re.mean),
+                        re.viscosity_m2_s
                     );
                 }
                 let _ = writeln!(extra, "  {}", crate::run::length_free_line(&groups));
@@ -378,4 +399,14 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
         None => println!("output: {}", dir.display()),
     }
     Ok(())
+}
+
+/// A Reynolds number to three significant figures, without a trailing
+/// `.0` at and above 100.
+fn fmt_re(re: f64) -> String {
+    let s = samara::table::fmt_sig(re, 3);
+    match s.strip_suffix(".0") {
+        Some(t) if re >= 100.0 => t.to_string(),
+        _ => s,
+    }
 }

@@ -34,7 +34,7 @@ fn predict_writes_every_row_with_its_columns_kept() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        format!("{HEADER},note,descent_m_s,rotation_hz,outcome,stable")
+        format!("{HEADER},note,descent_m_s,rotation_hz,outcome,stable,reynolds")
     );
     assert_eq!(lines.len(), 4);
     // The same case twice is the same prediction.

@@ -412,7 +412,17 @@ pub struct UnitsConfig {
     pub g: f64,
     /// Fluid density [kg/m^3]. Default 1.204 (air at 20 °C).
     pub fluid_density: f64,
+    /// Kinematic viscosity `ν` [m²/s], for the strips' Reynolds numbers
+    /// (MODEL §15.4). Default: water's 1.0e-6 when `fluid_density` is at
+    /// least 500 kg/m³ (a liquid), else air's 1.5e-5.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub viscosity: Option<f64>,
 }
+
+/// The fluid density from which `units.viscosity` defaults to water's
+/// [kg/m³]: no gas at ordinary pressure comes near it, every common
+/// liquid is above it.
+pub const LIQUID_DENSITY: f64 = 500.0;
 
 impl Default for UnitsConfig {
     fn default() -> Self {
@@ -420,6 +430,7 @@ impl Default for UnitsConfig {
             chord_m: 0.01,
             g: 9.81,
             fluid_density: 1.204,
+            viscosity: None,
         }
     }
 }
@@ -428,6 +439,18 @@ impl UnitsConfig {
     /// The velocity scale `sqrt(g c)` [m/s].
     pub fn velocity_m_s(&self) -> f64 {
         (self.g * self.chord_m).sqrt()
+    }
+
+    /// The kinematic viscosity `ν` [m²/s]: the given one, or water's
+    /// (1.0e-6, at 20 °C) for a fluid at least 500 kg/m³ dense and air's
+    /// (1.5e-5, at 20 °C) otherwise.
+    pub fn kinematic_viscosity(&self) -> f64 {
+        self.viscosity
+            .unwrap_or(if self.fluid_density >= LIQUID_DENSITY {
+                1.0e-6
+            } else {
+                1.5e-5
+            })
     }
 
     /// The rate scale `sqrt(g/c)` [rad/s].

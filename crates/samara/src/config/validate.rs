@@ -55,6 +55,10 @@ pub const UNITS_G: (f64, f64) = (0.01, 1000.0);
 /// The range of `units.fluid_density` [kg/m³]: thin air high up to
 /// mercury (13 530) and beyond.
 pub const UNITS_FLUID_DENSITY: (f64, f64) = (1e-4, 3e4);
+/// The range of `units.viscosity` [m²/s]: from liquid metals (mercury
+/// 1.1e-7) to heavy oils and honey (about 1e-2), air at altitude (1e-4)
+/// in between.
+pub const UNITS_VISCOSITY: (f64, f64) = (1e-8, 1.0);
 
 fn within(key: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<()> {
     if v.is_finite() && (lo..=hi).contains(&v) {
@@ -166,7 +170,11 @@ impl UnitsConfig {
             self.fluid_density,
             UNITS_FLUID_DENSITY,
             "kg/m³",
-        )
+        )?;
+        match self.viscosity {
+            Some(v) => within("units.viscosity", v, UNITS_VISCOSITY, "m²/s"),
+            None => Ok(()),
+        }
     }
 }
 

@@ -22,6 +22,7 @@ pub mod library;
 pub mod mass;
 pub mod measured;
 pub mod polar;
+pub mod reynolds;
 pub mod rotor;
 pub mod seed;
 pub mod smooth_polar;

@@ -76,6 +76,17 @@ impl OdeSystem<9> for Reduced<'_> {
     }
 }
 
+/// The strips' chord Reynolds numbers at an equilibrium (MODEL §15.4).
+pub fn reynolds(
+    seed: &Seed,
+    eq: &Equilibrium,
+    units: &crate::config::UnitsConfig,
+) -> Option<crate::model::reynolds::Reynolds> {
+    let z = z_of(&eq.x);
+    let v = |k: usize| Vector3::new(z[k], z[k + 1], z[k + 2]);
+    crate::model::reynolds::of(seed, &v(0), &v(3), &v(6), units)
+}
+
 /// Gravity in the body frame for coning `beta` and pitch `theta` [rad].
 pub fn gravity(beta: f64, theta: f64) -> Vector3<f64> {
     let (sb, cb) = beta.sin_cos();

@@ -101,6 +101,9 @@ pub struct Prediction {
     pub outcome: &'static str,
     /// Whether that equilibrium is linearly stable.
     pub stable: bool,
+    /// The strips' area-weighted mean chord Reynolds number there (MODEL
+    /// §15.4; NaN: none).
+    pub reynolds: f64,
 }
 
 impl Prediction {
@@ -110,6 +113,7 @@ impl Prediction {
             rotation_hz: f64::NAN,
             outcome: "none",
             stable: false,
+            reynolds: f64::NAN,
         }
     }
 }
@@ -142,6 +146,11 @@ pub fn predict_case(cfg: &Config) -> Result<Prediction> {
             "mirrored"
         },
         stable: st.stable,
+        reynolds: cfg
+            .units
+            .as_ref()
+            .and_then(|u| steady::reynolds(&seed, &eq, u))
+            .map_or(f64::NAN, |r| r.mean),
     })
 }
 
