@@ -171,6 +171,22 @@ pub fn table(r: &RunReport) -> String {
         r.timing.rhs_evals,
         r.timing.wall_s * 1e3
     );
+    // MODEL §15.7: a slow spinner (a seed in water) may reach t_end after
+    // a few revolutions; say how long a verdict over enough of them is.
+    let periods = samara::flight::sim::FROM_REST_PERIODS;
+    if let (Outcome::Autorotating, Some(st)) = (r.outcome, &r.steady) {
+        if r.revolutions < 0.5 * periods && st.omega.abs() > 0.0 {
+            let t = periods * std::f64::consts::TAU / st.omega.abs();
+            let _ = writeln!(
+                s,
+                "note:    only {:.2} revolutions by t = {:.2}: the verdict rests on few of them; \
+                 integrator.t_end = {} flies {periods} spin periods",
+                r.revolutions,
+                r.t_final,
+                samara::table::fmt_sig(t, 3)
+            );
+        }
+    }
     let _ = writeln!(s);
     match &r.steady {
         Some(st) => {

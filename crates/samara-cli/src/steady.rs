@@ -75,8 +75,13 @@ pub fn steady(args: &SteadyArgs) -> anyhow::Result<()> {
             let r = SteadyReport::new(&seed, &eq);
             // Whether a drop from rest gets there: the equilibrium of a case
             // a seed never reaches is a state, not its flight.
-            let rest =
-                samara::flight::sim::simulate(&seed, &cfg, &mut samara::flight::sim::NoObserver)?;
+            // Over enough spin periods of the equilibrium (MODEL §15.7).
+            let (rest_cfg, _) = samara::flight::sim::from_rest_config(&cfg, r.steady.omega);
+            let rest = samara::flight::sim::simulate(
+                &seed,
+                &rest_cfg,
+                &mut samara::flight::sim::NoObserver,
+            )?;
             // Cleared before anything is printed.
             spin.finish();
             let from_rest = rest.summary.outcome.as_str();

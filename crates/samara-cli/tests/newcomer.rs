@@ -531,3 +531,43 @@ fn a_raised_end_time_prints_without_round_off() {
     assert!(text.contains("to 3 H = 1000.0 so that"), "{text}");
     assert!(!text.contains("-0.00 revolutions"), "{text}");
 }
+
+/// MODEL §15.7: a seed in water spins ten times slower than the thesis
+/// seed in its time unit, so the default 60 flies only three revolutions;
+/// `run` says so and how long 20 spin periods are, and `steady`'s
+/// from-rest verdict flies them itself.
+#[test]
+fn a_slow_spinner_is_told_how_long_a_verdict_over_enough_revolutions_is() {
+    let root = tempfile::tempdir().unwrap();
+    let seed = common::example_seed("rabault2019.toml");
+    let run = |dir: &str, extra: &[&str]| {
+        let out = root.path().join(dir);
+        let mut args = vec![
+            "run",
+            "--quiet",
+            "--no-plots",
+            "--config",
+            seed.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        samara(&args)
+    };
+    let (code, text, err) = run("short", &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("only 3.07 revolutions by t = 60.00")
+            && text.contains("integrator.t_end = 400.0 flies 20 spin periods"),
+        "{text}"
+    );
+    let (code, text, err) = run("long", &["--set", "integrator.t_end=400"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        !text.contains("note:") && text.contains("20.07 revolutions"),
+        "{text}"
+    );
+    let (code, text, err) = samara(&["steady", "--config", seed.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!text.contains("from rest:"), "{text}");
+}

@@ -505,3 +505,44 @@ fn a_symmetric_rotors_linearisation_commutes_with_its_turns() {
         }
     }
 }
+
+/// MODEL §15.7: a rotor coned by construction reads its own dihedral as
+/// `β` when it flies upright, so the tumbling limit is taken out of the
+/// room the dihedral leaves: `δ + β_max (90° − δ)/90°`.
+#[test]
+fn the_coning_limit_of_a_rotor_sits_above_its_own_dihedral() {
+    use samara::flight::analysis::coning_limit_deg;
+    assert_eq!(coning_limit_deg(75.0, 0.0), 75.0);
+    assert!(
+        (coning_limit_deg(75.0, 10f64.to_radians()) - (10.0 + 75.0 * 80.0 / 90.0)).abs() < 1e-12
+    );
+    assert!((coning_limit_deg(75.0, (-60f64).to_radians()) - 85.0).abs() < 1e-12);
+    assert!((coning_limit_deg(75.0, 90f64.to_radians()) - 90.0).abs() < 1e-12);
+    // The three-wing example at a 60° dihedral spins upright with β = 60°
+    // exactly; a limit of 50° on the key would call it tumbling, the
+    // rotor's own limit (76.7°) does not.
+    let base = Config::from_file(
+        std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/seeds/three-wing-rotor.toml"
+        )),
+        None,
+    )
+    .unwrap();
+    let cfg = base
+        .with_overrides(&["rotor.dihedral_deg=60", "analysis.beta_max_deg=50"])
+        .unwrap();
+    let (_, r) = run(&cfg, &mut NoObserver).unwrap();
+    let w = r.summary.window.as_ref().unwrap();
+    assert!(
+        (w.max_abs_beta_deg - 60.0).abs() < 1e-6,
+        "{}",
+        w.max_abs_beta_deg
+    );
+    assert_eq!(
+        r.summary.outcome.as_str(),
+        "autorotating",
+        "{:?}",
+        r.summary.reason
+    );
+}

@@ -159,6 +159,33 @@ fn initial_state(cfg: &Config, member: u64) -> Result<State> {
     Ok(state0)
 }
 
+/// Spin periods of its equilibrium that a from-rest verdict flies at least
+/// (MODEL §15.7): twice the analysis's three revolutions to call
+/// autorotation and its five-revolution judged window, to settle in first.
+pub const FROM_REST_PERIODS: f64 = 20.0;
+
+/// The settings of a drop from rest that judges whether a seed reaches an
+/// equilibrium spinning at `omega` [sqrt(g/c)]: `integrator.t_end` raised to
+/// [`FROM_REST_PERIODS`] spin periods where it is shorter (no further than
+/// `integrator.max_steps` allows), and the `t_end` it was raised from. The
+/// thesis seed (a period of 1.8) keeps its 60; a seed in water spinning
+/// ten times slower gets the revolutions it needs.
+pub fn from_rest_config(cfg: &Config, omega: f64) -> (Config, Option<f64>) {
+    let ic = &cfg.integrator;
+    if !(omega.is_finite() && omega != 0.0) {
+        return (cfg.clone(), None);
+    }
+    let want = FROM_REST_PERIODS * std::f64::consts::TAU / omega.abs();
+    let most = ic.max_steps as f64 * ic.dt;
+    let t_end = want.min(most);
+    if !(t_end.is_finite() && t_end > ic.t_end) {
+        return (cfg.clone(), None);
+    }
+    let mut out = cfg.clone();
+    out.integrator.t_end = t_end;
+    (out, Some(ic.t_end))
+}
+
 /// Time between two analysed samples of an ensemble's flight at the fast
 /// accuracy [sqrt(c/g)]: only its outcome and its landing are kept, and a
 /// sample this often still sees ten a revolution at the spin of the
@@ -397,4 +424,27 @@ pub fn run(cfg: &Config, obs: &mut dyn Observer) -> Result<(Seed, RunResult)> {
     let seed = Seed::from_config(cfg)?;
     let result = simulate(&seed, cfg, obs)?;
     Ok((seed, result))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_from_rest_verdict_flies_twenty_spin_periods_when_t_end_is_shorter() {
+        let cfg = Config::default();
+        // The thesis seed (Ω = 3.54: 20 periods in 35.5) keeps its 60.
+        let (same, raised) = from_rest_config(&cfg, 3.54054);
+        assert_eq!((same.integrator.t_end, raised), (60.0, None));
+        // A seed in water spinning at 0.314 gets 20 · 2π / 0.314.
+        let (slow, raised) = from_rest_config(&cfg, -0.31421);
+        let want = 20.0 * std::f64::consts::TAU / 0.31421;
+        assert!((slow.integrator.t_end - want).abs() < 1e-9);
+        assert_eq!(raised, Some(60.0));
+        // No further than max_steps allows; no spin, no change.
+        let mut few = cfg.clone();
+        few.integrator.max_steps = 10_000;
+        assert!((from_rest_config(&few, 0.31421).0.integrator.t_end - 100.0).abs() < 1e-9);
+        assert_eq!(from_rest_config(&cfg, 0.0).1, None);
+    }
 }

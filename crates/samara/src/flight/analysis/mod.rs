@@ -164,10 +164,28 @@ type Kept = [f64; NK];
 /// a very long run reaches it).
 pub const MAX_KEPT: usize = 1 << 18;
 
+/// The coning limit of tumbling for a seed whose upright reading of `β`
+/// is its own dihedral `dihedral` [rad] (MODEL §15.7): `analysis.beta_max_deg`
+/// of the 90° between the horizontal and the vertical, taken out of the
+/// room the dihedral leaves, `δ + β_max (90° − δ)/90°` — the key itself
+/// for a flat rotor and a single wing (bit for bit), 76.7° for a dihedral
+/// of 10°, 85° for 60°: a rotor steeply coned by construction is not
+/// called tumbling when it flies upright.
+pub fn coning_limit_deg(beta_max_deg: f64, dihedral: f64) -> f64 {
+    let d = dihedral.to_degrees().abs().min(90.0);
+    if d == 0.0 {
+        beta_max_deg
+    } else {
+        d + beta_max_deg * (90.0 - d) / 90.0
+    }
+}
+
 /// Streaming judge of a run.
 #[derive(Debug, Clone)]
 pub struct Analyzer<'a> {
     seed: &'a Seed,
+    /// The settings, with `beta_max_deg` the seed's own coning limit
+    /// ([`coning_limit_deg`]).
     cfg: AnalysisConfig,
     psi: PsiUnwrap,
     buf: VecDeque<Kept>,
@@ -181,9 +199,11 @@ pub struct Analyzer<'a> {
 impl<'a> Analyzer<'a> {
     /// A judge for `seed` with the given settings.
     pub fn new(seed: &'a Seed, cfg: &AnalysisConfig) -> Self {
+        let mut cfg = cfg.clone();
+        cfg.beta_max_deg = coning_limit_deg(cfg.beta_max_deg, seed.geometry.rotor.dihedral);
         Analyzer {
             seed,
-            cfg: cfg.clone(),
+            cfg,
             psi: PsiUnwrap::default(),
             buf: VecDeque::new(),
             psi0: None,

@@ -533,6 +533,11 @@ pub struct Verification {
 /// Flies `cfg` from rest and compares with the equilibrium `q`.
 pub fn verify(cfg: &Config, q: Option<&Quantities>) -> Result<Verification> {
     let seed = Seed::from_config(cfg)?;
+    // Over enough spin periods of the equilibrium (MODEL §15.7).
+    let cfg = &match q {
+        Some(q) => crate::flight::sim::from_rest_config(cfg, q.omega).0,
+        None => cfg.clone(),
+    };
     let r = simulate(&seed, cfg, &mut NoObserver)?;
     let st = r
         .summary

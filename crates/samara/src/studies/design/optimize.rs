@@ -184,7 +184,10 @@ impl Problem for Design {
             violation += (q.theta_deg.abs() - 90.0).max(1e-12);
             notes.push(format!("theta = {:.2} deg: upside down", q.theta_deg));
         }
-        let beta_max = self.base.analysis.beta_max_deg;
+        let beta_max = crate::flight::analysis::coning_limit_deg(
+            self.base.analysis.beta_max_deg,
+            seed.geometry.rotor.dihedral,
+        );
         if q.beta_deg.abs() >= beta_max || q.beta_deg.is_nan() {
             violation += (q.beta_deg.abs() - beta_max).max(1e-12);
             notes.push(format!(
