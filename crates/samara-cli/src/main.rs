@@ -2,6 +2,7 @@
 //! library, prints. Exit status 0 on success, 2 on bad input (the message
 //! names the key or flag), 1 on other failures.
 
+mod cases;
 mod design;
 mod disperse;
 mod inertia;

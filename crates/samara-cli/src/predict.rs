@@ -4,6 +4,7 @@
 
 use samara::error::Error;
 use samara::folder::{FolderKind, Staged};
+use samara::studies::dataset::compare::{self, case_errors, errors_of, CaseError};
 use samara::studies::dataset::{self, Calibration, MeasuredCase, Prediction};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -134,55 +135,6 @@ pub fn predict(args: &PredictArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// One measured case beside its prediction.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct CaseError {
-    values: Vec<f64>,
-    descent_measured: f64,
-    descent_sd: f64,
-    descent_predicted: f64,
-    descent_error: f64,
-    rotation_measured: f64,
-    rotation_sd: f64,
-    rotation_predicted: f64,
-    rotation_error: f64,
-    outcome: &'static str,
-}
-
-fn case_errors(
-    ds: &dataset::DataSet,
-    cases: &[MeasuredCase],
-    cal: &Calibration,
-) -> anyhow::Result<Vec<CaseError>> {
-    let rows: Vec<dataset::RowCase> = cases
-        .iter()
-        .map(|c| dataset::RowCase {
-            values: c.values.clone(),
-            record: Vec::new(),
-        })
-        .collect();
-    Ok(errors_of(cases, dataset::predict_rows(ds, &rows, cal)?))
-}
-
-fn errors_of(cases: &[MeasuredCase], preds: Vec<Prediction>) -> Vec<CaseError> {
-    cases
-        .iter()
-        .zip(preds)
-        .map(|(c, p)| CaseError {
-            values: c.values.clone(),
-            descent_measured: c.descent.0,
-            descent_sd: c.descent.1,
-            descent_predicted: p.descent_m_s,
-            descent_error: p.descent_m_s / c.descent.0 - 1.0,
-            rotation_measured: c.rotation.0,
-            rotation_sd: c.rotation.1,
-            rotation_predicted: p.rotation_hz,
-            rotation_error: p.rotation_hz / c.rotation.0 - 1.0,
-            outcome: p.outcome,
-        })
-        .collect()
-}
-
 /// `predictions.csv`: every row as read (measured columns of the same
 /// names renamed `measured_*`), then the prediction.
 fn write_predictions(
@@ -237,20 +189,6 @@ fn write_predictions(
     Ok(())
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.retain(|x| x.is_finite());
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 fn summary(
     ds: &dataset::DataSet,
     rows: &[dataset::RowCase],
@@ -276,57 +214,8 @@ fn summary(
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let _ = writeln!(
-        s,
-        "  the data set's own flights, case by case ({}):",
-        ds.columns.join(", ")
-    );
-    let _ = writeln!(
-        s,
-        "    {:>26}  {:>17} {:>8} {:>7}  {:>15} {:>7} {:>7}",
-        "case", "descent m/s", "model", "error", "rotation Hz", "model", "error"
-    );
-    for c in cases {
-        let case = c
-            .values
-            .iter()
-            .map(|v| samara::table::fmt_f64(*v))
-            .collect::<Vec<_>>()
-            .join(", ");
-        let pct = |e: f64| {
-            if e.is_finite() {
-                format!("{:+.1}%", 100.0 * e)
-            } else {
-                "-".into()
-            }
-        };
-        let val = |v: f64| {
-            if v.is_finite() {
-                format!("{v:.4}")
-            } else {
-                "-".into()
-            }
-        };
-        let _ = writeln!(
-            s,
-            "    {case:>26}  {:.4} ± {:.4} {:>8} {:>7}  {:.3} ± {:.3} {:>7} {:>7}",
-            c.descent_measured,
-            c.descent_sd,
-            val(c.descent_predicted),
-            pct(c.descent_error),
-            c.rotation_measured,
-            c.rotation_sd,
-            val(c.rotation_predicted),
-            pct(c.rotation_error)
-        );
-    }
-    let _ = writeln!(
-        s,
-        "  median |error|: descent {:.1} %, rotation {:.1} % over {} cases",
-        100.0 * median(cases.iter().map(|c| c.descent_error.abs()).collect()),
-        100.0 * median(cases.iter().map(|c| c.rotation_error.abs()).collect()),
-        cases.len()
-    );
+    s += &crate::cases::table(ds.columns, cases);
+    s += &crate::cases::optima_line(ds.columns[ds.along], &compare::optima(cases, ds.along));
     let _ = writeln!(
         s,
         "output: {} (predictions.csv, predict.json)",

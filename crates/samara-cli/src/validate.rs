@@ -2,6 +2,7 @@
 
 use crate::progress::Progress;
 use samara::folder::{FolderKind, Staged};
+use samara::studies::dataset::compare;
 use samara::studies::validation;
 use std::path::PathBuf;
 
@@ -52,10 +53,15 @@ pub fn validate(args: &ValidateArgs) -> anyhow::Result<()> {
     let clock = std::time::Instant::now();
     let judged = validation::judge_all(&vs, &|n, t| bar.set(n as u64, t as u64))?;
     let compared = validation::compare_library(seeds, &vs, &samara::model::library::OBSERVED)?;
+    // Every data set of measured flights, with its shipped calibration.
+    let datasets = samara::studies::dataset::DATASETS
+        .iter()
+        .map(compare::in_sample)
+        .collect::<samara::error::Result<Vec<_>>>()?;
     bar.finish();
     let wall = clock.elapsed().as_secs_f64();
     let cmd = std::env::args().collect::<Vec<_>>().join(" ");
-    validation::write(staged.dir(), &judged, &compared, &cmd, wall)?;
+    validation::write(staged.dir(), &judged, &compared, &datasets, &cmd, wall)?;
     if !args.no_plots {
         samara::present::report::plot_and_report(staged.dir())?;
     }
@@ -162,6 +168,26 @@ pub fn validate(args: &ValidateArgs) -> anyhow::Result<()> {
         }
     }
     println!("  (F = w / sqrt(2 W / (rho pi L^2)), L the overall length, nut end to wing tip)");
+    for d in &datasets {
+        println!(
+            "data set {}: {}, predicted from its geometry with the calibration {} \
+             (dataset-{}.csv)",
+            d.name,
+            d.title,
+            d.calibration
+                .params
+                .iter()
+                .map(|p| format!("{} = {:.4} ± {:.4}", p.0, p.1, p.2))
+                .collect::<Vec<_>>()
+                .join(", "),
+            d.name
+        );
+        print!("{}", crate::cases::table(d.columns, &d.cases));
+        print!(
+            "{}",
+            crate::cases::optima_line(d.columns[d.along], &d.optima)
+        );
+    }
     match html {
         Some(h) => println!("output: {} ({})", dir.display(), h.display()),
         None => println!("output: {}", dir.display()),

@@ -91,6 +91,59 @@ fn validate_sets_the_variants_beside_the_measured_table() {
     let p = std::fs::read_to_string(out.join("predictions.csv")).unwrap();
     assert_eq!(p.lines().count(), 1 + 9);
     assert!(csv.contains("\"Arranz et al. (2018), DNS\""));
+    // The data set of measured flights (Rabault, Fauli & Carlson, PRL 122,
+    // 024501, 2019): its 28 cases, each case's mean as the flights give
+    // it (recomputed here from the shipped flights), the slowest descent
+    // at R = 26 mm for every loading (the paper's optimum, KL = 2.3), and
+    // the medians of the case errors.
+    for f in [
+        "dataset-rabault2019.csv",
+        "dataset-rabault2019.png",
+        "dataset-rabault2019.svg",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let d = &v["datasets"][0];
+    assert_eq!(d["name"], "rabault2019");
+    let cases = d["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 28);
+    let flights = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../samara/data/rabault2019/flights.csv"
+    ))
+    .unwrap();
+    let mut head = flights.lines().filter(|l| !l.starts_with('#'));
+    let cols: Vec<&str> = head.next().unwrap().split(',').collect();
+    let at = |n: &str| cols.iter().position(|c| *c == n).unwrap();
+    let (ir, il, iw) = (
+        at("radius_of_curvature_mm"),
+        at("loading_key_g"),
+        at("descent_m_s"),
+    );
+    let w: Vec<f64> = head
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .filter(|c| c[ir] == "26" && c[il] == "2.16")
+        .map(|c| c[iw].parse().unwrap())
+        .collect();
+    assert_eq!(w.len(), 10);
+    let mean = w.iter().sum::<f64>() / 10.0;
+    let case = cases
+        .iter()
+        .find(|c| c["values"][1] == 26.0 && c["values"][2] == 2.16)
+        .unwrap();
+    assert!((case["descent_measured"].as_f64().unwrap() - mean).abs() < 1e-12);
+    let optima = d["optima"].as_array().unwrap();
+    assert_eq!(optima.len(), 7);
+    assert!(optima.iter().all(|o| o["measured"] == 26.0), "{optima:?}");
+    let mut errs: Vec<f64> = cases
+        .iter()
+        .map(|c| c["descent_error"].as_f64().unwrap().abs())
+        .collect();
+    errs.sort_by(f64::total_cmp);
+    let median = 0.5 * (errs[13] + errs[14]);
+    assert!((d["median_errors"][0].as_f64().unwrap() - median).abs() < 1e-15);
+    let table = std::fs::read_to_string(out.join("dataset-rabault2019.csv")).unwrap();
+    assert_eq!(table.lines().count(), 1 + 28);
 }
 
 #[test]

@@ -45,6 +45,8 @@ mod branch;
 pub use branch::*;
 mod validation;
 pub use validation::*;
+mod dataset;
+pub use dataset::*;
 mod dispersal;
 pub use dispersal::*;
 mod seed;
@@ -127,7 +129,8 @@ fn plot_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
         })
     } else if dir.join("validation.json").exists() {
         guarded(|d| {
-            let figs = vec![validation_figure(d)?, polar_figure(d)?];
+            let mut figs = vec![validation_figure(d)?, polar_figure(d)?];
+            figs.extend(dataset_figures(d)?);
             write_index(d, &figs)?;
             Ok(figs)
         })

@@ -493,6 +493,13 @@ pub fn dispersal_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     write(dir, &page("samara disperse", &b))
 }
 
+/// A fraction as a percentage to one decimal (`–` when missing).
+fn pct1(v: &serde_json::Value) -> String {
+    v.as_f64()
+        .filter(|x| x.is_finite())
+        .map_or("–".to_string(), |x| format!("{:.1}", 100.0 * x))
+}
+
 /// Writes `report.html` for a validation folder (`samara validate`).
 pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
     let v = crate::present::read_json(&dir.join("validation.json"))?;
@@ -618,7 +625,65 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
         }
         let _ = writeln!(b, "<td>{}</td></tr>", esc(m["how"].as_str().unwrap_or("")));
     }
-    let _ = writeln!(b, "</table><h2>Figure</h2>");
+    let _ = writeln!(b, "</table>");
+    for d in v["datasets"].as_array().cloned().unwrap_or_default() {
+        let name = d["name"].as_str().unwrap_or("");
+        let _ = writeln!(
+            b,
+            "<h2>Data set {}: {}</h2><p>Every case predicted from its geometry with the \
+             shipped calibration ({}); median |error| descent {} %, rotation {} %. Data: \
+             <a href=\"dataset-{0}.csv\">dataset-{0}.csv</a>.</p>\
+             <table><tr><th>case</th><th>descent measured [m/s]</th><th>model</th>\
+             <th>error</th><th>rotation measured [Hz]</th><th>model</th><th>error</th></tr>",
+            esc(name),
+            esc(d["title"].as_str().unwrap_or("")),
+            esc(&d["calibration"]["params"]
+                .as_array()
+                .cloned()
+                .unwrap_or_default()
+                .iter()
+                .map(|p| format!(
+                    "{} = {} ± {}",
+                    p[0].as_str().unwrap_or(""),
+                    num(&p[1]),
+                    num(&p[2])
+                ))
+                .collect::<Vec<_>>()
+                .join(", ")),
+            pct1(&d["median_errors"][0]),
+            pct1(&d["median_errors"][1])
+        );
+        for c in d["cases"].as_array().cloned().unwrap_or_default() {
+            let case = c["values"]
+                .as_array()
+                .cloned()
+                .unwrap_or_default()
+                .iter()
+                .map(|x| x.as_f64().map_or("–".into(), crate::table::fmt_f64))
+                .collect::<Vec<_>>()
+                .join(", ");
+            let pct = |e: &serde_json::Value| {
+                e.as_f64()
+                    .filter(|x| x.is_finite())
+                    .map_or("–".to_string(), |x| format!("{:+.1} %", 100.0 * x))
+            };
+            let _ = writeln!(
+                b,
+                "<tr><td>{case}</td><td>{} ± {}</td><td>{}</td><td>{}</td><td>{} ± {}</td>\
+                 <td>{}</td><td>{}</td></tr>",
+                num(&c["descent_measured"]),
+                num(&c["descent_sd"]),
+                num(&c["descent_predicted"]),
+                pct(&c["descent_error"]),
+                num(&c["rotation_measured"]),
+                num(&c["rotation_sd"]),
+                num(&c["rotation_predicted"]),
+                pct(&c["rotation_error"])
+            );
+        }
+        let _ = writeln!(b, "</table>");
+    }
+    let _ = writeln!(b, "<h2>Figures</h2>");
     b += &figures_html(dir, figs)?;
     write(dir, &page("samara validate", &b))
 }

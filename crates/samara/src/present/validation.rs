@@ -8,7 +8,7 @@ use plotters::coord::Shift;
 use std::path::Path;
 
 /// One colour per variant, in the order `samara validate` lists them.
-const PALETTE: [RGBColor; 11] = [
+pub(super) const PALETTE: [RGBColor; 11] = [
     RGBColor(0x1F, 0x77, 0xB4),
     RGBColor(0xFF, 0x7F, 0x0E),
     RGBColor(0x2C, 0xA0, 0x2C),

@@ -526,9 +526,13 @@ pub fn write(
     dir: &Path,
     judged: &[Judged],
     seeds: &[SeedComparison],
+    datasets: &[crate::studies::dataset::compare::InSample],
     command: &str,
     wall_s: f64,
 ) -> Result<()> {
+    for d in datasets {
+        write_dataset(dir, d)?;
+    }
     let env = Envelope::maples();
     let mut rows: Vec<Vec<String>> = TABLE_3_1.iter().map(|m| measured_row(m, &env)).collect();
     rows.extend(SI_ROWS.iter().map(|m| si_row(m, &env)));
@@ -574,6 +578,7 @@ pub fn write(
         "measured": measured,
         "variants": judged,
         "seeds": seeds,
+        "datasets": datasets,
         "wall_s": wall_s,
     });
     let path = dir.join("validation.json");
@@ -581,6 +586,58 @@ pub fn write(
         &path,
         serde_json::to_string_pretty(&v).expect("json") + "\n",
     )
+}
+
+/// `dataset-<name>.csv`: a data set's cases, measured beside predicted.
+fn write_dataset(dir: &Path, d: &crate::studies::dataset::compare::InSample) -> Result<()> {
+    let num = |v: f64| {
+        if v.is_finite() {
+            crate::table::fmt_f64(v)
+        } else {
+            String::new()
+        }
+    };
+    let mut header: Vec<String> = d.columns.iter().map(|c| c.to_string()).collect();
+    header.extend(
+        [
+            "x",
+            "descent_measured_m_s",
+            "descent_sd_m_s",
+            "descent_predicted_m_s",
+            "descent_error",
+            "rotation_measured_hz",
+            "rotation_sd_hz",
+            "rotation_predicted_hz",
+            "rotation_error",
+            "outcome",
+        ]
+        .map(String::from),
+    );
+    let rows = d
+        .cases
+        .iter()
+        .zip(&d.x)
+        .map(|(c, x)| {
+            let mut r: Vec<String> = c.values.iter().map(|v| num(*v)).collect();
+            r.extend(
+                [
+                    *x,
+                    c.descent_measured,
+                    c.descent_sd,
+                    c.descent_predicted,
+                    c.descent_error,
+                    c.rotation_measured,
+                    c.rotation_sd,
+                    c.rotation_predicted,
+                    c.rotation_error,
+                ]
+                .map(num),
+            );
+            r.push(c.outcome.to_string());
+            r
+        })
+        .collect();
+    Table { header, rows }.write(&dir.join(format!("dataset-{}.csv", d.name)))
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@
 //! Adding a data set: one file beside `rabault2019.rs` with a
 //! [`DataSet`], listed in [`DATASETS`].
 
+pub mod compare;
 pub mod rabault2019;
 
 use crate::config::Config;
@@ -34,6 +35,17 @@ pub struct DataSet {
     pub calibration: fn() -> Calibration,
     /// Checks a row's values, naming the column that is wrong.
     pub check: fn(&[f64]) -> RowCheck,
+    /// The column along which the cases of one series trace a curve, and
+    /// whose value of slowest descent is the series' optimum (Rabault et
+    /// al.: the radius of curvature).
+    pub along: usize,
+    /// The column that tells the series apart (Rabault et al.: the
+    /// loading).
+    pub series: usize,
+    /// The figure's abscissa of a case (Rabault et al.: `KL = 60 mm / R`).
+    pub curve_x: fn(&[f64]) -> f64,
+    /// Its label.
+    pub curve_x_label: &'static str,
 }
 
 /// A row's check: `Err((column index, why))`.

@@ -51,6 +51,10 @@ pub const DATASET: DataSet = DataSet {
     build,
     calibration,
     check,
+    along: 1,
+    series: 2,
+    curve_x: |v| ARC_MM / v[1],
+    curve_x_label: "KL = 60 mm / R, arc length over radius of curvature [-]",
 };
 
 /// Pod outer radius [mm].
