@@ -44,6 +44,9 @@ pub struct OptimizeArgs {
     /// Do not draw the figures.
     #[arg(long)]
     pub no_plots: bool,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
 }
 
 /// Options of `samara fit`.
@@ -78,6 +81,9 @@ pub struct FitArgs {
     /// Do not draw the figure.
     #[arg(long)]
     pub no_plots: bool,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
 }
 
 fn command_line() -> String {

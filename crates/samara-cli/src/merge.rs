@@ -70,10 +70,10 @@ pub fn merge(args: &MergeArgs) -> anyhow::Result<()> {
         if !args.json {
             let _ = writeln!(
                 text,
-                "merged {} shards into {} ({} points)",
-                m.shards,
+                "merged {} into {} ({})",
+                samara::table::counted(m.shards, "shard"),
                 out.join("results.csv").display(),
-                m.rows
+                samara::table::counted(m.rows, "point")
             );
         }
         if let Some(request) = Ensemble::from_request(&m.record) {

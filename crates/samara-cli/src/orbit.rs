@@ -390,9 +390,9 @@ pub fn frontier(args: &FrontierArgs) -> anyhow::Result<()> {
     for c in &f.curves {
         let (p0, p1) = (c.points[0], c.points[c.points.len() - 1]);
         println!(
-            "  {:<5} curve, {} points, from ({:.4}, {:.4}) to ({:.4}, {:.4})",
+            "  {:<5} curve, {}, from ({:.4}, {:.4}) to ({:.4}, {:.4})",
             c.kind.as_str(),
-            c.points.len(),
+            samara::table::counted(c.points.len(), "point"),
             p0.0,
             p0.1,
             p1.0,
@@ -503,8 +503,8 @@ pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     println!(
-        "samara regime: {} points in {:.1} s: {} steady, {} oscillating, {} unresolved, {} none, {} invalid",
-        pts.len(),
+        "samara regime: {} in {:.1} s: {} steady, {} oscillating, {} unresolved, {} none, {} invalid",
+        samara::table::counted(pts.len(), "point"),
         clock.elapsed().as_secs_f64(),
         count("steady"),
         count("oscillating"),
@@ -527,8 +527,11 @@ pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
         pts.iter().filter(|p| p.outside_basin).collect();
     if !outside.is_empty() {
         println!(
-            "  {} points have a stable state that the drop from rest did not reach (outside its basin of attraction)",
-            outside.len()
+            "  {} a stable state that the drop from rest did not reach (outside its basin of attraction)",
+            match outside.len() {
+                1 => "1 point has".to_string(),
+                n => format!("{n} points have"),
+            }
         );
     }
     let unexplained: Vec<String> = pts

@@ -35,6 +35,9 @@ pub struct PredictArgs {
     /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
 }
 
 /// Runs `samara predict`.

@@ -241,10 +241,8 @@ pub fn table(r: &RunReport) -> String {
             if let Some(si) = r.si.as_ref().and_then(|x| x.steady.as_ref()) {
                 let _ = writeln!(
                     s,
-                    "  SI: descent {:.3} m/s, spin {:.2} rev/s ({:.0} rpm)",
-                    si.w_d_m_s,
-                    si.omega_rev_s,
-                    si.omega_rev_s * 60.0
+                    "  SI: descent {:.3} m/s, spin {:.1} rad/s ({:.2} rev/s)",
+                    si.w_d_m_s, si.omega_rad_s, si.omega_rev_s
                 );
             }
             if let Some(g) = &r.groups {

@@ -338,8 +338,8 @@ pub fn continue_(args: &ContinueArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     println!(
-        "samara continue: {name} from {start} to {stop} ({} points in {:.0} ms)",
-        branch.points.len(),
+        "samara continue: {name} from {start} to {stop} ({} in {:.0} ms)",
+        samara::table::counted(branch.points.len(), "point"),
         wall * 1e3
     );
     println!("  end: {}", branch.end_reason);

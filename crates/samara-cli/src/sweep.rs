@@ -89,6 +89,24 @@ fn options(r: &SweepRunArgs) -> anyhow::Result<SweepOptions> {
     })
 }
 
+/// Runs `work` on `--jobs` worker threads (all cores without it): `0` is
+/// refused (exit 2) and more than the cores is warned about, before any
+/// work.
+pub fn in_pool<T: Send>(
+    jobs: Option<usize>,
+    work: impl FnOnce() -> anyhow::Result<T> + Send,
+) -> anyhow::Result<T> {
+    if jobs == Some(0) {
+        return Err(samara::Error::Request("--jobs 0: need at least one thread".into()).into());
+    }
+    warn_above_cores(jobs);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| samara::Error::Numerical(format!("--jobs: no thread pool ({e})")))?;
+    pool.install(work)
+}
+
 /// Warns (on stderr) when `--jobs` asks for more threads than there are
 /// cores: they would only share them.
 pub fn warn_above_cores(jobs: Option<usize>) {
@@ -111,12 +129,12 @@ pub fn shard_suffix(shard: Option<Shard>) -> String {
 /// What a shard says instead of a summary of a slice of points.
 fn report_shard(o: &SweepOutcome, sh: Shard) {
     println!(
-        "wrote {} (shard {}/{}: {} points; computed {} now in {:.2} s); when every shard is \
+        "wrote {} (shard {}/{}: {}; computed {} now in {:.2} s); when every shard is \
          done: samara merge --out DIR <the shard folders>",
         o.dir.join("results.csv").display(),
         sh.index,
         sh.count,
-        o.table.rows.len(),
+        samara::table::counted(o.table.rows.len(), "point"),
         o.computed,
         o.wall_s
     );
@@ -152,8 +170,9 @@ fn report_outcome(o: &SweepOutcome, plots: bool) -> anyhow::Result<()> {
         0.0
     };
     println!(
-        "wrote {} ({n} points; computed {} now in {:.2} s, {:.0} points/s)",
+        "wrote {} ({}; computed {} now in {:.2} s, {:.0} points/s)",
         o.dir.join("results.csv").display(),
+        samara::table::counted(n, "point"),
         o.computed,
         o.wall_s,
         rate

@@ -571,3 +571,113 @@ fn a_slow_spinner_is_told_how_long_a_verdict_over_enough_revolutions_is() {
     assert_eq!(code, 0, "{err}");
     assert!(!text.contains("from rest:"), "{text}");
 }
+
+/// Issue 40 item 14: one grammar. `--jobs` on every parallel command,
+/// with `0` refused before anything is written; counts in words ("1
+/// point"); one SI format for the spin ("rad/s (rev/s)", as `steady`); the
+/// robustness study's folder named for the seed it flies.
+#[test]
+fn parallel_commands_take_jobs_and_counts_and_si_read_the_same_everywhere() {
+    let root = tempfile::tempdir().unwrap();
+    let at = |n: &str| root.path().join(n).to_str().unwrap().to_string();
+    for (args, dir) in [
+        (vec!["validate", "--jobs", "0", "--out"], "v"),
+        (
+            vec![
+                "predict",
+                "--dataset",
+                "rabault2019",
+                "--jobs",
+                "0",
+                "--out",
+            ],
+            "p",
+        ),
+        (
+            vec![
+                "optimize",
+                "--vary",
+                "geometry.rod.dx=0:0.1",
+                "--jobs",
+                "0",
+                "--out",
+            ],
+            "o",
+        ),
+        (
+            vec![
+                "fit",
+                "--measured",
+                "Acer rubrum",
+                "--free",
+                "mass.cg_x",
+                "--jobs",
+                "0",
+                "--out",
+            ],
+            "f",
+        ),
+    ] {
+        let out = at(dir);
+        let mut a = args.clone();
+        a.push(&out);
+        let (code, _, err) = samara(&a);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains("--jobs 0"), "{err}");
+        assert!(!root.path().join(dir).exists(), "{args:?} wrote {dir}");
+    }
+    let (code, text, err) = samara(&[
+        "sweep",
+        "--list",
+        "geometry.rod.dx=0.05",
+        "--set",
+        "integrator.t_end=2",
+        "--no-plots",
+        "--quiet",
+        "--jobs",
+        "1",
+        "--out",
+        &at("one"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("(1 point;"), "{text}");
+    let seed = common::example_seed("rabault2019.toml");
+    let (code, text, err) = samara(&[
+        "run",
+        "--config",
+        seed.to_str().unwrap(),
+        "--no-plots",
+        "--quiet",
+        "--out",
+        &at("run"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("SI: descent 0.116 m/s, spin 7.0 rad/s (1.11 rev/s)"),
+        "{text}"
+    );
+    let (code, text, err) = samara(&["steady", "--config", seed.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        text.contains("SI: descent 0.116 m/s, spin 7.0 rad/s (1.11 rev/s)"),
+        "{text}"
+    );
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_samara"))
+        .args([
+            "study",
+            "robustness",
+            "--no-plots",
+            "--quiet",
+            "--jobs",
+            "2",
+        ])
+        .current_dir(root.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(root.path().join("out/study-robustness-sycamore-a").is_dir());
+}

@@ -4,8 +4,9 @@
 //! ignored). In the expected text `[..]` stands for any part of a line (a
 //! timing, a path) and a line `...` for any number of lines the README
 //! leaves out. Each block runs in its own empty folder (with a copy of
-//! `examples/seeds/`), so its `out/` folders go there. A change that alters an example's output fails here
-//! until the README shows the new output.
+//! `examples/seeds/`), so its `out/` folders go there; a block indented
+//! in a list item counts as well. A change that alters an example's
+//! output fails here until the README shows the new output.
 
 use std::path::Path;
 use std::process::Command;
@@ -19,11 +20,23 @@ struct Step {
 fn console_blocks(readme: &str) -> Vec<Vec<Step>> {
     let mut blocks = Vec::new();
     let mut current: Option<Vec<Step>> = None;
+    // A block inside a list item is indented: its fence's indentation is
+    // taken off every line of it.
+    let mut indent = 0;
     for (i, line) in readme.lines().enumerate() {
-        match (&mut current, line.trim_end()) {
-            (None, "```console") => current = Some(Vec::new()),
+        let line = line.trim_end();
+        let fence = line.trim_start();
+        match (&mut current, fence) {
+            (None, "```console") => {
+                indent = line.len() - fence.len();
+                current = Some(Vec::new());
+            }
             (Some(_), "```") => blocks.push(current.take().unwrap()),
-            (Some(steps), l) => {
+            (Some(steps), _) => {
+                let l = match line.get(..indent) {
+                    Some(lead) if lead.trim().is_empty() => &line[indent..],
+                    _ => line.trim_start(),
+                };
                 if let Some(cmd) = l.strip_prefix("$ ") {
                     let mut words = cmd.split_whitespace().map(str::to_string);
                     assert_eq!(

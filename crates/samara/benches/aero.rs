@@ -89,6 +89,21 @@ fn bench_loads(c: &mut Criterion) {
             b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
         });
     }
+    // The two-wing rotor with its momentum inflow, and with the two-blade
+    // tip loss too (MODEL §15.6): a few strip passes of the secant solve.
+    for (name, tip) in [("wings_2_inflow", false), ("wings_2_inflow_tip_loss", true)] {
+        let cfg = Config::from_toml_str(
+            &format!(
+                "{NARROW}\n[rotor]\nwings = 2\n[aero]\ninflow = \"momentum\"\ntip_loss = {tip}\n"
+            ),
+            None,
+        )
+        .unwrap();
+        let seed = Seed::from_config(&cfg).unwrap();
+        group.bench_function(name, |b| {
+            b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &down))
+        });
+    }
     group.finish();
     // A two-wing rotor whose spine has 2, 8 and 32 hinges (MODEL §15.1):
     // the same 100 strips per wing cut into 3, 9 and 33 pieces.

@@ -71,6 +71,16 @@ pub fn zero_at(v: f64, decimals: i32) -> f64 {
     }
 }
 
+/// `n` with its noun, singular for one (`1 point`, `3 points`; nouns
+/// whose plural is `+s`).
+pub fn counted(n: usize, one: &str) -> String {
+    if n == 1 {
+        format!("1 {one}")
+    } else {
+        format!("{n} {one}s")
+    }
+}
+
 /// [`fmt_f64`] of a value that may be missing.
 pub fn fmt_opt(x: Option<f64>) -> String {
     x.map_or_else(String::new, fmt_f64)

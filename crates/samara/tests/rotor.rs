@@ -406,7 +406,6 @@ fn wings_that_do_not_fit_and_terms_for_one_wing_are_refused_by_key() {
         (&["rotor.dihedral_deg=nan"], "rotor.dihedral_deg"),
         // The thesis wing spans 180° about the nut at its root.
         (&["rotor.wings=3"], "rotor.wings = 3: the wings overlap"),
-        (&["rotor.wings=2", "aero.inflow=momentum"], "aero.inflow"),
         (
             &["rotor.fold_station=0", "rotor.fold_deg=20"],
             "rotor.fold_station = 0",
@@ -545,4 +544,96 @@ fn the_coning_limit_of_a_rotor_sits_above_its_own_dihedral() {
         "{:?}",
         r.summary.reason
     );
+}
+
+/// MODEL §15.6: the momentum inflow and tip loss of MODEL §11 for a rotor.
+/// A one-winged rotor (a zero-angle hinge sends it down the rotor's load
+/// path) gives the one-wing loads, inflow and tip loss to rounding.
+#[test]
+fn a_one_winged_rotor_has_the_inflow_and_tip_loss_of_the_single_wing() {
+    let physics = "[aero]\ninflow = \"momentum\"\ntip_loss = true\n";
+    let single = Seed::from_config(&Config::from_toml_str(physics, None).unwrap()).unwrap();
+    let rotor = Seed::from_config(
+        &Config::from_toml_str(
+            &format!("{physics}[rotor]\n[[rotor.hinges]]\nstation = 0.5\nangle_deg = 0.0\n"),
+            None,
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    assert!(rotor.aero.wings.is_some() && single.aero.wings.is_none());
+    let down = steady::gravity(0.29711, -0.29894);
+    let omega = -3.54054 * down;
+    let u = Vector3::new(-0.87175, -0.78482, -2.53600);
+    let (mut d1, mut d2) = (Vec::new(), Vec::new());
+    let (l1, s1) = single.aero.loads_detailed(&u, &omega, &down, &mut d1);
+    let (l2, s2) = rotor.aero.loads_detailed(&u, &omega, &down, &mut d2);
+    let (s1, s2) = (s1.unwrap(), s2.unwrap());
+    assert!(
+        (s1.v_i - s2.v_i).abs() < 1e-10 * s1.v_i,
+        "{} vs {}",
+        s1.v_i,
+        s2.v_i
+    );
+    // Both disks reach the wing tip.
+    assert!((s1.r_d - s2.r_d).abs() < 1e-13, "{} vs {}", s1.r_d, s2.r_d);
+    let close = |a: Vector3<f64>, b: Vector3<f64>| (a - b).norm() < 1e-10 * a.norm();
+    assert!(close(l1.force, l2.force), "{} vs {}", l1.force, l2.force);
+    assert!(
+        close(l1.moment, l2.moment),
+        "{} vs {}",
+        l1.moment,
+        l2.moment
+    );
+    assert!(close(l1.force, rotor.aero.loads(&u, &omega, &down).force));
+    assert_eq!(d1.len(), d2.len());
+}
+
+/// A flat two-winged rotor spinning upright: the solved inflow satisfies
+/// momentum theory on the disk its wing tips sweep (MODEL §3.2's tip at
+/// `(−r_n, b)`), and every strip's tip loss is
+/// Prandtl's factor for two blades at its own radius and inflow angle.
+#[test]
+fn a_two_winged_rotor_has_two_blade_prandtl_tip_loss_on_its_own_disk() {
+    let seed = Seed::from_config(
+        &Config::from_toml_str(
+            "[rotor]\nwings = 2\n[aero]\ninflow = \"momentum\"\ntip_loss = true\n",
+            None,
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let down = Vector3::new(0.0, 0.0, -1.0);
+    let omega = Vector3::new(0.0, 0.0, 3.0);
+    let u = Vector3::new(0.0, 0.0, -2.5);
+    let mut d = Vec::new();
+    let (loads, st) = seed.aero.loads_detailed(&u, &omega, &down, &mut d);
+    let st = st.unwrap();
+    // The tip, the planform's farthest point from the nut centre here.
+    let g = &seed.geometry;
+    let n = seed.aero.strips.count;
+    let dy = g.b / n as f64;
+    let r_d = (g.r_n * g.r_n + g.b * g.b).sqrt();
+    assert!((st.r_d - r_d).abs() < 1e-12, "{} vs {r_d}", st.r_d);
+    assert!((st.area - std::f64::consts::PI * r_d * r_d).abs() < 1e-12);
+    let momentum = 2.0 * st.area * st.v_i * (st.axial - st.v_i);
+    assert!((momentum / st.thrust - 1.0).abs() < 1e-9);
+    assert!((loads.force.dot(&st.n_hat) / st.thrust - 1.0).abs() < 1e-9);
+    for (j, sd) in d.iter().enumerate() {
+        let yj = (j as f64 + 0.5) * dy;
+        let xj = g.x_le() + 0.25 * g.chord(yj);
+        let r = (xj * xj + yj * yj).sqrt();
+        let sin_phi = sd.alpha.sin().abs();
+        let f = 2.0 / std::f64::consts::PI
+            * (-2.0 * (r_d - r) / (2.0 * r * sin_phi))
+                .exp()
+                .min(1.0)
+                .acos();
+        assert!(
+            (sd.tip_factor - f).abs() < 1e-12,
+            "strip {j}: {} vs {f}",
+            sd.tip_factor
+        );
+    }
+    assert!(d[n - 1].tip_factor < 0.5 && d[0].tip_factor > 0.999);
 }

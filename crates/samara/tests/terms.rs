@@ -301,6 +301,8 @@ fn prandtl_factor_is_one_inside_and_vanishes_at_the_tip() {
     let tl = TipLoss {
         n_hat: Vector3::z(),
         r_d: 2.0,
+        blades: 1.0,
+        offset: Vector3::zeros(),
     };
     let wind = Vector3::new(1.0, 0.0, 0.3);
     let f = |r: f64| tl.factor(&Vector3::new(r, 0.0, 0.4), &wind);

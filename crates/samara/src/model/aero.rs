@@ -197,7 +197,25 @@ impl Aero {
                 .collect();
             Wings { panels, parts }
         });
-        let terms = Terms::new(geo, cg_c, &strips, cfg);
+        // A rotor's inflow disk is swept by the outermost of its strips:
+        // the disk radius is the largest distance from the spin axis of
+        // their load points and of the wing tips (the one wing's disk).
+        let rotor_points = wings.as_ref().map(|w| {
+            let (tx, ty) = geo.tip();
+            let tips = (0..rotor.wings).map(|k| rotor.place(k, Vector3::new(tx, ty, 0.0)) - cg_c);
+            w.panels
+                .iter()
+                .flat_map(|pn| {
+                    let s = &w.parts[pn.part];
+                    (0..s.n)
+                        .filter(|&j| s.chord[j] > 0.0)
+                        .map(|j| pn.origin + pn.axes * s.r(j))
+                        .collect::<Vec<_>>()
+                })
+                .chain(tips)
+                .collect()
+        });
+        let terms = Terms::new(geo, cg_c, &strips, cfg, rotor_points);
         Ok(Aero {
             strips,
             polar: Polar::from_config(cfg)?,
@@ -223,7 +241,7 @@ impl Aero {
             return Loads::default();
         }
         if let Some(wings) = &self.wings {
-            return self.rotor_loads(wings, u_b, omega_b, None);
+            return self.rotor_loads(wings, u_b, omega_b, down_b, None).0;
         }
         if !self.terms.any() {
             return if self.wing {
@@ -250,52 +268,100 @@ impl Aero {
             return (Loads::default(), None);
         }
         if let Some(wings) = &self.wings {
-            return (self.rotor_loads(wings, u_b, omega_b, Some(out)), None);
+            return self.rotor_loads(wings, u_b, omega_b, down_b, Some(out));
         }
         self.with_terms(u_b, omega_b, down_b, Some(out))
     }
 
     /// The loads of a rotor (MODEL §14.3): each wing's strips in its own
     /// frame, at the motion of the nut centre turned into it, summed about
-    /// G in B; the nut's drag once. Details are wing 0's.
+    /// G in B, with the momentum inflow and tip loss of `N` wings when on
+    /// (MODEL §15.6); the nut's drag once. Details are wing 0's.
     fn rotor_loads(
         &self,
         wings: &Wings,
         u: &Vector3<f64>,
         w: &Vector3<f64>,
+        down: &Vector3<f64>,
+        detail: Option<&mut Vec<StripDetail>>,
+    ) -> (Loads, Option<InflowState>) {
+        let (mut total, inflow) = match &self.terms.inflow {
+            None => (self.rotor_wings(wings, u, w, None, detail), None),
+            Some(m) => {
+                let tip_loss = m.tip_loss;
+                let (l, st) = m.solve(u, w, down, |ue, disk| {
+                    let tip = (tip_loss && disk.r_d.is_finite()).then_some(disk);
+                    self.rotor_wings(wings, ue, w, tip, None)
+                });
+                let l = match detail {
+                    // One more pass at the solved inflow for the details.
+                    Some(d) => {
+                        let disk = TipLoss {
+                            n_hat: st.n_hat,
+                            r_d: st.r_d,
+                            blades: m.blades,
+                            offset: Vector3::zeros(),
+                        };
+                        let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
+                        self.rotor_wings(wings, &(u + st.v_i * st.n_hat), w, tip, Some(d))
+                    }
+                    None => l,
+                };
+                (l, (st.omega > 0.0).then_some(st))
+            }
+        };
+        if let Some(n) = &self.terms.nut {
+            n.add(u, w, &mut total);
+        }
+        (total, inflow)
+    }
+
+    /// The wing strips of a rotor alone at the nut-centre-and-G motion
+    /// `u`, `w` (relative to the air the wings see), with an optional tip
+    /// loss (given in B).
+    fn rotor_wings(
+        &self,
+        wings: &Wings,
+        u: &Vector3<f64>,
+        w: &Vector3<f64>,
+        tip: Option<&TipLoss>,
         mut detail: Option<&mut Vec<StripDetail>>,
     ) -> Loads {
         let mut total = Loads::default();
-        if self.wing {
-            if let Some(d) = detail.as_deref_mut() {
+        if !self.wing {
+            if let Some(d) = detail {
                 d.clear();
+                self.blank_details(d);
             }
-            for pn in &wings.panels {
-                let r = &pn.axes;
-                let u_o = u + w.cross(&pn.origin);
-                let (uk, wk) = (r.tr_mul(&u_o), r.tr_mul(w));
-                let s = &wings.parts[pn.part];
-                let l = match (pn.wing, detail.as_deref_mut()) {
-                    (0, Some(d)) => {
-                        let from = d.len();
-                        let l = with_polar!(self, p => accumulate(s, p, &uk, &wk, None, Some(d)));
-                        for sd in &mut d[from..] {
-                            sd.force = r * sd.force;
-                        }
-                        l
-                    }
-                    _ => with_polar!(self, p => accumulate_lanes(s, p, &uk, &wk)),
-                };
-                let f = r * l.force;
-                total.force += f;
-                total.moment += r * l.moment + pn.origin.cross(&f);
-            }
-        } else if let Some(d) = detail {
-            d.clear();
-            self.blank_details(d);
+            return total;
         }
-        if let Some(n) = &self.terms.nut {
-            n.add(u, w, &mut total);
+        if let Some(d) = detail.as_deref_mut() {
+            d.clear();
+        }
+        for pn in &wings.panels {
+            let r = &pn.axes;
+            let u_o = u + w.cross(&pn.origin);
+            let (uk, wk) = (r.tr_mul(&u_o), r.tr_mul(w));
+            let s = &wings.parts[pn.part];
+            let local = tip.map(|t| t.in_frame(r, &pn.origin));
+            let l = match (pn.wing, detail.as_deref_mut(), &local) {
+                (0, Some(d), _) => {
+                    let from = d.len();
+                    let l =
+                        with_polar!(self, p => accumulate(s, p, &uk, &wk, local.as_ref(), Some(d)));
+                    for sd in &mut d[from..] {
+                        sd.force = r * sd.force;
+                    }
+                    l
+                }
+                (_, _, Some(t)) => {
+                    with_polar!(self, p => accumulate(s, p, &uk, &wk, Some(t), None))
+                }
+                _ => with_polar!(self, p => accumulate_lanes(s, p, &uk, &wk)),
+            };
+            let f = r * l.force;
+            total.force += f;
+            total.moment += r * l.moment + pn.origin.cross(&f);
         }
         total
     }
@@ -360,6 +426,8 @@ impl Aero {
                         let disk = TipLoss {
                             n_hat: st.n_hat,
                             r_d: st.r_d,
+                            blades: 1.0,
+                            offset: Vector3::zeros(),
                         };
                         let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
                         wing(&u_wing, tip, Some(d))

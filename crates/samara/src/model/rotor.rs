@@ -12,7 +12,7 @@
 //! All turns are about lines through the nut centre (the C origin), so a
 //! wing's mass moments about the origin turn as `R I Rᵀ` with no shift.
 
-use crate::config::{AeroConfig, InflowKind, RotorConfig};
+use crate::config::{AeroConfig, RotorConfig};
 use crate::error::{Error, Result};
 use crate::model::geometry::Geometry;
 use crate::model::mass::{parallel_axis, MassProperties, Part, PlaneMoments, Principal};
@@ -361,9 +361,6 @@ impl Rotor {
                 ),
             ))
         };
-        if aero.inflow == InflowKind::Momentum {
-            return refuse("aero.inflow", "\"momentum\"".into());
-        }
         if aero.spanwise_friction {
             return refuse("aero.spanwise_friction", "true".into());
         }

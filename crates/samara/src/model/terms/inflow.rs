@@ -65,22 +65,41 @@ fn windmill_on_line(a: f64, s: f64, area: f64, axial: f64) -> Option<f64> {
     (v >= 0.0 && t > 0.0 && axial * axial >= 2.0 * t / area).then_some(v)
 }
 
-/// The disk a spinning wing sweeps.
+/// The disk a spinning wing sweeps, in the frame its strips are given in.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TipLoss {
-    /// Unit spin axis, pointing up (against gravity), in B.
+    /// Unit spin axis, pointing up (against gravity), in B (or in a rotor
+    /// piece's frame, [`TipLoss::in_frame`]).
     pub n_hat: Vector3<f64>,
     /// Disk radius `R_d` [c].
     pub r_d: f64,
+    /// Blades `N` sweeping it (the wings of a rotor; 1 for one wing).
+    pub blades: f64,
+    /// Where the strips' origin sits relative to G, in the same frame
+    /// (zero in B; a rotor piece's origin in its own frame).
+    pub offset: Vector3<f64>,
 }
 
 impl TipLoss {
-    /// Prandtl's factor for one blade at the point `r` (relative to G, in
-    /// B) seeing the wind `wind`:
-    /// `F = (2/π) arccos(exp(−(R_d − r⊥)/(2 r⊥ sin φ)))`, `r⊥` the point's
-    /// distance from the axis and `φ` the wind's angle to the disk plane.
+    /// The same disk seen from a rotor piece with axes `axes` (columns in
+    /// B) and origin `origin` (relative to G, in B).
+    #[inline]
+    pub fn in_frame(&self, axes: &nalgebra::Matrix3<f64>, origin: &Vector3<f64>) -> TipLoss {
+        TipLoss {
+            n_hat: axes.tr_mul(&self.n_hat),
+            offset: axes.tr_mul(origin),
+            ..*self
+        }
+    }
+
+    /// Prandtl's factor for `N` blades at the point `r` (relative to the
+    /// strips' origin) seeing the wind `wind`:
+    /// `F = (2/π) arccos(exp(−N (R_d − r⊥)/(2 r⊥ sin φ)))`, `r⊥` the point's
+    /// distance from the axis and `φ` the wind's angle to the disk plane
+    /// (MODEL §11.5, §15.6).
     #[inline]
     pub fn factor(&self, r: &Vector3<f64>, wind: &Vector3<f64>) -> f64 {
+        let r = r + self.offset;
         let radial = r - r.dot(&self.n_hat) * self.n_hat;
         let rr = radial.norm();
         if rr >= self.r_d {
@@ -96,17 +115,22 @@ impl TipLoss {
         if d <= 0.0 {
             return 1.0;
         }
-        2.0 / PI * (-(self.r_d - rr) / d).exp().min(1.0).acos()
+        2.0 / PI * (-self.blades * (self.r_d - rr) / d).exp().min(1.0).acos()
     }
 }
 
 /// Momentum inflow of one seed.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Momentum {
-    /// The wing tip relative to G, in B [c].
-    pub tip: Vector3<f64>,
+    /// The points whose largest distance from the spin axis is the disk
+    /// radius, relative to G, in B [c]: the wing tip of one wing; every
+    /// strip's load point of every wing of a rotor (MODEL §15.6: the disk
+    /// swept by its outermost strips).
+    pub edge: Vec<Vector3<f64>>,
     /// Whether Prandtl's tip loss multiplies the strips' lift and drag.
     pub tip_loss: bool,
+    /// Blades `N` (the wings).
+    pub blades: f64,
 }
 
 /// The solved inflow of one load evaluation.
@@ -136,12 +160,23 @@ impl InflowState {
 }
 
 impl Momentum {
-    /// The inflow model of `geo` seen from `cg_c`.
+    /// The inflow model of the one wing of `geo` seen from `cg_c`.
     pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, tip_loss: bool) -> Momentum {
         let (tx, ty) = geo.tip();
         Momentum {
-            tip: Vector3::new(tx, ty, 0.0) - cg_c,
+            edge: vec![Vector3::new(tx, ty, 0.0) - cg_c],
             tip_loss,
+            blades: 1.0,
+        }
+    }
+
+    /// The inflow model of a rotor of `blades` wings whose strips' load
+    /// points (relative to G, in B) are `points`.
+    pub fn rotor(points: Vec<Vector3<f64>>, blades: usize, tip_loss: bool) -> Momentum {
+        Momentum {
+            edge: points,
+            tip_loss,
+            blades: blades as f64,
         }
     }
 
@@ -157,8 +192,17 @@ impl Momentum {
         if n_hat.dot(down) > 0.0 {
             n_hat = -n_hat;
         }
-        let r_d = (self.tip - self.tip.dot(&n_hat) * n_hat).norm();
-        Some(TipLoss { n_hat, r_d })
+        let r_d = self
+            .edge
+            .iter()
+            .map(|p| (p - p.dot(&n_hat) * n_hat).norm())
+            .fold(0.0, f64::max);
+        Some(TipLoss {
+            n_hat,
+            r_d,
+            blades: self.blades,
+            offset: Vector3::zeros(),
+        })
     }
 
     /// Solves `v_i` for the CG velocity `u` (relative to the ambient air),
@@ -180,6 +224,8 @@ impl Momentum {
             let tl = TipLoss {
                 n_hat: Vector3::zeros(),
                 r_d: f64::INFINITY,
+                blades: self.blades,
+                offset: Vector3::zeros(),
             };
             return (wing(u, &tl), InflowState::default());
         };
@@ -294,10 +340,7 @@ mod tests {
     fn the_secant_solve_converges_in_a_few_passes() {
         // A wing whose thrust falls linearly and then quadratically with
         // the inflow, as the strips' does: T(v) = T0 (1 − k v − m v²).
-        let m = Momentum {
-            tip: Vector3::new(0.0, 2.0, 0.0),
-            tip_loss: false,
-        };
+        let m = Momentum::rotor(vec![Vector3::new(0.0, 2.0, 0.0)], 1, false);
         let (t0, k, q) = (20.0, 0.2, 0.01);
         let mut passes = 0;
         let (l, st) = m.solve(

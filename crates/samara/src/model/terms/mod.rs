@@ -39,8 +39,16 @@ pub struct Terms {
 
 impl Terms {
     /// The terms `cfg` switches on, for the seed `geo` with its CG at `cg_c`
-    /// (C frame) and the wing cut into `strips`.
-    pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, strips: &Strips, cfg: &AeroConfig) -> Terms {
+    /// (C frame) and the wing cut into `strips`; a rotor gives the load
+    /// points of all its strips (relative to G, in B), whose outermost
+    /// sweep its inflow's disk.
+    pub fn new(
+        geo: &Geometry,
+        cg_c: &Vector3<f64>,
+        strips: &Strips,
+        cfg: &AeroConfig,
+        rotor_points: Option<Vec<Vector3<f64>>>,
+    ) -> Terms {
         Terms {
             nut: cfg.nut_drag.then(|| NutDrag::new(geo, cg_c, cfg.nut_cd)),
             rod: if cfg.rod_drag {
@@ -53,8 +61,10 @@ impl Terms {
             friction: cfg
                 .spanwise_friction
                 .then(|| SpanwiseFriction::new(cg_c, strips, cfg.spanwise_cf)),
-            inflow: (cfg.inflow == InflowKind::Momentum)
-                .then(|| Momentum::new(geo, cg_c, cfg.tip_loss)),
+            inflow: (cfg.inflow == InflowKind::Momentum).then(|| match rotor_points {
+                Some(p) => Momentum::rotor(p, geo.rotor.wings, cfg.tip_loss),
+                None => Momentum::new(geo, cg_c, cfg.tip_loss),
+            }),
         }
     }
 

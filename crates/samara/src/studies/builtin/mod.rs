@@ -483,9 +483,14 @@ pub fn robustness_base(base: &Config) -> Result<Config> {
     if base.measured.is_some() {
         return Ok(base.clone());
     }
-    crate::model::library::LibrarySeed::named("sycamore-a")?
+    let mut cfg = crate::model::library::LibrarySeed::named("sycamore-a")?
         .config()?
-        .with_overrides(&Study::Robustness.defaults())
+        .with_overrides(&Study::Robustness.defaults())?;
+    // Named for the seed it flies (its folder, `study-robustness-sycamore-a`).
+    if cfg.name.is_none() {
+        cfg.name = Some("sycamore-a".into());
+    }
+    Ok(cfg)
 }
 
 /// The four perturbations, each a sweep in its own sub-folder: mass added
