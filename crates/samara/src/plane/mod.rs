@@ -348,45 +348,97 @@ pub fn outline_from_csv(path: &std::path::Path) -> Result<Vec<[f64; 2]>> {
 pub fn outline_from_csv_text(name: &str, text: &str) -> Result<Vec<[f64; 2]>> {
     // A byte-order mark (spreadsheets write one) is not part of the header.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut lines = text
+    // The csv crate: quoted fields, blank lines skipped, each record's own
+    // line number for the errors. `#` comment lines are blanked first, so
+    // that the line numbers stay the file's.
+    let text: String = text
         .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines
-        .next()
-        .ok_or_else(|| Error::Request(format!("{name}: empty; expected a header x_mm,y_mm")))?;
-    let cols: Vec<String> = header.split(',').map(|c| c.trim().to_lowercase()).collect();
+        .map(|l| {
+            if l.trim_start().starts_with('#') {
+                ""
+            } else {
+                l
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let mut rdr = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let mut records = rdr.records();
+    // One more than the line breaks before the record's first byte (the
+    // reader's position is where it began to read, before the blank lines
+    // it skipped).
+    let line_of = |r: &csv::StringRecord| {
+        r.position().map_or(0, |p| {
+            let bytes = text.as_bytes();
+            let mut at = (p.byte() as usize).min(bytes.len());
+            while at < bytes.len() && (bytes[at] == b'\n' || bytes[at] == b'\r') {
+                at += 1;
+            }
+            1 + bytes[..at].iter().filter(|&&b| b == b'\n').count()
+        })
+    };
+    let unreadable =
+        |e: csv::Error| Error::Request(format!("{name}: not a CSV table of x_mm,y_mm ({e})"));
+    let header = loop {
+        match records.next() {
+            None => {
+                return Err(Error::Request(format!(
+                    "{name}: empty; expected a header x_mm,y_mm"
+                )))
+            }
+            Some(r) => {
+                let r = r.map_err(unreadable)?;
+                if r.iter().any(|c| !c.is_empty()) {
+                    break r;
+                }
+            }
+        }
+    };
+    let cols: Vec<String> = header.iter().map(str::to_lowercase).collect();
     let ix = cols.iter().position(|c| c == "x_mm");
     let iy = cols.iter().position(|c| c == "y_mm");
     let (Some(ix), Some(iy)) = (ix, iy) else {
         return Err(Error::Request(format!(
             "{name}: the header `{}` has no columns x_mm and y_mm",
-            header.chars().take(80).collect::<String>()
+            header
+                .iter()
+                .collect::<Vec<_>>()
+                .join(",")
+                .chars()
+                .take(80)
+                .collect::<String>()
         )));
     };
     let mut pts = Vec::new();
-    let mut line_of = Vec::new();
-    for (i, l) in lines {
+    let mut lines = Vec::new();
+    for r in records {
+        let r = r.map_err(unreadable)?;
+        if r.iter().all(str::is_empty) {
+            continue;
+        }
         if pts.len() >= MAX_OUTLINE_POINTS {
             return Err(Error::Request(format!(
                 "{name}: more than {MAX_OUTLINE_POINTS} points; simplify the trace"
             )));
         }
-        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
         let num = |k: usize| -> Result<f64> {
-            let c = cells.get(k).copied().unwrap_or("");
+            let c = r.get(k).unwrap_or("");
             c.parse::<f64>().map_err(|_| {
                 Error::Request(format!(
                     "{name}: line {}: `{}` is not a number (expected x_mm,y_mm)",
-                    i + 1,
+                    line_of(&r),
                     c.chars().take(40).collect::<String>()
                 ))
             })
         };
         pts.push([num(ix)?, num(iy)?]);
-        line_of.push(i + 1);
+        lines.push(line_of(&r));
     }
-    validate(name, pts, &|k| format!("line {}", line_of[k]))
+    validate(name, pts, &|k| format!("line {}", lines[k]))
 }
 
 #[cfg(test)]
@@ -615,5 +667,17 @@ mod tests {
         }
         let s = simplify(&p, 1e-9);
         assert_eq!(s.len(), 4, "{s:?}");
+    }
+
+    #[test]
+    fn an_outline_csv_may_quote_its_fields_and_errors_name_the_file_line() {
+        let text = "\u{feff}# traced in a spreadsheet\n\"X_mm\",\"y_mm\",\"note\"\n\n\
+                    0,0,\"a, quoted note\"\n4,0,\n4,3,x\n0,3,\n";
+        let p = outline_from_csv_text("o.csv", text).unwrap();
+        assert_eq!(p.len(), 4);
+        assert!((PlaneMoments::of_polygon(&p).a - 12.0).abs() < 1e-12);
+        let bad = "x_mm,y_mm\n0,0\n# a comment\n4,zero\n4,3\n";
+        let e = outline_from_csv_text("o.csv", bad).unwrap_err().to_string();
+        assert!(e.contains("o.csv: line 4: `zero` is not a number"), "{e}");
     }
 }
