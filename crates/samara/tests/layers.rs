@@ -6,7 +6,7 @@ use std::path::Path;
 
 /// Bottom to top; the foundation (`config`, `error`, `table`) is layer 0.
 const LAYERS: &[&[&str]] = &[
-    &["config", "error.rs", "table.rs", "folder.rs", "plane"],
+    &["config", "error.rs", "table", "folder.rs", "plane"],
     &["model"],
     &["flight"],
     &["stability"],

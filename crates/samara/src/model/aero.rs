@@ -296,12 +296,7 @@ impl Aero {
                 let l = match detail {
                     // One more pass at the solved inflow for the details.
                     Some(d) => {
-                        let disk = TipLoss {
-                            n_hat: st.n_hat,
-                            r_d: st.r_d,
-                            blades: m.blades,
-                            offset: Vector3::zeros(),
-                        };
+                        let disk = m.disk_of(&st);
                         let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
                         self.rotor_wings(wings, &(u + st.v_i * st.n_hat), w, tip, Some(d))
                     }
@@ -423,12 +418,7 @@ impl Aero {
                 let l = match detail {
                     // One more pass at the solved inflow for the details.
                     Some(d) => {
-                        let disk = TipLoss {
-                            n_hat: st.n_hat,
-                            r_d: st.r_d,
-                            blades: 1.0,
-                            offset: Vector3::zeros(),
-                        };
+                        let disk = m.disk_of(&st);
                         let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
                         wing(&u_wing, tip, Some(d))
                     }

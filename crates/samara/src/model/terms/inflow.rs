@@ -205,6 +205,17 @@ impl Momentum {
         })
     }
 
+    /// The disk of a solved inflow `st` (for a last pass that keeps each
+    /// strip's details).
+    pub fn disk_of(&self, st: &InflowState) -> TipLoss {
+        TipLoss {
+            n_hat: st.n_hat,
+            r_d: st.r_d,
+            blades: self.blades,
+            offset: Vector3::zeros(),
+        }
+    }
+
     /// Solves `v_i` for the CG velocity `u` (relative to the ambient air),
     /// spin `omega` and gravity direction `down`, all in B. `wing(u_eff,
     /// disk)` must return the wing strips' loads at the CG velocity `u_eff`
