@@ -14,28 +14,32 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct SeedArgs {
     /// The seed's outline: a CSV with columns x_mm,y_mm (y along the span from
-    /// the nut end to the tip, x from the leading to the trailing edge).
+    /// the nut end to the tip, x from the leading to the trailing edge), or
+    /// an image's X,Y as ImageJ writes them (with --outline-unit). Commas,
+    /// tabs or semicolons.
     #[arg(long, value_name = "FILE", conflicts_with = "image")]
     pub outline: Option<PathBuf>,
+    /// The unit of an outline with columns X,Y (ImageJ's "Save XY
+    /// Coordinates"): mm if the image's scale was set, px with
+    /// --mm-per-pixel or --length-mm.
+    #[arg(long, value_name = "UNIT", requires = "outline")]
+    pub outline_unit: Option<OutlineUnit>,
     /// A photograph or scan (PNG or JPEG) of the seed on a contrasting background.
     #[arg(long, value_name = "FILE")]
     pub image: Option<PathBuf>,
-    /// The image's scale [mm per pixel].
-    #[arg(
-        long,
-        value_name = "MM",
-        conflicts_with = "length_mm",
-        requires = "image"
-    )]
+    /// The scale of the image, or of an outline in pixels [mm per pixel].
+    #[arg(long, value_name = "MM", conflicts_with = "length_mm")]
     pub mm_per_pixel: Option<f64>,
-    /// The seed's overall length (nut end to tip) [mm], as the image's scale.
-    #[arg(long, value_name = "MM", requires = "image")]
+    /// The seed's overall length (nut end to tip) [mm], as the scale of the
+    /// image or of an outline in pixels.
+    #[arg(long, value_name = "MM")]
     pub length_mm: Option<f64>,
-    /// Put the nut at the other end of the image's span axis.
-    #[arg(long, requires = "image")]
+    /// Put the nut at the other end of the span from where it was found
+    /// (an image, an X,Y outline) or given (y = 0 of an x_mm,y_mm outline).
+    #[arg(long)]
     pub flip_span: bool,
-    /// Put the leading edge on the other side of the image's span axis.
-    #[arg(long, requires = "image")]
+    /// Put the leading edge on the other side of the span axis (mirror).
+    #[arg(long)]
     pub flip_chord: bool,
     /// Total mass [mg].
     #[arg(long, value_name = "MG")]
@@ -88,6 +92,194 @@ pub struct SeedArgs {
     pub no_plots: bool,
 }
 
+/// The unit of an outline table in an image's frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum OutlineUnit {
+    /// Millimetres (ImageJ's coordinates after Analyze > Set Scale).
+    Mm,
+    /// Pixels, with --mm-per-pixel or --length-mm.
+    Px,
+}
+
+/// How far the shape must lean against a given reading before a note
+/// says so: the nut end's ratio of distances from the centroid below
+/// `1/1.05`, or a chordwise skewness below `-0.05` (a flat plate's 0).
+const CONTRARY_RATIO: f64 = 1.05;
+const CONTRARY_SKEW: f64 = 0.05;
+
+/// The outline of `--outline FILE` in the seed's frame [mm], with a note
+/// of how it was read.
+fn outline_from_table(
+    args: &SeedArgs,
+    path: &std::path::Path,
+) -> samara::Result<(Vec<[f64; 2]>, String)> {
+    use samara::plane::{self, OutlineFrame};
+    let name = path.display().to_string();
+    let t = plane::read_outline_table_file(path)?;
+    let how = t.describe();
+    let scale_flag = match (args.mm_per_pixel, args.length_mm) {
+        (Some(_), _) => Some("--mm-per-pixel"),
+        (_, Some(_)) => Some("--length-mm"),
+        _ => None,
+    };
+    let flips = match (args.flip_span, args.flip_chord) {
+        (true, true) => " (--flip-span, --flip-chord)",
+        (true, false) => " (--flip-span)",
+        (false, true) => " (--flip-chord)",
+        _ => "",
+    };
+    match t.frame {
+        OutlineFrame::Seed => {
+            if args.outline_unit == Some(OutlineUnit::Px) {
+                return Err(Error::Request(format!(
+                    "--outline-unit px: {name} has columns x_mm,y_mm, millimetres in the \
+                     seed's frame; give --outline-unit px only for an X,Y outline in pixels"
+                )));
+            }
+            if let Some(flag) = scale_flag {
+                return Err(Error::Request(format!(
+                    "{flag} is for an image or an X,Y outline in pixels (--outline-unit px): \
+                     {name} has columns x_mm,y_mm, already in mm in the seed's frame"
+                )));
+            }
+            let mut p = t.points;
+            let (lo, hi) = p
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
+                    (a.min(q[1]), b.max(q[1]))
+                });
+            for q in &mut p {
+                if args.flip_span {
+                    q[1] = lo + hi - q[1];
+                }
+                if args.flip_chord {
+                    q[0] = -q[0];
+                }
+            }
+            let lines = t.lines;
+            let p = plane::validate(&name, p, &|k| format!("line {}", lines[k]))?;
+            let (ratio, skew) = plane::hints(&p);
+            let mut note = format!(
+                "read {name} ({}) in the seed's frame{flips}: nut end at the least y, leading \
+                 edge at the least x",
+                how
+            );
+            if ratio < 1.0 / CONTRARY_RATIO {
+                note += &format!(
+                    "; its shape suggests the nut is at the other end (the end read as the \
+                     nut's is {ratio:.2} times as far from the area's centroid as the tip, and a \
+                     samara's area gathers towards its tip): {} turns it",
+                    if args.flip_span {
+                        "leave out --flip-span"
+                    } else {
+                        "--flip-span"
+                    }
+                );
+            }
+            if skew < -CONTRARY_SKEW {
+                note += &format!(
+                    "; its shape suggests the leading edge is on the other side (the area \
+                     leans towards it, chordwise skewness {skew:.2}, where a trailing edge \
+                     bulges): {} mirrors it",
+                    if args.flip_chord {
+                        "leave out --flip-chord"
+                    } else {
+                        "--flip-chord"
+                    }
+                );
+            }
+            Ok((p, note))
+        }
+        OutlineFrame::Image => {
+            let Some(unit) = args.outline_unit else {
+                return Err(Error::Request(format!(
+                    "{name} has columns X,Y (an image's coordinates, as ImageJ writes them) and \
+                     does not say their unit: give --outline-unit mm if the image's scale was \
+                     set (ImageJ: Analyze > Set Scale), or --outline-unit px with \
+                     --mm-per-pixel MM or --length-mm MM"
+                )));
+            };
+            let scale = match (unit, args.mm_per_pixel, args.length_mm) {
+                (OutlineUnit::Mm, None, None) => ImageScale::MmPerPixel(1.0),
+                (OutlineUnit::Mm, _, _) => {
+                    return Err(Error::Request(format!(
+                        "{} is for --outline-unit px: with --outline-unit mm the outline is \
+                         already in mm",
+                        scale_flag.unwrap_or("--mm-per-pixel")
+                    )))
+                }
+                (OutlineUnit::Px, Some(s), None) => ImageScale::MmPerPixel(s),
+                (OutlineUnit::Px, None, Some(l)) => ImageScale::LengthMm(l),
+                (OutlineUnit::Px, _, _) => {
+                    return Err(Error::Request(
+                        "--outline-unit px: give the pixels' scale, --mm-per-pixel MM or \
+                         --length-mm MM (the seed's length, nut end to tip)"
+                            .into(),
+                    ))
+                }
+            };
+            let lines = t.lines;
+            let p = plane::validate(&name, t.points, &|k| format!("line {}", lines[k]))?;
+            let (p, r) = plane::to_seed_frame(&p, args.flip_span, args.flip_chord);
+            let length = p.iter().map(|q| q[1]).fold(0.0, f64::max);
+            let per_unit = match scale {
+                ImageScale::MmPerPixel(s) => s,
+                ImageScale::LengthMm(l) => l / length,
+            };
+            let flag = scale_flag.unwrap_or("--outline-unit");
+            if !(per_unit.is_finite() && per_unit > 0.0) {
+                return Err(Error::Request(format!(
+                    "{flag}: the scale must be a finite number > 0"
+                )));
+            }
+            let (lo, hi) = plane::SEED_LENGTH_MM;
+            let mm = length * per_unit;
+            if !(lo..=hi).contains(&mm) {
+                return Err(Error::Request(format!(
+                    "{name}: read in {} the seed would be {} mm long (nut end to tip), \
+                     outside the {lo}..={hi} mm of any seed: check {flag}",
+                    match unit {
+                        OutlineUnit::Mm => "mm".to_string(),
+                        OutlineUnit::Px =>
+                            format!("pixels of {} mm", samara::table::fmt_sig(per_unit, 6)),
+                    },
+                    samara::table::fmt_sig(mm, 6)
+                )));
+            }
+            let p: Vec<[f64; 2]> = p
+                .iter()
+                .map(|q| [q[0] * per_unit, q[1] * per_unit])
+                .collect();
+            let p = plane::validate(&name, p, &|k| format!("point {}", k + 1))?;
+            let unsure = |nearly_even: bool| {
+                if nearly_even {
+                    " (nearly even: check the figure)"
+                } else {
+                    ""
+                }
+            };
+            let note = format!(
+                "read {name} ({}, {}) in the image's frame{flips}: span axis at {:.1} deg from \
+                 X towards Y; nut end the end {:.2} times as far from the area's centroid as \
+                 the tip{}; trailing edge on the side the area leans to (chordwise skewness \
+                 {:.2}){}; --flip-span or --flip-chord turns either",
+                how,
+                match unit {
+                    OutlineUnit::Mm => "mm".to_string(),
+                    OutlineUnit::Px =>
+                        format!("{} mm per pixel", samara::table::fmt_sig(per_unit, 4)),
+                },
+                r.axis_deg,
+                r.nut_end_ratio,
+                unsure(r.nut_end_ratio.max(1.0 / r.nut_end_ratio) < CONTRARY_RATIO),
+                r.chord_skewness,
+                unsure(r.chord_skewness.abs() < CONTRARY_SKEW),
+            );
+            Ok((p, note))
+        }
+    }
+}
+
 fn need(v: Option<f64>, flag: &str) -> samara::Result<f64> {
     v.ok_or_else(|| {
         Error::Request(format!(
@@ -100,20 +292,8 @@ fn need(v: Option<f64>, flag: &str) -> samara::Result<f64> {
 fn measured_from_flags(args: &SeedArgs) -> samara::Result<Option<(MeasuredConfig, String)>> {
     let (outline, file, note) = match (&args.outline, &args.image) {
         (Some(csv), None) => {
-            let image_only = [
-                ("--mm-per-pixel", args.mm_per_pixel.is_some()),
-                ("--length-mm", args.length_mm.is_some()),
-                ("--flip-span", args.flip_span),
-                ("--flip-chord", args.flip_chord),
-            ];
-            if let Some((flag, _)) = image_only.iter().find(|(_, given)| *given) {
-                return Err(Error::Request(format!(
-                    "{flag} is for --image: an outline CSV is already in mm, y along the span \
-                     from the nut end and x from the leading edge, so it has no scale or side \
-                     to choose"
-                )));
-            }
-            (trace::outline_from_csv(csv)?, csv, String::new())
+            let (outline, note) = outline_from_table(args, csv)?;
+            (outline, csv, note)
         }
         (None, Some(img)) => {
             let scale = match (args.mm_per_pixel, args.length_mm) {
@@ -140,7 +320,20 @@ fn measured_from_flags(args: &SeedArgs) -> samara::Result<Option<(MeasuredConfig
             );
             (t.outline_mm, img, note)
         }
-        _ => return Ok(None),
+        _ => {
+            let given = [
+                ("--mm-per-pixel", args.mm_per_pixel.is_some()),
+                ("--length-mm", args.length_mm.is_some()),
+                ("--flip-span", args.flip_span),
+                ("--flip-chord", args.flip_chord),
+            ];
+            if let Some((flag, _)) = given.iter().find(|(_, g)| *g) {
+                return Err(Error::Request(format!(
+                    "{flag} is for a seed made from --image FILE or --outline FILE"
+                )));
+            }
+            return Ok(None);
+        }
     };
     let d = MeasuredConfig::default();
     let m = MeasuredConfig {

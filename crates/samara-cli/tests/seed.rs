@@ -282,7 +282,7 @@ fn bad_measurements_exit_2_naming_the_input_and_write_nothing() {
     let cases: Vec<(Vec<String>, &str)> = vec![
         (with(&bowtie, &[]), "crosses itself"),
         (with(&not_a_number, &[]), "typo.csv: line 4"),
-        (with(&no_header, &[]), "no columns x_mm and y_mm"),
+        (with(&no_header, &[]), "has neither columns x_mm,y_mm"),
         (
             with(&good, &["--nut-mass-mg", "300"]),
             "measured.nut_mass_mg",
@@ -504,10 +504,11 @@ fn a_seed_of_100000_points_is_written_so_that_every_command_reads_it() {
 
 /// Issue 38, item 18: an outline CSV with a UTF-8 byte-order mark (as
 /// spreadsheets write it) was refused for its header; it gives the seed of
-/// the same file without one. The image's flags with `--outline` were
-/// silently ignored; they are refused by name.
+/// the same file without one. The image's scale flags with an outline in
+/// mm were silently ignored; they are refused by name (the flips turn an
+/// outline of either kind: `tests/outlines.rs`).
 #[test]
-fn an_outline_with_a_byte_order_mark_is_read_and_image_flags_are_refused() {
+fn an_outline_with_a_byte_order_mark_is_read_and_scale_flags_are_refused() {
     let root = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(example("sycamore-a.csv")).unwrap();
     let bom = root.path().join("bom.csv");
@@ -529,8 +530,7 @@ fn an_outline_with_a_byte_order_mark_is_read_and_image_flags_are_refused() {
     for extra in [
         &["--mm-per-pixel", "0.1"][..],
         &["--length-mm", "44"][..],
-        &["--flip-span"][..],
-        &["--flip-chord"][..],
+        &["--outline-unit", "px"][..],
     ] {
         let out = root.path().join("x");
         let mut args = vec!["seed", "--outline", s(&plain)];

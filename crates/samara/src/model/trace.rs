@@ -433,7 +433,7 @@ pub fn trace_gray(
     // The span axis of a seed is its leading edge's line (the thesis's
     // straight leading edge, the vein), which the area's principal axis
     // misses by a few degrees on an asymmetric wing (MODEL §13.1).
-    let (ux, uy) = leading_edge_direction(&principal);
+    let (ux, uy) = plane::leading_edge_direction(&principal);
     let seed_frame: Vec<[f64; 2]> = principal
         .iter()
         .map(|q| [q[0] * uy - q[1] * ux, q[0] * ux + q[1] * uy])
@@ -479,89 +479,6 @@ pub fn trace_gray(
         axis_deg: ey.atan2(ex).to_degrees(),
         traced_points,
     })
-}
-
-/// Most a leading edge may lean from the principal axis [deg] and still be
-/// taken as the span axis.
-const LEADING_EDGE_LEAN_DEG: f64 = 20.0;
-
-/// The least share of the span a straight leading edge must run along to
-/// be taken as the span axis.
-const LEADING_EDGE_SHARE: f64 = 0.25;
-
-/// The unit direction `(x, y)` (with `y > 0`) of the seed's leading edge in
-/// a frame whose `y` is the principal axis from the nut end and whose `−x`
-/// side is the leading one: the longest edge of the outline's convex hull
-/// on that side, if it leans at most [`LEADING_EDGE_LEAN_DEG`] from `y` and
-/// runs along at least [`LEADING_EDGE_SHARE`] of the span; `(0, 1)`, the
-/// principal axis itself, otherwise.
-fn leading_edge_direction(p: &[[f64; 2]]) -> (f64, f64) {
-    let hull = convex_hull(p);
-    let span = {
-        let (lo, hi) = p
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
-                (a.min(q[1]), b.max(q[1]))
-            });
-        hi - lo
-    };
-    let lean = LEADING_EDGE_LEAN_DEG.to_radians().tan();
-    let mut best: Option<(f64, f64, f64)> = None;
-    for i in 0..hull.len() {
-        let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
-        // Oriented from the nut end towards the tip.
-        let (dx, dy) = if b[1] >= a[1] {
-            (b[0] - a[0], b[1] - a[1])
-        } else {
-            (a[0] - b[0], a[1] - b[1])
-        };
-        let mid_x = 0.5 * (a[0] + b[0]);
-        // On the leading side: the hull lies to its +x.
-        let leading = p.iter().all(|q| {
-            let side = (q[0] - a[0]) * dy - (q[1] - a[1]) * dx;
-            side >= -1e-9 * span * span
-        }) && mid_x < 0.0;
-        if leading && dy > 0.0 && dx.abs() <= lean * dy && dy >= LEADING_EDGE_SHARE * span {
-            let len = dx.hypot(dy);
-            if best.is_none_or(|(l, _, _)| len > l) {
-                best = Some((len, dx / len, dy / len));
-            }
-        }
-    }
-    best.map_or((0.0, 1.0), |(_, ux, uy)| (ux, uy))
-}
-
-/// The convex hull of `p`, anticlockwise, without collinear points
-/// (Andrew's monotone chain).
-fn convex_hull(p: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut pts = p.to_vec();
-    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    pts.dedup();
-    if pts.len() < 3 {
-        return pts;
-    }
-    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
-        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-    };
-    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * pts.len());
-    for pass in 0..2 {
-        let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
-            Box::new(pts.iter())
-        } else {
-            Box::new(pts.iter().rev())
-        };
-        for &q in iter {
-            while hull.len() >= start + 2
-                && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0
-            {
-                hull.pop();
-            }
-            hull.push(q);
-        }
-        hull.pop();
-    }
-    hull
 }
 
 /// The outer boundary of a region of pixels by marching squares on the
@@ -664,62 +581,6 @@ fn region_contour(w: u32, h: u32, inside: &dyn Fn(i64, i64) -> bool) -> Vec<[f64
 
 #[cfg(test)]
 mod tests {
-    /// A wing with a straight leading edge (x = −1 over the whole span)
-    /// and a bulging trailing edge, turned by 3°: its leading edge's
-    /// direction is the turn, to round-off; a wing whose leading edge is
-    /// a curve leaning more than 20° keeps the principal axis.
-    #[test]
-    fn the_leading_edge_line_is_found_whatever_the_turn() {
-        let mut wing: Vec<[f64; 2]> = vec![[-1.0, -5.0], [-1.0, 5.0]];
-        for k in 0..=20 {
-            let y = 5.0 - 10.0 * k as f64 / 20.0;
-            wing.push([
-                -1.0 + 3.0 * (1.0 - (y / 5.0) * (y / 5.0)).max(0.0).sqrt() + 0.5,
-                y,
-            ]);
-        }
-        for turn_deg in [-7.0f64, 0.0, 3.0, 15.0] {
-            let (s, c) = turn_deg.to_radians().sin_cos();
-            let turned: Vec<[f64; 2]> = wing
-                .iter()
-                .map(|q| [q[0] * c + q[1] * s, -q[0] * s + q[1] * c])
-                .collect();
-            let (ux, uy) = super::leading_edge_direction(&turned);
-            assert!(
-                (ux - s).abs() < 1e-12 && (uy - c).abs() < 1e-12,
-                "{turn_deg}: {ux} {uy}"
-            );
-        }
-        // A leading edge of two straight halves at ±30°: no long straight
-        // edge within 20°, so the principal axis stays.
-        let chevron = vec![[0.0, -5.0], [-2.9, 0.0], [0.0, 5.0], [3.0, 0.0]];
-        assert_eq!(super::leading_edge_direction(&chevron), (0.0, 1.0));
-    }
-
-    /// The hull by the monotone chain has every point on or inside each of
-    /// its edges, and every hull vertex is a point of the set.
-    #[test]
-    fn the_convex_hull_holds_every_point() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let pts: Vec<[f64; 2]> = (0..300).map(|_| [next() * 10.0, next() * 4.0]).collect();
-        let hull = super::convex_hull(&pts);
-        assert!(hull.len() >= 3);
-        for i in 0..hull.len() {
-            let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
-            assert!(pts.contains(&a));
-            for q in &pts {
-                let cross = (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]);
-                assert!(cross >= -1e-12, "{q:?} outside edge {a:?}-{b:?}");
-            }
-        }
-    }
-
     use super::*;
 
     #[test]

@@ -7,13 +7,19 @@
 //! used by the configuration (a measured seed's reference chord) and the
 //! model; uses only [`crate::error`].
 
-use crate::error::{Error, Result};
 use std::f64::consts::PI;
 
 mod check;
+mod orient;
+mod table;
 pub use check::validate;
 #[cfg(test)]
 use check::{first_crossing, segments_meet};
+pub use orient::{hints, leading_edge_direction, to_seed_frame, Reading};
+pub use table::{
+    outline_from_csv, outline_from_csv_text, read_outline_table, read_outline_table_file,
+    OutlineFrame, OutlineTable,
+};
 
 /// Most outline points accepted.
 pub const MAX_OUTLINE_POINTS: usize = 100_000;
@@ -335,112 +341,6 @@ pub const SEED_LENGTH_MM: (f64, f64) = (0.1, 1e4);
 /// Largest outline CSV accepted [bytes].
 pub const MAX_CSV_BYTES: u64 = 10_000_000;
 
-/// Reads an outline CSV with columns `x_mm,y_mm` (a header line first;
-/// `#` lines are comments), checked: every bad line is named.
-pub fn outline_from_csv(path: &std::path::Path) -> Result<Vec<[f64; 2]>> {
-    let name = path.display().to_string();
-    let text = crate::config::read_input_file(path, MAX_CSV_BYTES)
-        .map_err(|e| Error::Request(format!("{name}: {e}")))?;
-    outline_from_csv_text(&name, &text)
-}
-
-/// [`outline_from_csv`] on text already read; `name` names it in errors.
-pub fn outline_from_csv_text(name: &str, text: &str) -> Result<Vec<[f64; 2]>> {
-    // A byte-order mark (spreadsheets write one) is not part of the header.
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    // The csv crate: quoted fields, blank lines skipped, each record's own
-    // line number for the errors. `#` comment lines are blanked first, so
-    // that the line numbers stay the file's.
-    let text: String = text
-        .lines()
-        .map(|l| {
-            if l.trim_start().starts_with('#') {
-                ""
-            } else {
-                l
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
-    let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let mut records = rdr.records();
-    // One more than the line breaks before the record's first byte (the
-    // reader's position is where it began to read, before the blank lines
-    // it skipped).
-    let line_of = |r: &csv::StringRecord| {
-        r.position().map_or(0, |p| {
-            let bytes = text.as_bytes();
-            let mut at = (p.byte() as usize).min(bytes.len());
-            while at < bytes.len() && (bytes[at] == b'\n' || bytes[at] == b'\r') {
-                at += 1;
-            }
-            1 + bytes[..at].iter().filter(|&&b| b == b'\n').count()
-        })
-    };
-    let unreadable =
-        |e: csv::Error| Error::Request(format!("{name}: not a CSV table of x_mm,y_mm ({e})"));
-    let header = loop {
-        match records.next() {
-            None => {
-                return Err(Error::Request(format!(
-                    "{name}: empty; expected a header x_mm,y_mm"
-                )))
-            }
-            Some(r) => {
-                let r = r.map_err(unreadable)?;
-                if r.iter().any(|c| !c.is_empty()) {
-                    break r;
-                }
-            }
-        }
-    };
-    let cols: Vec<String> = header.iter().map(str::to_lowercase).collect();
-    let ix = cols.iter().position(|c| c == "x_mm");
-    let iy = cols.iter().position(|c| c == "y_mm");
-    let (Some(ix), Some(iy)) = (ix, iy) else {
-        return Err(Error::Request(format!(
-            "{name}: the header `{}` has no columns x_mm and y_mm",
-            header
-                .iter()
-                .collect::<Vec<_>>()
-                .join(",")
-                .chars()
-                .take(80)
-                .collect::<String>()
-        )));
-    };
-    let mut pts = Vec::new();
-    let mut lines = Vec::new();
-    for r in records {
-        let r = r.map_err(unreadable)?;
-        if r.iter().all(str::is_empty) {
-            continue;
-        }
-        if pts.len() >= MAX_OUTLINE_POINTS {
-            return Err(Error::Request(format!(
-                "{name}: more than {MAX_OUTLINE_POINTS} points; simplify the trace"
-            )));
-        }
-        let num = |k: usize| -> Result<f64> {
-            let c = r.get(k).unwrap_or("");
-            c.parse::<f64>().map_err(|_| {
-                Error::Request(format!(
-                    "{name}: line {}: `{}` is not a number (expected x_mm,y_mm)",
-                    line_of(&r),
-                    c.chars().take(40).collect::<String>()
-                ))
-            })
-        };
-        pts.push([num(ix)?, num(iy)?]);
-        lines.push(line_of(&r));
-    }
-    validate(name, pts, &|k| format!("line {}", lines[k]))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -667,17 +567,5 @@ mod tests {
         }
         let s = simplify(&p, 1e-9);
         assert_eq!(s.len(), 4, "{s:?}");
-    }
-
-    #[test]
-    fn an_outline_csv_may_quote_its_fields_and_errors_name_the_file_line() {
-        let text = "\u{feff}# traced in a spreadsheet\n\"X_mm\",\"y_mm\",\"note\"\n\n\
-                    0,0,\"a, quoted note\"\n4,0,\n4,3,x\n0,3,\n";
-        let p = outline_from_csv_text("o.csv", text).unwrap();
-        assert_eq!(p.len(), 4);
-        assert!((PlaneMoments::of_polygon(&p).a - 12.0).abs() < 1e-12);
-        let bad = "x_mm,y_mm\n0,0\n# a comment\n4,zero\n4,3\n";
-        let e = outline_from_csv_text("o.csv", bad).unwrap_err().to_string();
-        assert!(e.contains("o.csv: line 4: `zero` is not a number"), "{e}");
     }
 }
