@@ -11,9 +11,17 @@ use std::path::PathBuf;
 pub struct OptimizeArgs {
     #[command(flatten)]
     pub case: CaseArgs,
-    /// A key to vary within bounds, e.g. --vary geometry.rod.dx=0:0.3 (repeatable).
-    #[arg(long = "vary", value_name = "KEY=LO:HI", required = true)]
-    pub vary: Vec<String>,
+    /// A key to search within bounds, e.g. --bounds geometry.rod.dx=0:0.3 (repeatable).
+    #[arg(
+        long = "bounds",
+        value_name = "KEY=LO:HI",
+        required_unless_present = "vary_old"
+    )]
+    pub bounds: Vec<String>,
+    /// The old spelling of --bounds (warns: `--vary` draws a key per flight
+    /// in `disperse`).
+    #[arg(long = "vary", value_name = "KEY=LO:HI", hide = true)]
+    pub vary_old: Vec<String>,
     /// What to minimise: w_d, omega, lambda, beta_deg, theta_deg, r_gyration or
     /// flight_time (from release.height); a leading `-` maximises (-omega).
     #[arg(long, default_value = "w_d", allow_hyphen_values = true)]
@@ -93,9 +101,16 @@ fn command_line() -> String {
 /// Runs `samara optimize`.
 pub fn optimize(args: &OptimizeArgs) -> anyhow::Result<()> {
     let (cfg, _) = args.case.resolve()?;
+    if !args.vary_old.is_empty() {
+        eprintln!(
+            "warning: `samara optimize --vary` is now `--bounds KEY=LO:HI` (`--vary` draws a \
+             key per flight in `samara disperse`); read as --bounds"
+        );
+    }
     let vary = args
-        .vary
+        .bounds
         .iter()
+        .chain(&args.vary_old)
         .map(|v| Bound::parse(v))
         .collect::<samara::Result<Vec<_>>>()?;
     let constraints = args

@@ -66,7 +66,7 @@ fn an_infeasible_optimisation_says_so_and_exits_0() {
         "optimize",
         "--preset",
         "thesis-geometry",
-        "--vary",
+        "--bounds",
         "geometry.rod.mass_fraction=0:0.1",
         "--no-plots",
         "--out",
@@ -81,6 +81,28 @@ fn an_infeasible_optimisation_says_so_and_exits_0() {
     let o: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("optimum.json")).unwrap()).unwrap();
     assert_eq!(o["feasible"], false);
+    // Issue 40, item 14: the old spelling `--vary` (which means per-flight
+    // draws in `disperse`) still searches the same bounds, and warns.
+    let old = root.path().join("old");
+    let (code, text_old, err) = samara(&[
+        "optimize",
+        "--preset",
+        "thesis-geometry",
+        "--vary",
+        "geometry.rod.mass_fraction=0:0.1",
+        "--no-plots",
+        "--out",
+        old.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("warning: `samara optimize --vary` is now `--bounds"),
+        "{err}"
+    );
+    assert_eq!(
+        text_old.replace(old.to_str().unwrap(), "D"),
+        text.replace(out.to_str().unwrap(), "D")
+    );
 }
 
 #[test]
@@ -108,14 +130,17 @@ fn fit_to_a_measured_maple_reports_values_errors_and_the_check_from_rest() {
 fn bad_design_requests_name_what_is_wrong() {
     let cases: [(&[&str], &str); 7] = [
         (
-            &["optimize", "--vary", "geometry.rod.nope=0:1"],
+            &["optimize", "--bounds", "geometry.rod.nope=0:1"],
             "geometry.rod.nope",
         ),
-        (&["optimize", "--vary", "geometry.rod.dx=0.3:0"], "LO < HI"),
+        (
+            &["optimize", "--bounds", "geometry.rod.dx=0.3:0"],
+            "LO < HI",
+        ),
         (
             &[
                 "optimize",
-                "--vary",
+                "--bounds",
                 "geometry.rod.dx=0:0.3",
                 "--objective",
                 "speed",
@@ -125,7 +150,7 @@ fn bad_design_requests_name_what_is_wrong() {
         (
             &[
                 "optimize",
-                "--vary",
+                "--bounds",
                 "geometry.rod.dx=0:0.3",
                 "--constraint",
                 "beta_deg=3",
@@ -135,7 +160,7 @@ fn bad_design_requests_name_what_is_wrong() {
         (
             &[
                 "optimize",
-                "--vary",
+                "--bounds",
                 "geometry.rod.dx=0:0.3",
                 "--objective",
                 "-flight_time",
@@ -202,7 +227,7 @@ fn a_malformed_data_row_or_an_under_determined_fit_is_refused() {
     assert!(err.contains("/dev/zero: not a regular file"), "{err}");
 }
 
-/// `--vary` and `--free` take continuous numbers only: a count, a word or
+/// `--bounds` and `--free` take continuous numbers only: a count, a word or
 /// a switch is refused up front by name (exit 2), never half-scanned.
 #[test]
 fn non_numeric_keys_are_refused_by_name() {
@@ -211,12 +236,12 @@ fn non_numeric_keys_are_refused_by_name() {
     let o = out.to_str().unwrap();
     for (args, want) in [
         (
-            vec!["optimize", "--vary", "aero.polar=0:1", "--out", o],
-            "--vary aero.polar: a word",
+            vec!["optimize", "--bounds", "aero.polar=0:1", "--out", o],
+            "--bounds aero.polar: a word",
         ),
         (
-            vec!["optimize", "--vary", "aero.strips=10:100", "--out", o],
-            "--vary aero.strips: a whole number",
+            vec!["optimize", "--bounds", "aero.strips=10:100", "--out", o],
+            "--bounds aero.strips: a whole number",
         ),
         (
             vec![

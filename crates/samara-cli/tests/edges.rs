@@ -381,9 +381,9 @@ fn the_same_key_twice_is_refused_by_every_command_with_axes() {
         ],
         vec![
             "optimize",
-            "--vary",
+            "--bounds",
             "aero.cm=-0.02:0",
-            "--vary",
+            "--bounds",
             "aero.cm=-0.03:0",
             "--out",
             o,

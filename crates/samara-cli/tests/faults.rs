@@ -698,7 +698,7 @@ const COMMANDS: &[(&[&str], bool)] = &[
         false,
     ),
     (
-        &["optimize", "--vary", "geometry.rod.mass_fraction=0.1:0.3"],
+        &["optimize", "--bounds", "geometry.rod.mass_fraction=0.1:0.3"],
         false,
     ),
     (

@@ -488,7 +488,9 @@ fn figures_have_no_clipped_or_overlapping_text_and_name_their_axes() {
         n += check_folder(&d(f), &mut problems);
         assert!(n > before, "{f}: no figure drawn");
     }
-    assert!(n >= 250, "only {n} figures checked (278 when written)");
+    // 278 when written; 220 once the figures of quantities that are the
+    // same at every point of a sweep were no longer drawn (issue 40, 13).
+    assert!(n >= 200, "only {n} figures checked (220 expected)");
     assert!(
         problems.is_empty(),
         "{} problems:\n{}",

@@ -100,7 +100,7 @@ fn writers() -> Vec<(&'static str, Vec<&'static str>)> {
                 "optimize",
                 "--preset",
                 "thesis-geometry",
-                "--vary",
+                "--bounds",
                 "geometry.rod.mass_fraction=0.1:0.3",
                 "--out",
             ],

@@ -196,9 +196,9 @@ fn a_key_given_twice_to_optimize_or_fit_is_refused() {
         "optimize",
         "--preset",
         "thesis-geometry",
-        "--vary",
+        "--bounds",
         "geometry.rod.mass_fraction=0.1:0.3",
-        "--vary",
+        "--bounds",
         "geometry.rod.mass_fraction=0.1:0.2",
     ]);
     assert_eq!(code, 2, "{err}");
@@ -596,7 +596,7 @@ fn parallel_commands_take_jobs_and_counts_and_si_read_the_same_everywhere() {
         (
             vec![
                 "optimize",
-                "--vary",
+                "--bounds",
                 "geometry.rod.dx=0:0.1",
                 "--jobs",
                 "0",

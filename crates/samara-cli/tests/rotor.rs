@@ -69,7 +69,7 @@ fn optimize_finds_a_fold_angle_and_inertia_reports_the_rotor() {
         "thesis-geometry",
         "--set",
         "rotor.wings=2",
-        "--vary",
+        "--bounds",
         "rotor.fold_deg=0:60",
         "--no-plots",
         "--out",

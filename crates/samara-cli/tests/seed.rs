@@ -155,7 +155,7 @@ fn every_command_flies_the_written_seed() {
             "--no-plots".into(),
             "--config".into(),
             c.into(),
-            "--vary".into(),
+            "--bounds".into(),
             "measured.nut_mass_mg=120:160".into(),
             "--scan".into(),
             "5".into(),

@@ -499,7 +499,7 @@ fn numbers_without_bounds_are_refused_and_angles_print_plainly() {
         (
             vec![
                 "optimize",
-                "--vary",
+                "--bounds",
                 "geometry.rod.dx=0:0.3",
                 "--stability-margin",
                 "1e300",

@@ -12,7 +12,7 @@ from conftest import run_cli
 def test_optimize_matches_the_cli(cli, tmp_path):
     cfg = samara.Config("thesis-geometry")
     o = samara.optimize(cfg, {"geometry.rod.mass_fraction": (0.0, 0.5)})
-    run_cli(cli, "optimize", "--preset", "thesis-geometry", "--vary", "geometry.rod.mass_fraction=0:0.5",
+    run_cli(cli, "optimize", "--preset", "thesis-geometry", "--bounds", "geometry.rod.mass_fraction=0:0.5",
             "--out", tmp_path / "o", "--no-plots")
     theirs = json.loads((tmp_path / "o" / "optimum.json").read_text())
     assert o["feasible"] and o["design"] == theirs["design"]
@@ -21,6 +21,10 @@ def test_optimize_matches_the_cli(cli, tmp_path):
     assert list(o["trace"].columns) == list(trace.columns) and len(o["trace"]) == len(trace)
     with pytest.raises(samara.ConfigError, match="unknown quantity"):
         samara.optimize(cfg, {"geometry.rod.dx": (0, 0.3)}, objective="speed")
+    # The old keyword (issue 40, item 14): the same search, with a warning.
+    with pytest.warns(DeprecationWarning, match="now bounds"):
+        old = samara.optimize(cfg, vary={"geometry.rod.mass_fraction": (0.0, 0.5)})
+    assert old["design"] == o["design"]
 
 
 def test_fit_recovers_synthetic_measurements():

@@ -64,9 +64,9 @@ pub fn example_seed(name: &str) -> std::path::PathBuf {
 pub const ROD_SEARCH: [&str; 8] = [
     "--preset",
     "thesis-geometry",
-    "--vary",
+    "--bounds",
     "geometry.rod.dx=0:0.3",
-    "--vary",
+    "--bounds",
     "geometry.rod.mass_fraction=0:0.5",
     "--constraint",
     "beta_deg<40",

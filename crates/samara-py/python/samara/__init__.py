@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import numbers
 import os
+import warnings
 from typing import Any, Dict, Iterable, Mapping, Optional, Sequence, Union
 
 from . import _samara
@@ -252,27 +253,41 @@ def disperse(
 
 def optimize(
     cfg: Config,
-    vary: Mapping[str, Sequence[float]],
+    bounds: Optional[Mapping[str, Sequence[float]]] = None,
     *,
     objective: str = "w_d",
     constraints: Sequence[str] = (),
     margin: float = 1e-3,
     scan: int = 0,
     max_iters: int = 200,
+    vary: Optional[Mapping[str, Sequence[float]]] = None,
 ) -> Dict[str, Any]:
     """Find the design with the best objective whose steady autorotation
     is stable with ``margin`` (``samara optimize``).
 
-    ``vary`` maps keys to ``(lo, hi)``; ``objective`` is a quantity
+    ``bounds`` maps keys to ``(lo, hi)`` (``vary=``, its old name, still
+    works with a ``DeprecationWarning``: ``vary`` draws per flight in
+    :func:`disperse`); ``objective`` is a quantity
     (``w_d``, ``omega``, ``lambda``, ``beta_deg``, ``theta_deg``,
     ``r_gyration``, ``flight_time``), minimised, or maximised with a
     leading ``-``; ``constraints`` are bounds such as ``"beta_deg<30"``.
     Returns ``optimum.json`` as a dict, with ``"trace"``: every evaluation
     as a DataFrame (``trace.csv``).
     """
+    if vary is not None:
+        warnings.warn(
+            "samara.optimize(vary=...) is now bounds=... (vary draws a key per flight in "
+            "samara.disperse)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        if bounds is None:
+            bounds = vary
+    if bounds is None:
+        raise TypeError("optimize() needs bounds: a mapping of keys to (lo, hi)")
     raw = _samara.optimize(
         cfg,
-        [(k, float(b[0]), float(b[1])) for k, b in vary.items()],
+        [(k, float(b[0]), float(b[1])) for k, b in bounds.items()],
         objective,
         list(constraints),
         float(margin),

@@ -20,7 +20,7 @@ pub fn is_integer_key(key: &str) -> bool {
 }
 
 /// Refuses a key given twice among the keys of one command's axes
-/// (`--grid`, `--list`, `--vary`, `--param`, `--free`): each key is one
+/// (`--grid`, `--list`, `--vary`, `--bounds`, `--param`, `--free`): each key is one
 /// dimension, and a second value for it would overwrite the first.
 pub fn check_distinct<S: AsRef<str>>(flag: &str, keys: &[S], what: &str) -> Result<()> {
     for (i, k) in keys.iter().enumerate() {

@@ -344,7 +344,7 @@ impl Config {
         Ok(Some(asked))
     }
 
-    /// Checks that `key` can be varied continuously (by `--vary` or
+    /// Checks that `key` can be varied continuously (by `--bounds`, `--vary` or
     /// `--free`): a real number, not a count, a word or a switch. An unset
     /// optional key passes here (setting it tells whether it exists).
     pub fn check_continuous(&self, key: &str) -> Result<()> {

@@ -100,6 +100,38 @@ pub(crate) fn legend_row<DB: DrawingBackend>(
     Ok(legend_height(width, first, items))
 }
 
+/// A horizontal colour bar of [`super::chart::colormap`] in a legend
+/// strip: `title` on the left, then `lo`, the bar `width` px long from
+/// dark to light, and `hi`; its middle at height `y`.
+pub(crate) fn colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    y: i32,
+    width: i32,
+    title: &str,
+    lo: &str,
+    hi: &str,
+) -> Draw<()> {
+    let font = ("sans-serif", 12).into_font();
+    let chars = |t: &str| (t.chars().count() as f64 * 0.56 * 12.0) as i32;
+    let mut x = 20;
+    area.draw(&Text::new(title.to_string(), (x, y - 6), font.clone()))
+        .map_err(de)?;
+    x += chars(title) + 12;
+    area.draw(&Text::new(lo.to_string(), (x, y - 6), font.clone()))
+        .map_err(de)?;
+    x += chars(lo) + 6;
+    let steps = 64;
+    for i in 0..steps {
+        let (a, b) = (x + width * i / steps, x + width * (i + 1) / steps);
+        let c = super::chart::colormap((i as f64 + 0.5) / steps as f64);
+        area.draw(&Rectangle::new([(a, y - 6), (b, y + 6)], c.filled()))
+            .map_err(de)?;
+    }
+    area.draw(&Text::new(hi.to_string(), (x + width + 6, y - 6), font))
+        .map_err(de)?;
+    Ok(())
+}
+
 /// Where [`legend_row`] puts each entry in a strip `width` wide, its
 /// first row at `first`: the swatch's left end and its row's middle.
 fn legend_places(width: i32, first: i32, items: &[(Swatch, String)]) -> Vec<(i32, i32)> {

@@ -278,6 +278,17 @@ pub(crate) fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
         .map_err(de)
 }
 
+/// The outline of the `k`-th marker shape, in pixels about its point: a
+/// square, a triangle, a diamond, a cross, in turn.
+fn marker_shape(k: usize) -> Vec<(i32, i32)> {
+    match k % 4 {
+        0 => vec![(-3, -3), (3, -3), (3, 3), (-3, 3), (-3, -3)],
+        1 => vec![(0, -4), (4, 3), (-4, 3), (0, -4)],
+        2 => vec![(0, -4), (4, 0), (0, 4), (-4, 0), (0, -4)],
+        _ => vec![(-3, -3), (3, 3), (0, 0), (3, -3), (-3, 3)],
+    }
+}
+
 /// A line of a 2-D panel.
 pub(crate) struct Line<'a> {
     pub(crate) label: &'a str,
@@ -490,16 +501,44 @@ pub(crate) fn line_panel<DB: DrawingBackend>(
         }
     }
     mesh.draw().map_err(de)?;
+    // Lines of several colours (one per word: integrators, polars) may lie
+    // on one another: each colour gets its own marker shape too, so that a
+    // hidden line still shows.
+    let mut colours: Vec<RGBColor> = Vec::new();
+    for l in lines.iter() {
+        if !colours.contains(&l.color) {
+            colours.push(l.color);
+        }
+    }
+    let shaped = colours.len() > 1;
     for (l, points) in lines.iter().zip(&drawn) {
         let color = l.color;
+        let shape = marker_shape(colours.iter().position(|c| *c == color).unwrap_or(0));
         // Each piece inside the axes one path; the legend names the line once.
         for (k, piece) in pieces(points, (x0, x1, y0, y1)).into_iter().enumerate() {
+            if shaped {
+                let every = piece.len().div_ceil(40).max(1);
+                let marks: Vec<(f64, f64)> = piece.iter().copied().step_by(every).collect();
+                let sh = shape.clone();
+                chart
+                    .draw_series(marks.into_iter().map(move |p| {
+                        EmptyElement::at(p) + PathElement::new(sh.clone(), color.stroke_width(2))
+                    }))
+                    .map_err(de)?;
+            }
             let drawn = chart
                 .draw_series(LineSeries::new(piece, color.stroke_width(2)))
                 .map_err(de)?;
             if k == 0 {
+                let sh: Vec<(i32, i32)> = if shaped {
+                    shape.iter().map(|&(a, b)| (a + 9, b)).collect()
+                } else {
+                    Vec::new()
+                };
                 drawn.label(l.label).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (18, 0)], color.stroke_width(2))
+                        + PathElement::new(sh.clone(), color.stroke_width(2))
                 });
             }
         }

@@ -125,6 +125,15 @@ pub fn dispersal_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     Ok(figs)
 }
 
+/// The length the figures measure in: metres when the case has `[units]`
+/// (`chord_m` in the summary), else `c`. Returns `(metres per unit, name)`.
+fn length_unit(v: &serde_json::Value) -> (f64, &'static str) {
+    match v["chord_m"].as_f64() {
+        Some(k) if k.is_finite() && k > 0.0 => (k, "m"),
+        _ => (1.0, "c"),
+    }
+}
+
 fn landings_figure(
     dir: &Path,
     v: &serde_json::Value,
@@ -135,10 +144,12 @@ fn landings_figure(
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
             (a.min(p.2), b.max(p.2))
         });
+    let (k, unit) = length_unit(v);
+    let pts: Vec<(f64, f64, f64)> = pts.iter().map(|p| (p.0 * k, p.1 * k, p.2)).collect();
     let span = pts
         .iter()
         .map(|p| p.0.abs().max(p.1.abs()))
-        .fold(1.0, f64::max)
+        .fold(k, f64::max)
         * 1.1;
     let (xs, ys): (Vec<f64>, Vec<f64>) = pts.iter().map(|p| (p.0, p.1)).unzip();
     let (x0, x1) = (
@@ -153,7 +164,7 @@ fn landings_figure(
     let half = (0.5 * (x1 - x0)).max(0.5 * (y1 - y0)).max(0.02 * span) * 1.15;
     let dir_deg = v["wind_direction_deg"].as_f64().unwrap_or(0.0).to_radians();
     let name = "landings";
-    let info = render!(dir, name, (760, 760), |root| {
+    let info = render!(dir, name, (760, 770), |root| {
         let (top, bottom) = root.split_vertically(700);
         let mut chart = ChartBuilder::on(&top)
             .caption("landing points", ("sans-serif", 18))
@@ -167,8 +178,8 @@ fn landings_figure(
             .light_line_style(TRANSPARENT)
             .x_label_formatter(&|x| tick_label(*x))
             .y_label_formatter(&|x| tick_label(*x))
-            .x_desc("x_L [c]")
-            .y_desc("y_L [c]")
+            .x_desc(format!("x_L [{unit}]"))
+            .y_desc(format!("y_L [{unit}]"))
             .label_style(("sans-serif", 13))
             .draw()
             .map_err(de)?;
@@ -188,28 +199,54 @@ fn landings_figure(
             )))
             .map_err(de)?;
         let len = 0.3 * half;
-        let tip = (len * dir_deg.cos(), len * dir_deg.sin());
+        let (dx, dy) = (dir_deg.cos(), dir_deg.sin());
+        let tip = (len * dx, len * dy);
+        // The head: two strokes back from the tip at ±25°.
+        let head = 0.25 * len;
+        let barb = |turn: f64| {
+            let (s, c) = turn.to_radians().sin_cos();
+            (
+                tip.0 - head * (dx * c - dy * s),
+                tip.1 - head * (dx * s + dy * c),
+            )
+        };
         chart
-            .draw_series(std::iter::once(PathElement::new(
-                vec![(0.0, 0.0), tip],
-                BLUE_.stroke_width(3),
-            )))
+            .draw_series([
+                PathElement::new(vec![(0.0, 0.0), tip], BLUE_.stroke_width(3)),
+                PathElement::new(vec![barb(25.0), tip, barb(-25.0)], BLUE_.stroke_width(3)),
+            ])
             .map_err(de)?;
         let (pxr, pyr) = chart.plotting_area().get_pixel_range();
         let items = [
             (Swatch::Cross(BLACK), "release point".to_string()),
-            (Swatch::Stroke(BLUE_, 3), "wind direction".to_string()),
             (
-                Swatch::Dot(colormap(0.0)),
-                format!("landed after {t0:.0} [sqrt(c/g)]"),
+                Swatch::Stroke(BLUE_, 3),
+                "wind direction (arrow)".to_string(),
             ),
-            (Swatch::Dot(colormap(1.0)), format!("after {t1:.0}")),
         ];
-        legend_row(&bottom, 20, &items)?;
+        let next = legend_row(&bottom, 18, &items)?;
+        colour_bar(
+            &bottom,
+            next + 4,
+            260,
+            "flight time [sqrt(c/g)]:",
+            &format!("{t0:.0}"),
+            &format!("{t1:.0}"),
+        )?;
         Ok(FigureInfo::new(
             name,
-            "Landing points on the ground, coloured by flight time (dark: short), with the release point and the wind direction",
-            vec![Panel::at("landings", (pxr, pyr), [cx - half, cx + half], [cy - half, cy + half], false, [y0, y1])],
+            &format!(
+                "Landing points on the ground [{unit}], coloured by flight time (colour bar: dark \
+                 short, light long), with the release point and the wind's direction"
+            ),
+            vec![Panel::at(
+                "landings",
+                (pxr, pyr),
+                [cx - half, cx + half],
+                [cy - half, cy + half],
+                false,
+                [y0, y1],
+            )],
         ))
     });
     Ok(info)
@@ -225,6 +262,9 @@ fn log_axis(lo: f64, hi: f64) -> LogAxis {
 
 fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
     let k = Table::read(&dir.join("kernel.csv"))?;
+    // Distances in metres when the case has `[units]`: r × c and the
+    // density per unit distance ÷ c.
+    let (m, unit) = length_unit(v);
     let bins: Vec<(f64, f64)> = (0..k.rows.len())
         .filter_map(|r| {
             let (a, b, d) = (
@@ -232,7 +272,7 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
                 k.num(r, "r_hi")?,
                 k.num(r, "density_per_distance")?,
             );
-            (d > 0.0).then_some((0.5 * (a + b), d))
+            (d > 0.0).then_some((0.5 * (a + b) * m, d / m))
         })
         .collect();
     let frac = v["landed"].as_f64().unwrap_or(1.0) / v["flights"].as_f64().unwrap_or(1.0);
@@ -274,8 +314,8 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
             .light_line_style(TRANSPARENT)
             .x_label_formatter(&|x| tick_label(*x))
             .y_label_formatter(&|x| tick_label(*x))
-            .x_desc("landing distance r [c]")
-            .y_desc("density per unit distance [1/c]")
+            .x_desc(format!("landing distance r [{unit}]"))
+            .y_desc(format!("density per unit distance [1/{unit}]"))
             .label_style(("sans-serif", 13))
             .draw()
             .map_err(de)?;
@@ -287,7 +327,7 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
         if let Some(d) = v["particles"]["kernel"].as_array() {
             let pts: Vec<(f64, f64)> = d
                 .iter()
-                .filter_map(|b| Some((b[0].as_f64()?, b[1].as_f64()?)))
+                .filter_map(|b| Some((b[0].as_f64()? * m, b[1].as_f64()? / m)))
                 .filter(|p| p.0 > xa && p.0 < xb && p.1 > ya && p.1 < yb)
                 .collect();
             chart
@@ -307,7 +347,7 @@ fn kernel_figure(dir: &Path, v: &serde_json::Value) -> Result<FigureInfo> {
             if let (Some(a), Some(b)) = fit(key) {
                 let line: Vec<(f64, f64)> = (0..=400)
                     .map(|i| xa * (xb / xa).powf(i as f64 / 400.0))
-                    .map(|r| (r, frac * pdf(r, a, b).exp()))
+                    .map(|r| (r, frac * pdf(r / m, a, b).exp() / m))
                     .filter(|p| p.1 > ya && p.1 < yb && p.1.is_finite())
                     .collect();
                 if line.len() > 1 && *key == "wald" {

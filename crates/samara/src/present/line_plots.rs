@@ -48,8 +48,9 @@ pub(crate) fn line_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInfo>>
         (None, None) => unreachable!("a line figure has an axis"),
     };
     let mut out = Vec::new();
+    let flat = flat_quantities(t);
     for &(col, label) in SWEEP_QUANTITIES {
-        if t.col(col).is_none() {
+        if t.col(col).is_none() || flat.contains(&col) {
             continue;
         }
         let every = defined_everywhere(col);

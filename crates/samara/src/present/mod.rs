@@ -114,7 +114,11 @@ fn plot_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     } else if dir.join("branch.csv").exists() {
         guarded(branch_figures)
     } else if dir.join("frontier.json").exists() {
-        guarded(|d| Ok(vec![frontier_figure(d)?]))
+        guarded(|d| {
+            let figs = vec![frontier_figure(d)?];
+            write_index(d, &figs)?;
+            Ok(figs)
+        })
     } else if dir.join("optimum.json").exists() {
         guarded(|d| {
             let figs = design::optimize_figures(d)?;

@@ -37,6 +37,18 @@ pub fn frontier_curves(dir: &Path, kx: &str, ky: &str) -> Vec<(String, Vec<(f64,
         .collect()
 }
 
+/// The legend entries of the kinds of frontier curve present.
+fn frontier_legend(curves: &[(String, Vec<(f64, f64)>)]) -> Vec<(Swatch, String)> {
+    [
+        (false, BLACK, "fold frontier"),
+        (true, ORANGE_, "Hopf frontier"),
+    ]
+    .into_iter()
+    .filter(|(hopf, ..)| curves.iter().any(|c| (c.0 == "hopf") == *hopf))
+    .map(|(_, color, label)| (Swatch::Stroke(color, 3), label.to_string()))
+    .collect()
+}
+
 /// Draws frontier curves: folds black, Hopf curves orange.
 pub(crate) fn draw_frontier<DB: DrawingBackend>(
     chart: &mut Chart2d<'_, '_, DB>,
@@ -102,8 +114,36 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
             ))
         })
         .collect();
+    let regimes = [
+        ("steady", BLUE_, "steady (stable equilibrium)"),
+        ("oscillating", ORANGE_, "oscillating (stable orbit)"),
+        (
+            "unresolved",
+            PURPLE_,
+            "autorotating, no stable equilibrium or orbit (quasi-periodic?)",
+        ),
+        ("none", MASK_COLOR, "no stable autorotation"),
+        ("invalid", INVALID_COLOR, "invalid"),
+    ];
+    // The legend in its own strip below the map, so that it covers no cell.
+    let mut items: Vec<(Swatch, String)> = regimes
+        .iter()
+        .filter(|r| cells.iter().any(|c| c.2 == r.0))
+        .map(|r| (Swatch::Cell(r.1), r.2.to_string()))
+        .collect();
+    if cells.iter().any(|c| c.3) {
+        items.push((
+            Swatch::Cross(BLACK),
+            "stable state exists, drop from rest tumbled (outside its basin)".into(),
+        ));
+    }
+    items.extend(frontier_legend(&frontier));
+    let strip = legend_height(900, 18, &items) + 6;
     let name = "regime";
-    let info = render!(dir, name, (900, 680), |root| {
+    let info = render!(dir, name, (900, 640 + strip as u32), |root| {
+        let (top, bottom) = root.split_vertically(640);
+        legend_row(&bottom, 18, &items)?;
+        let root = &top;
         let (dx, dy, xr, yr) = grid_cells(&xs, &ys);
         let mut chart = map_chart(root, "autorotation regime", xr.clone(), yr.clone())?;
         chart
@@ -116,21 +156,8 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
             .label_style(("sans-serif", 13))
             .draw()
             .map_err(de)?;
-        for (regime, color, label) in [
-            ("steady", BLUE_, "steady (stable equilibrium)"),
-            ("oscillating", ORANGE_, "oscillating (stable orbit)"),
-            (
-                "unresolved",
-                PURPLE_,
-                "autorotating, no stable equilibrium or orbit (quasi-periodic?)",
-            ),
-            ("none", MASK_COLOR, "no stable autorotation"),
-            ("invalid", INVALID_COLOR, "invalid"),
-        ] {
+        for (regime, color, _) in regimes {
             let sel = points_where(&cells, |c| c.2 == regime, |c| (c.0, c.1));
-            if sel.is_empty() {
-                continue;
-            }
             chart
                 .draw_series(sel.iter().map(|&(x, y)| {
                     Rectangle::new(
@@ -138,11 +165,7 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
                         color.mix(0.85).filled(),
                     )
                 }))
-                .map_err(de)?
-                .label(label)
-                .legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled())
-                });
+                .map_err(de)?;
         }
         let basin: Vec<(f64, f64)> = cells.iter().filter(|c| c.3).map(|c| (c.0, c.1)).collect();
         if !basin.is_empty() {
@@ -152,12 +175,9 @@ pub fn regime_figure(dir: &Path) -> Result<FigureInfo> {
                         .iter()
                         .map(|&p| Cross::new(p, 6, BLACK.stroke_width(2))),
                 )
-                .map_err(de)?
-                .label("stable state exists, drop from rest tumbled (outside its basin)")
-                .legend(|(x, y)| Cross::new((x + 7, y), 5, BLACK.stroke_width(2)));
+                .map_err(de)?;
         }
         let _ = draw_frontier(&mut chart, &frontier)?;
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         let (pxr, pyr) = chart.plotting_area().get_pixel_range();
         Ok(FigureInfo {
             name: name.into(),
@@ -190,57 +210,108 @@ pub fn frontier_figure(dir: &Path) -> Result<FigureInfo> {
     );
     let curves = frontier_curves(dir, &kx, &ky);
     let t = Table::read(&dir.join("frontier.csv"))?;
-    let pts: Vec<(f64, f64, bool)> = (0..t.rows.len())
+    // (p1, p2, bounds stable, continued key 1 or 2, stable side ±1 or 0).
+    let pts: Vec<(f64, f64, bool, f64, f64)> = (0..t.rows.len())
         .filter_map(|i| {
             Some((
                 t.num(i, "p1")?,
                 t.num(i, "p2")?,
                 t.text(i, "bounds_stable")? == "true",
+                t.num(i, "along").unwrap_or(1.0),
+                t.num(i, "stable_side").unwrap_or(0.0),
             ))
         })
         .collect();
+    let sided = pts.iter().any(|p| p.2 && p.4 != 0.0);
+    let mut items = frontier_legend(&curves);
+    if sided {
+        items.push((
+            Swatch::Stroke(BLUE_, 2),
+            "stroke into the side where the continued branch is stable".into(),
+        ));
+    }
+    if pts.iter().any(|p| !p.2) {
+        items.push((
+            Swatch::Cross(GREY_),
+            "bifurcation among unstable states".into(),
+        ));
+    }
+    let strip = legend_height(900, 18, &items) + 6;
     let name = "frontier";
-    let info = render!(dir, name, (900, 680), |root| {
-        let (xa, xb) = (x0.min(x1), x0.max(x1));
-        let (ya, yb) = (y0.min(y1), y0.max(y1));
-        let mut chart = ChartBuilder::on(root)
-            .caption(
-                "stability frontier of steady autorotation",
-                ("sans-serif", 18),
-            )
-            .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(65)
-            .build_cartesian_2d(xa..xb, ya..yb)
-            .map_err(de)?;
-        chart
-            .configure_mesh()
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
-            .x_desc(key_label(&kx))
-            .y_desc(key_label(&ky))
-            .label_style(("sans-serif", 13))
-            .draw()
-            .map_err(de)?;
-        let _ = draw_frontier(&mut chart, &curves)?;
-        chart
-            .draw_series(
-                pts.iter()
-                    .filter(|p| !p.2)
-                    .map(|&(x, y, _)| Cross::new((x, y), 4, GREY_.stroke_width(1))),
-            )
-            .map_err(de)?
-            .label("bifurcation among unstable states")
-            .legend(|(x, y)| Cross::new((x + 7, y), 4, GREY_.stroke_width(1)));
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        let (pxr, pyr) = chart.plotting_area().get_pixel_range();
-        Ok(FigureInfo {
-            name: name.into(),
-            caption: format!("Frontier of stable steady autorotation over {kx} × {ky}: fold (black) and Hopf (orange) curves"),
-            panels: vec![Panel::at("frontier", (pxr, pyr), [xa, xb], [ya, yb], false, [ya, yb])],
-            masked: vec![],
-            invalid: vec![],
-        })
-    });
+    let info =
+        render!(dir, name, (900, 640 + strip as u32), |root| {
+            let (top, bottom) = root.split_vertically(640);
+            legend_row(&bottom, 18, &items)?;
+            let root = &top;
+            let (xa, xb) = (x0.min(x1), x0.max(x1));
+            let (ya, yb) = (y0.min(y1), y0.max(y1));
+            let mut chart = ChartBuilder::on(root)
+                .caption(
+                    "stability frontier of steady autorotation",
+                    ("sans-serif", 18),
+                )
+                .margin(12)
+                .x_label_area_size(45)
+                .y_label_area_size(65)
+                .build_cartesian_2d(xa..xb, ya..yb)
+                .map_err(de)?;
+            chart
+                .configure_mesh()
+                .x_label_formatter(&|v| tick_label(*v))
+                .y_label_formatter(&|v| tick_label(*v))
+                .x_desc(key_label(&kx))
+                .y_desc(key_label(&ky))
+                .label_style(("sans-serif", 13))
+                .draw()
+                .map_err(de)?;
+            let _ = draw_frontier(&mut chart, &curves)?;
+            chart
+                .draw_series(
+                    pts.iter()
+                        .filter(|p| !p.2)
+                        .map(|&(x, y, ..)| Cross::new((x, y), 4, GREY_.stroke_width(1))),
+                )
+                .map_err(de)?;
+            // A short stroke from each point that bounds stable autorotation
+            // into the side where it is stable, along the key that was
+            // continued there.
+            let (lx, ly) = (0.035 * (xb - xa), 0.035 * (yb - ya));
+            chart
+                .draw_series(pts.iter().filter(|p| p.2 && p.4 != 0.0).map(
+                    |&(x, y, _, along, side)| {
+                        let to = if along == 2.0 {
+                            (x, y + side * ly)
+                        } else {
+                            (x + side * lx, y)
+                        };
+                        PathElement::new(vec![(x, y), to], BLUE_.stroke_width(2))
+                    },
+                ))
+                .map_err(de)?;
+            let (pxr, pyr) = chart.plotting_area().get_pixel_range();
+            Ok(FigureInfo {
+                name: name.into(),
+                caption: format!(
+                "Frontier of stable steady autorotation over {kx} × {ky}: fold (black) and Hopf \
+                 (orange) curves{}",
+                if sided {
+                    "; a blue stroke from each located point points into the side where its branch \
+                     of steady autorotation is stable"
+                } else {
+                    ""
+                }
+            ),
+                panels: vec![Panel::at(
+                    "frontier",
+                    (pxr, pyr),
+                    [xa, xb],
+                    [ya, yb],
+                    false,
+                    [ya, yb],
+                )],
+                masked: vec![],
+                invalid: vec![],
+            })
+        });
     Ok(info)
 }

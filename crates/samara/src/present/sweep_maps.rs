@@ -114,6 +114,27 @@ pub fn sweep_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
     Ok(out)
 }
 
+/// The quantities of [`SWEEP_QUANTITIES`] that hold one value at every
+/// point of a sweep (all within 1e-9 of the first, relative to its size, or
+/// absolute below 1): a figure of one would be a flat line or a one-colour
+/// map, so none is drawn, and the report names them. A mass property on a
+/// sweep of the fluid, the CG on a sweep of the polar.
+pub fn flat_quantities(t: &Table) -> Vec<&'static str> {
+    SWEEP_QUANTITIES
+        .iter()
+        .filter(|&&(col, _)| {
+            let v: Vec<f64> = (0..t.rows.len())
+                .filter_map(|r| t.num(r, col))
+                .filter(|x| x.is_finite())
+                .collect();
+            v.len() >= 2
+                && v.iter()
+                    .all(|x| (x - v[0]).abs() <= 1e-9 * v[0].abs().max(1.0))
+        })
+        .map(|&(col, _)| col)
+        .collect()
+}
+
 pub(crate) fn outcome(t: &Table, r: usize) -> &str {
     t.text(r, "outcome").unwrap_or("")
 }
@@ -144,8 +165,9 @@ pub(crate) fn contour_figures(dir: &Path, d: &SweepData) -> Result<Vec<FigureInf
     });
     let frontier = frontier_curves(dir, kx, ky);
     let mut out = Vec::new();
+    let flat = flat_quantities(t);
     for &(col, label) in SWEEP_QUANTITIES {
-        if t.col(col).is_none() {
+        if t.col(col).is_none() || flat.contains(&col) {
             continue;
         }
         let every = defined_everywhere(col);

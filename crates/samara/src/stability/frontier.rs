@@ -35,6 +35,10 @@ pub struct FrontierPoint {
     /// Whether the point bounds a stable part of its branch (a frontier of
     /// stable autorotation) rather than a bifurcation among unstable states.
     pub bounds_stable: bool,
+    /// Which way along the continued key the stable part lies: `1` towards
+    /// larger values, `-1` towards smaller, `0` when neither or both
+    /// neighbours are stable.
+    pub stable_side: i8,
     /// Steady quantities there.
     pub w_d: f64,
     /// Spin there.
@@ -111,8 +115,22 @@ fn line_points(
         let after = pts[i + 1..]
             .iter()
             .find(|q| q.kind == PointKind::Regular || q.kind == PointKind::End);
-        let bounds_stable =
-            before.is_some_and(|q| q.unstable == 0) || after.is_some_and(|q| q.unstable == 0);
+        let (before, after) = (
+            before.filter(|q| q.unstable == 0),
+            after.filter(|q| q.unstable == 0),
+        );
+        let bounds_stable = before.is_some() || after.is_some();
+        // The side in the key where the stable neighbour lies (at a fold
+        // both neighbours lie on one side: the side where states exist).
+        let side = |q: Option<&continuation::BranchPoint>| {
+            q.map_or(0i8, |q| if q.p > pt.p { 1 } else { -1 })
+        };
+        let stable_side = match (side(before), side(after)) {
+            (a, b) if a == b => a,
+            (0, b) => b,
+            (a, 0) => a,
+            _ => 0,
+        };
         let q = prob.seed(pt.p).ok().map(|s| {
             steady::Equilibrium {
                 x: steady::X::from_column_slice(pt.x.as_slice()),
@@ -132,6 +150,7 @@ fn line_points(
             p2,
             along,
             bounds_stable,
+            stable_side,
             w_d: q.map_or(f64::NAN, |q| q.w_d),
             omega: q.map_or(f64::NAN, |q| q.omega),
             beta_deg: q.map_or(f64::NAN, |q| q.beta_deg),
@@ -279,6 +298,7 @@ pub const FRONTIER_COLUMNS: &[&str] = &[
     "p2",
     "along",
     "bounds_stable",
+    "stable_side",
     "w_d",
     "omega",
     "beta_deg",
@@ -298,6 +318,7 @@ pub fn write(dir: &Path, f: &Frontier, command: &str, wall_s: f64) -> Result<()>
                     fmt_f64(p.p2),
                     p.along.to_string(),
                     p.bounds_stable.to_string(),
+                    p.stable_side.to_string(),
                     fmt_f64(p.w_d),
                     fmt_f64(p.omega),
                     fmt_f64(p.beta_deg),

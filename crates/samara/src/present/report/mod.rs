@@ -274,6 +274,16 @@ pub fn sweep_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
         v["points"].as_u64().unwrap_or(0)
     );
     let _ = writeln!(b, "<h2>Figures</h2>");
+    let flat = crate::table::Table::read(&dir.join("results.csv"))
+        .map(|t| crate::present::flat_quantities(&t))
+        .unwrap_or_default();
+    if !flat.is_empty() {
+        let _ = writeln!(
+            b,
+            "<p>Not drawn, the same at every point of the sweep: {}.</p>",
+            esc(&flat.join(", "))
+        );
+    }
     b += &figures_html(dir, figs)?;
     if let Some(cfg) = v["base_config"].as_str() {
         let _ = writeln!(b, "<h2>Base configuration</h2><pre>{}</pre>", esc(cfg));

@@ -43,7 +43,8 @@ pub struct Bound {
 impl Bound {
     /// Parses `KEY=LO:HI` (`LO < HI`, both finite).
     pub fn parse(spec: &str) -> Result<Bound> {
-        let bad = |why: &str| Error::Request(format!("--vary {spec}: {why} (expected KEY=LO:HI)"));
+        let bad =
+            |why: &str| Error::Request(format!("--bounds {spec}: {why} (expected KEY=LO:HI)"));
         let (key, range) = spec.split_once('=').ok_or_else(|| bad("no `=`"))?;
         let (a, b) = range.split_once(':').ok_or_else(|| bad("no `:`"))?;
         let lo: f64 = a.trim().parse().map_err(|_| bad("LO is not a number"))?;
@@ -393,7 +394,8 @@ pub fn minimize<P: Problem>(problem: &P, search: &Search) -> Result<Minimum<P::D
     let n = bounds.len();
     if n == 0 {
         return Err(Error::Request(
-            "nothing to vary: give at least one --vary KEY=LO:HI".into(),
+            "nothing to vary: give at least one --bounds KEY=LO:HI (optimize) or --free KEY (fit)"
+                .into(),
         ));
     }
     let per = match search.scan {

@@ -49,7 +49,7 @@ impl Design {
     ) -> Result<Design> {
         if vary.is_empty() {
             return Err(Error::Request(
-                "nothing to vary: give at least one --vary KEY=LO:HI".into(),
+                "nothing to vary: give at least one --bounds KEY=LO:HI".into(),
             ));
         }
         // Eigenvalues are of order one in the units of MODEL §1 (the
@@ -67,13 +67,13 @@ impl Design {
             )));
         }
         let keys: Vec<&str> = vary.iter().map(|b| b.key.as_str()).collect();
-        crate::config::check_distinct("--vary", &keys, "dimension of the search")?;
+        crate::config::check_distinct("--bounds", &keys, "dimension of the search")?;
         for b in &vary {
             base.check_continuous(&b.key)
-                .map_err(|e| Error::Request(format!("--vary {}", e)))?;
+                .map_err(|e| Error::Request(format!("--bounds {}", e)))?;
             for v in [b.lo, b.hi] {
                 base.with_number(&b.key, v).map_err(|e| match e {
-                    Error::Config(m) => Error::Request(format!("--vary {}: {m}", b.key)),
+                    Error::Config(m) => Error::Request(format!("--bounds {}: {m}", b.key)),
                     other => other,
                 })?;
             }
