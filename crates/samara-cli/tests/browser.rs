@@ -236,6 +236,10 @@ fn the_flight_viewer_plays_offline_in_headless_chromium() {
     assert_eq!(readout(&dom, 2), format!("{:.4}", col("omega")));
     assert_eq!(readout(&dom, 3), format!("{:.3}°", col("beta_deg")));
     assert_eq!(readout(&dom, 4), format!("{:.3}°", col("theta_deg")));
+    // Issue 40, item 13: the readout names its units.
+    for label in ["t [√(c/g)]", "w_d [√(gc)]", "Ω [√(g/c)]"] {
+        assert!(dom.contains(label), "the readout names {label}");
+    }
 
     // It animates: two screenshots a second apart differ, and the seed is
     // on screen in its colours (wing tan, nut and rod brown: r > g > b).
