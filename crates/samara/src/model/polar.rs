@@ -172,8 +172,8 @@ pub struct TablePolar {
 }
 
 impl TablePolar {
-    /// Reads `alpha_deg, cl, cd[, cm]` rows. An optional header line, blank
-    /// lines and `#` comments are skipped.
+    /// Reads `alpha_deg, cl, cd[, cm]` rows (comma- or tab-separated). An
+    /// optional header line, blank lines and `#` comments are skipped.
     pub fn from_file(path: &Path, cm_const: f64) -> Result<TablePolar> {
         let text =
             crate::config::read_input_file(path, crate::config::MAX_TABLE_BYTES).map_err(|e| {
@@ -194,13 +194,14 @@ impl TablePolar {
         let (mut alpha, mut cl, mut cd, mut cm) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut ncols: Option<usize> = None;
         let mut seen_data = false;
-        for (i, raw) in text.lines().enumerate() {
-            let line_no = i + 1;
-            let line = raw.split('#').next().unwrap_or("").trim();
-            if line.is_empty() {
-                continue;
-            }
-            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        // The csv crate (quoted cells, a byte-order mark, comma or tab);
+        // `#` starts a comment anywhere on a line.
+        use crate::table::records::{records, Comments};
+        let (rows, _) = records(text, Comments::ToEndOfLine, None)
+            .map_err(|e| err(format!("not a table of alpha_deg, cl, cd[, cm] ({e})")))?;
+        for (line_no, record) in &rows {
+            let line_no = *line_no;
+            let fields: Vec<&str> = record.iter().collect();
             let parsed: Vec<Option<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
             if !seen_data
                 && parsed.iter().any(Option::is_none)

@@ -83,60 +83,13 @@ pub fn outline_from_csv_text(name: &str, text: &str) -> Result<Vec<[f64; 2]>> {
     validate(name, t.points, &|k| format!("line {}", lines[k]))
 }
 
-/// The separator of a table: a tab or a semicolon if its first line has
-/// one, a comma otherwise.
-fn delimiter_of(first_line: &str) -> u8 {
-    if first_line.contains('\t') {
-        b'\t'
-    } else if first_line.contains(';') {
-        b';'
-    } else {
-        b','
-    }
-}
-
 /// Reads the points of an outline table in any of the forms of the module
 /// doc, without checking the outline itself.
 pub fn read_outline_table(name: &str, text: &str) -> Result<OutlineTable> {
-    // A byte-order mark (spreadsheets write one) is not part of the header.
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    // `#` comment lines are blanked, not dropped, so that the line numbers
-    // stay the file's.
-    let text: String = text
-        .lines()
-        .map(|l| {
-            if l.trim_start().starts_with('#') {
-                ""
-            } else {
-                l
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
-    let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
-    let delimiter = delimiter_of(first);
-    let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .delimiter(delimiter)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let mut records = rdr.records();
-    // One more than the line breaks before the record's first byte (the
-    // reader's position is where it began to read, before the blank lines
-    // it skipped).
-    let line_of = |r: &csv::StringRecord| {
-        r.position().map_or(0, |p| {
-            let bytes = text.as_bytes();
-            let mut at = (p.byte() as usize).min(bytes.len());
-            while at < bytes.len() && (bytes[at] == b'\n' || bytes[at] == b'\r') {
-                at += 1;
-            }
-            1 + bytes[..at].iter().filter(|&&b| b == b'\n').count()
-        })
-    };
-    let unreadable =
-        |e: csv::Error| Error::Request(format!("{name}: not a table of x_mm,y_mm or X,Y ({e})"));
+    use crate::table::records::{records, Comments};
+    let (rows, delimiter) = records(text, Comments::WholeLines, None)
+        .map_err(|e| Error::Request(format!("{name}: not a table of x_mm,y_mm or X,Y ({e})")))?;
+    let mut records = rows.into_iter();
     // A semicolon table may write decimal commas (spreadsheets in much of
     // Europe do).
     let number = |c: &str| -> Option<f64> {
@@ -147,20 +100,10 @@ pub fn read_outline_table(name: &str, text: &str) -> Result<OutlineTable> {
         };
         v.ok().filter(|v| v.is_finite())
     };
-    let header = loop {
-        match records.next() {
-            None => {
-                return Err(Error::Request(format!(
-                    "{name}: empty; expected a header x_mm,y_mm (or ImageJ's X,Y)"
-                )))
-            }
-            Some(r) => {
-                let r = r.map_err(unreadable)?;
-                if r.iter().any(|c| !c.is_empty()) {
-                    break r;
-                }
-            }
-        }
+    let Some((header_line, header)) = records.next() else {
+        return Err(Error::Request(format!(
+            "{name}: empty; expected a header x_mm,y_mm (or ImageJ's X,Y)"
+        )));
     };
     let cols: Vec<String> = header.iter().map(str::to_lowercase).collect();
     let find = |n: &str| cols.iter().position(|c| c == n);
@@ -175,7 +118,7 @@ pub fn read_outline_table(name: &str, text: &str) -> Result<OutlineTable> {
             let nums: Vec<Option<f64>> = header.iter().map(number).collect();
             if nums.len() == 2 && nums.iter().all(Option::is_some) {
                 points.push([nums[0].unwrap_or(0.0), nums[1].unwrap_or(0.0)]);
-                lines.push(line_of(&header));
+                lines.push(header_line);
                 (OutlineFrame::Image, 0, 1)
             } else {
                 return Err(Error::Request(format!(
@@ -197,11 +140,7 @@ pub fn read_outline_table(name: &str, text: &str) -> Result<OutlineTable> {
         OutlineFrame::Seed => "x_mm,y_mm",
         OutlineFrame::Image => "X,Y",
     };
-    for r in records {
-        let r = r.map_err(unreadable)?;
-        if r.iter().all(str::is_empty) {
-            continue;
-        }
+    for (line, r) in records {
         if points.len() >= MAX_OUTLINE_POINTS {
             return Err(Error::Request(format!(
                 "{name}: more than {MAX_OUTLINE_POINTS} points; simplify the trace"
@@ -211,14 +150,13 @@ pub fn read_outline_table(name: &str, text: &str) -> Result<OutlineTable> {
             let c = r.get(k).unwrap_or("");
             number(c).ok_or_else(|| {
                 Error::Request(format!(
-                    "{name}: line {}: `{}` is not a number (expected {expected})",
-                    line_of(&r),
+                    "{name}: line {line}: `{}` is not a number (expected {expected})",
                     c.chars().take(40).collect::<String>()
                 ))
             })
         };
         points.push([num(ix)?, num(iy)?]);
-        lines.push(line_of(&r));
+        lines.push(line);
     }
     Ok(OutlineTable {
         points,

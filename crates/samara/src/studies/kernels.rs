@@ -22,51 +22,10 @@ fn ln_phi_neg(y: f64) -> f64 {
     }
 }
 
-/// `erfc(x)` to about 1e-12 relative: the Maclaurin series of `erf` below
-/// 1, Laplace's continued fraction (evaluated by Lentz's method) above.
+/// The complementary error function, from `libm` (a port of FreeBSD's
+/// msun, correctly rounded to within an ulp or so).
 pub fn erfc(x: f64) -> f64 {
-    if x < 0.0 {
-        return 2.0 - erfc(-x);
-    }
-    if x < 1.0 {
-        // Maclaurin series of erf.
-        let mut term = x;
-        let mut sum = x;
-        let x2 = x * x;
-        for n in 1..40 {
-            term *= -x2 / n as f64;
-            let add = term / (2 * n + 1) as f64;
-            sum += add;
-            if add.abs() < 1e-17 * sum.abs() {
-                break;
-            }
-        }
-        return 1.0 - 2.0 / std::f64::consts::PI.sqrt() * sum;
-    }
-    // Continued fraction (Lentz) for erfc, converging for x ≥ 1.
-    let tiny = 1e-300;
-    let mut f = tiny;
-    let mut c = f;
-    let mut d = 0.0;
-    // erfc(x) = exp(−x²)/√π · 1/(x + 1/2/(x + 1/(x + 3/2/(x + 2/(x + …)))))
-    for i in 0..5000 {
-        let (a, b) = if i == 0 {
-            (1.0, x)
-        } else {
-            (i as f64 / 2.0, x)
-        };
-        d = b + a * d;
-        d = if d.abs() < tiny { tiny } else { d };
-        c = b + a / c;
-        c = if c.abs() < tiny { tiny } else { c };
-        d = 1.0 / d;
-        let delta = c * d;
-        f *= delta;
-        if (delta - 1.0).abs() < 1e-16 {
-            break;
-        }
-    }
-    (-x * x).exp() / std::f64::consts::PI.sqrt() * f
+    libm::erfc(x)
 }
 
 /// The inverse Gaussian CDF with mean `mu` and shape `lambda`.
@@ -319,7 +278,7 @@ mod tests {
             (4.0, 1.541_725_790_028_002e-8),
         ] {
             assert!(
-                (erfc(x) / v - 1.0).abs() < 1e-12,
+                (erfc(x) / v - 1.0).abs() < 1e-15,
                 "erfc({x}) = {} not {v}",
                 erfc(x)
             );

@@ -1,6 +1,7 @@
 //! Tables of results: a header and rows of text cells, as every sweep,
 //! branch and frontier writes them to CSV, read back bounded and by
-//! column; the number format of their cells is in [`format`].
+//! column; the number format of their cells is in [`format`]; input
+//! tables as people write them (outlines, polars) in [`records`].
 //!
 //! Foundation: used by every layer; uses only [`crate::error`].
 
@@ -8,6 +9,7 @@ use crate::error::{Error, Result};
 use std::path::Path;
 
 mod format;
+pub mod records;
 pub use format::*;
 
 /// Longest line of a CSV samara reads: far beyond any row it writes, and a
