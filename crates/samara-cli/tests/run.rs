@@ -35,11 +35,14 @@ fn default_run_writes_the_folder_and_matches_the_reference() {
     assert!(v["reason"].is_null());
     let st = &v["steady"];
     let f = |k: &str| st[k].as_f64().unwrap();
-    assert!((f("w_d") / 2.7926 - 1.0).abs() < 5e-3);
-    assert!((f("omega") / 3.5405 - 1.0).abs() < 5e-3);
-    assert!((f("lambda") / 2.539 - 1.0).abs() < 5e-3);
-    assert!((f("beta_deg") - 17.02).abs() < 0.1);
-    assert!((f("theta_deg") - -17.13).abs() < 0.1);
+    // MODEL §8's equilibrium to six digits; the last revolution's mean
+    // at t = 60 is within 5e-6 of Ω and 0.0015° of β of it (the rest of
+    // the transient), so 2e-5 and 0.005° (as in the library's flight.rs).
+    assert!((f("w_d") / 2.79260 - 1.0).abs() < 2e-5);
+    assert!((f("omega") / 3.54054 - 1.0).abs() < 2e-5);
+    assert!((f("lambda") / 2.5386 - 1.0).abs() < 2e-5);
+    assert!((f("beta_deg") - 17.023).abs() < 0.005);
+    assert!((f("theta_deg") - -17.128).abs() < 0.005);
     assert!(f("r_gyration") > 0.0 && f("revolutions") > 25.0);
     for k in ["w_d", "omega", "beta_deg", "theta_deg"] {
         assert!(v["amplitude"][k].as_f64().unwrap() >= 0.0);

@@ -194,6 +194,7 @@ fn the_gauss_rule_carries_the_planform_exactly() {
     // rule of the measure c dy integrates 1 and y exactly) for any N, and
     // ∫c² shared in proportion.
     let (i_c, i_yc, i_c2, _) = planform_integrals();
+    let mut errs = Vec::new();
     for n in [1, 2, 3, 5, 8, 16, 37] {
         let s = &gauss(n).strips;
         assert_eq!((s.n, s.count), (2 * n, n));
@@ -210,8 +211,16 @@ fn the_gauss_rule_carries_the_planform_exactly() {
         );
         let cd90 = SinusoidalConfig::default().b + SinusoidalConfig::default().c;
         assert_relative_eq!(l.force.z, 0.5 * w * w * cd90 * i_c, max_relative = 1e-7);
-        let _ = i_c2;
+        // ∫c² is not carried exactly (the rule's weight times the chord at
+        // its node): its error in the pitching moment about y, the one
+        // load that holds it, shrinks as the strips narrow.
+        let q = 0.5 * w * w;
+        let i_xc = -0.3 * i_c + i_c2 / 4.0;
+        let my = -q * cd90 * (i_xc - CG[0] * i_c) + q * AeroConfig::default().cm * i_c2;
+        errs.push(((l.moment.y - my) / my).abs());
     }
+    assert!(errs.windows(2).skip(2).all(|e| e[1] < e[0]), "{errs:?}");
+    assert!(errs[errs.len() - 1] < 1e-4, "{errs:?}");
 }
 
 fn gauss_convergence(u: Vector3<f64>, w: Vector3<f64>) -> (f64, f64) {

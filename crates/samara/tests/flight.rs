@@ -19,6 +19,11 @@ fn flight(preset: &str, sets: &[&str]) -> samara::flight::sim::RunResult {
 }
 
 fn assert_thesis_steady(r: &samara::flight::sim::RunResult) {
+    assert_thesis_steady_to(r, 2e-5, 0.005);
+}
+
+/// [`assert_thesis_steady`] to `rel_tol` of the speeds and `deg` of the angles.
+fn assert_thesis_steady_to(r: &samara::flight::sim::RunResult, rel_tol: f64, deg: f64) {
     assert_eq!(
         r.summary.outcome,
         Outcome::Autorotating,
@@ -28,11 +33,15 @@ fn assert_thesis_steady(r: &samara::flight::sim::RunResult) {
     assert_eq!(r.summary.regime, Some(Regime::Steady));
     let s = r.summary.steady.unwrap();
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
-    assert!(rel(s.w_d, 2.7926) < 5e-3, "w_d {}", s.w_d);
-    assert!(rel(s.omega, 3.5405) < 5e-3, "omega {}", s.omega);
-    assert!(rel(s.lambda, 2.539) < 5e-3, "lambda {}", s.lambda);
-    assert!((s.beta_deg - 17.02).abs() < 0.1, "beta {}", s.beta_deg);
-    assert!((s.theta_deg - -17.13).abs() < 0.1, "theta {}", s.theta_deg);
+    // The flight's last revolution against the equilibrium of MODEL §8
+    // (given to six digits, 1.4e-6 of Ω): what is left of the transient
+    // at t = 60 moves the mean by 5e-6 of Ω and 0.0015° of β (the same in
+    // every integrator, which agree to 1e-8), so 2e-5 and 0.005°.
+    assert!(rel(s.w_d, 2.79260) < rel_tol, "w_d {}", s.w_d);
+    assert!(rel(s.omega, 3.54054) < rel_tol, "omega {}", s.omega);
+    assert!(rel(s.lambda, 2.5386) < rel_tol, "lambda {}", s.lambda);
+    assert!((s.beta_deg - 17.023).abs() < deg, "beta {}", s.beta_deg);
+    assert!((s.theta_deg - -17.128).abs() < deg, "theta {}", s.theta_deg);
 }
 
 #[test]
@@ -50,8 +59,41 @@ fn the_same_steady_state_from_a_faster_start() {
 
 #[test]
 fn all_integrators_agree_on_the_steady_state() {
-    for m in ["rk4", "dp5", "adaptive"] {
-        assert_thesis_steady(&flight("thesis", &[&format!("integrator.method={m}")]));
+    // Each reaches the reference, and all reach the same state: at dt =
+    // 0.01 (and the adaptive one at its tolerance) they agree to 5e-9 of
+    // w_d and Ω and 4e-7° of the angles, so a broken method shows far
+    // above 1e-7 and 1e-5°.
+    let at = |m: &str| {
+        let r = flight("thesis", &[&format!("integrator.method={m}")]);
+        assert_thesis_steady(&r);
+        r.summary.steady.unwrap()
+    };
+    let rk4 = at("rk4");
+    for m in ["ab4", "dp5", "adaptive"] {
+        let s = at(m);
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        assert!(
+            rel(s.w_d, rk4.w_d) < 1e-7,
+            "{m}: w_d {} against {}",
+            s.w_d,
+            rk4.w_d
+        );
+        assert!(
+            rel(s.omega, rk4.omega) < 1e-7,
+            "{m}: omega {} against {}",
+            s.omega,
+            rk4.omega
+        );
+        assert!(
+            (s.beta_deg - rk4.beta_deg).abs() < 1e-5,
+            "{m}: beta {}",
+            s.beta_deg
+        );
+        assert!(
+            (s.theta_deg - rk4.theta_deg).abs() < 1e-5,
+            "{m}: theta {}",
+            s.theta_deg
+        );
     }
 }
 
@@ -115,7 +157,10 @@ fn early_stop_once_steady() {
     );
     assert_eq!(r.summary.regime, Some(Regime::Steady));
     assert!(r.summary.t_final < 200.0);
-    assert_thesis_steady(&r);
+    // Stopped once the last revolutions are steady to the analysis's
+    // tolerance, before the transient has died out: w_d is 6e-4 off the
+    // equilibrium there, so 1e-3 and 0.05°.
+    assert_thesis_steady_to(&r, 1e-3, 0.05);
 }
 
 #[test]

@@ -245,11 +245,15 @@ fn independent(cfg: &GeometryConfig) -> (f64, Vector3<f64>, Matrix3<f64>) {
 fn assert_close_to_independent(cfg: &GeometryConfig) {
     let mp = MassProperties::exact(&Geometry::new(cfg).unwrap());
     let (m, g, i) = independent(cfg);
-    assert_relative_eq!(mp.m_total, m, max_relative = 1e-3);
+    // The independent midpoint sums (20 000 rows, 4000 slices) converge
+    // at second order, slowed by the quarter circle's square-root edge at
+    // the tip: they agree with the closed forms to between 1e-8 and 1e-6
+    // (1e-8 fails), so 1e-6.
+    assert_relative_eq!(mp.m_total, m, max_relative = 1e-6);
     let scale = mp.inertia_b.trace();
     for k in 0..3 {
         assert!(
-            (mp.cg_c[k] - g[k]).abs() <= 1e-3 * g[k].abs() + 1e-9,
+            (mp.cg_c[k] - g[k]).abs() <= 1e-6 * g[k].abs() + 1e-9,
             "cg[{k}]: {} vs {}",
             mp.cg_c[k],
             g[k]
@@ -257,7 +261,7 @@ fn assert_close_to_independent(cfg: &GeometryConfig) {
         for l in 0..3 {
             let (a, e) = (mp.inertia_b[(k, l)], i[(k, l)]);
             assert!(
-                (a - e).abs() <= 1e-3 * e.abs() + 1e-7 * scale,
+                (a - e).abs() <= 1e-6 * e.abs() + 1e-7 * scale,
                 "I[{k}{l}]: production {a} vs independent {e}"
             );
         }
@@ -327,7 +331,7 @@ proptest! {
     })]
 
     /// Over random valid geometries and rod placements the production mass
-    /// properties agree with the independent quadrature within 1e-3.
+    /// properties agree with the independent quadrature within 1e-6.
     #[test]
     fn random_geometries_agree_with_independent_quadrature(g in valid_geometry()) {
         assert_close_to_independent(&g);

@@ -120,7 +120,8 @@ fn least_damped_mode_matches_a_perturbed_simulation() {
 #[test]
 fn with_the_full_physics_too() {
     // The equilibrium and a flight from rest agree (MODEL §11 acceptance:
-    // within 0.5 %), and linear theory still predicts the decay.
+    // within 0.5 %; they agree to 4e-6, what is left of the transient at
+    // t = 60, so 2e-5 here), and linear theory still predicts the decay.
     let (cfg, seed) = full_physics();
     let eq = steady::solve_case(&seed, &cfg, 30.0).unwrap();
     assert!(eq.residual < 1e-10, "residual {}", eq.residual);
@@ -131,9 +132,11 @@ fn with_the_full_physics_too() {
         .steady
         .expect("the full-physics thesis seed autorotates");
     for (a, b) in [(q.w_d, st.w_d), (q.omega, st.omega)] {
-        assert!((a / b - 1.0).abs() < 5e-3, "equilibrium {a} vs run {b}");
+        assert!((a / b - 1.0).abs() < 2e-5, "equilibrium {a} vs run {b}");
     }
-    // The terms matter: not the thesis equilibrium (w_d 2.79260).
+    // The terms matter: a different equilibrium from the thesis's (w_d
+    // 2.79260; with them 3.0476). A qualitative check: the numbers above
+    // are the quantitative ones.
     assert!(q.w_d > 2.9, "{}", q.w_d);
     perturbation_decays_at_the_least_damped_eigenvalue(&cfg, &seed);
 }
