@@ -84,7 +84,7 @@ fn an_infeasible_optimisation_says_so_and_exits_0() {
     // Issue 40, item 14: the old spelling `--vary` (which means per-flight
     // draws in `disperse`) still searches the same bounds, and warns.
     let old = root.path().join("old");
-    let (code, text_old, err) = samara(&[
+    let (code, _, err) = samara(&[
         "optimize",
         "--preset",
         "thesis-geometry",
@@ -99,10 +99,16 @@ fn an_infeasible_optimisation_says_so_and_exits_0() {
         err.contains("warning: `samara optimize --vary` is now `--bounds"),
         "{err}"
     );
-    assert_eq!(
-        text_old.replace(old.to_str().unwrap(), "D"),
-        text.replace(out.to_str().unwrap(), "D")
-    );
+    let optimum = |d: &std::path::Path| -> serde_json::Value {
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(d.join("optimum.json")).unwrap())
+                .unwrap();
+        for k in ["command", "wall_s", "timing"] {
+            v.as_object_mut().unwrap().remove(k);
+        }
+        v
+    };
+    assert_eq!(optimum(&old), optimum(&out), "the same search");
 }
 
 #[test]

@@ -80,76 +80,127 @@ fn is_ensemble(dir: &Path) -> bool {
         })
 }
 
-fn plot_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
-    let guarded = |f: fn(&Path) -> Result<Vec<FigureInfo>>| {
-        let prev = std::panic::take_hook();
-        std::panic::set_hook(Box::new(|_| {}));
-        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(dir)));
-        std::panic::set_hook(prev);
-        r.unwrap_or_else(|p| {
-            let msg = p
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| p.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "the plotting library failed".into());
-            Err(Error::Plot {
-                name: dir.display().to_string(),
-                msg,
-            })
-        })
+/// What a result folder holds, for drawing and for its page: read from
+/// the kind marker `folder.rs` writes ([`crate::folder::MARKER`]), and from
+/// the files a folder of an earlier version holds when it has none. The
+/// one place the figures and the report tell folders apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Drawn {
+    Run,
+    Sweep,
+    Dispersal,
+    Branch,
+    Frontier,
+    Optimize,
+    Fit,
+    Validate,
+    Seed,
+}
+
+pub(crate) fn drawn_kind(dir: &Path) -> Result<Drawn> {
+    use crate::folder::FolderKind as K;
+    let has = |f: &str| dir.join(f).exists();
+    let kind = match K::of(dir) {
+        K::Run => Some(Drawn::Run),
+        // A dispersal ensemble is a sweep of flights with its landings.
+        K::Sweep if has("dispersal.json") => Some(Drawn::Dispersal),
+        K::Sweep => Some(Drawn::Sweep),
+        K::Branch => Some(Drawn::Branch),
+        K::Frontier => Some(Drawn::Frontier),
+        K::Optimize => Some(Drawn::Optimize),
+        K::Fit => Some(Drawn::Fit),
+        K::Validate => Some(Drawn::Validate),
+        K::Seed => Some(Drawn::Seed),
+        K::Predict | K::Empty | K::Other => None,
     };
-    if dir.join("dispersal.json").exists() {
-        guarded(dispersal_figures)
-    } else if dir.join("summary.json").exists() {
-        guarded(run_figures)
-    } else if dir.join("sweep.json").exists() {
-        if is_ensemble(dir) {
-            return Err(Error::Request(format!(
-                "{}: a dispersal ensemble with no dispersal.json: it did not finish (or its \
-                 last run failed), so there are no landings to draw; run its command again",
-                dir.display()
-            )));
-        }
-        guarded(sweep_figures)
-    } else if dir.join("branch.csv").exists() {
-        guarded(branch_figures)
-    } else if dir.join("frontier.json").exists() {
-        guarded(|d| {
-            let figs = vec![frontier_figure(d)?];
-            write_index(d, &figs)?;
-            Ok(figs)
-        })
-    } else if dir.join("optimum.json").exists() {
-        guarded(|d| {
-            let figs = design::optimize_figures(d)?;
-            write_index(d, &figs)?;
-            Ok(figs)
-        })
-    } else if dir.join("fit.json").exists() {
-        guarded(|d| {
-            let figs = vec![design::fit_figure(d)?];
-            write_index(d, &figs)?;
-            Ok(figs)
-        })
-    } else if dir.join("validation.json").exists() {
-        guarded(|d| {
-            let mut figs = vec![validation_figure(d)?, polar_figure(d)?];
-            figs.extend(dataset_figures(d)?);
-            write_index(d, &figs)?;
-            Ok(figs)
-        })
-    } else if dir.join("seed.json").exists() {
-        guarded(|d| {
-            let figs = vec![seed_figure(d)?];
-            write_index(d, &figs)?;
-            Ok(figs)
-        })
-    } else {
-        Err(Error::Request(format!(
+    let by_files = || {
+        [
+            ("dispersal.json", Drawn::Dispersal),
+            ("summary.json", Drawn::Run),
+            ("sweep.json", Drawn::Sweep),
+            ("branch.csv", Drawn::Branch),
+            ("frontier.json", Drawn::Frontier),
+            ("optimum.json", Drawn::Optimize),
+            ("fit.json", Drawn::Fit),
+            ("validation.json", Drawn::Validate),
+            ("seed.json", Drawn::Seed),
+        ]
+        .into_iter()
+        .find(|(f, _)| has(f))
+        .map(|(_, k)| k)
+    };
+    kind.or_else(by_files).ok_or_else(|| {
+        Error::Request(format!(
             "{}: neither a run folder (summary.json), a sweep folder (sweep.json), a continuation folder (branch.csv), a frontier (frontier.json), a validation (validation.json), an optimisation (optimum.json), a fit (fit.json) nor a seed (seed.json)",
             dir.display()
-        )))
+        ))
+    })
+}
+
+thread_local! {
+    /// Whether this thread is inside [`guarded`], whose panics are turned
+    /// into errors and so are not printed.
+    static QUIET_PANICS: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f` with a panic inside it (the drawing library panics on some
+/// degenerate inputs) turned into an error. The panic hook is installed
+/// once for the process and stays quiet only on the thread inside, so that
+/// calls from several threads (Python's) do not race over it.
+fn guarded<T>(what: &Path, f: impl FnOnce() -> Result<T>) -> Result<T> {
+    static HOOK: std::sync::Once = std::sync::Once::new();
+    HOOK.call_once(|| {
+        let prev = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if !QUIET_PANICS.with(|q| q.get()) {
+                prev(info);
+            }
+        }));
+    });
+    let was = QUIET_PANICS.with(|q| q.replace(true));
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
+    QUIET_PANICS.with(|q| q.set(was));
+    r.unwrap_or_else(|p| {
+        let msg = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "the plotting library failed".into());
+        Err(Error::Plot {
+            name: what.display().to_string(),
+            msg,
+        })
+    })
+}
+
+fn plot_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
+    let indexed = |figs: Vec<FigureInfo>| -> Result<Vec<FigureInfo>> {
+        write_index(dir, &figs)?;
+        Ok(figs)
+    };
+    let kind = drawn_kind(dir)?;
+    if kind == Drawn::Sweep && is_ensemble(dir) {
+        return Err(Error::Request(format!(
+            "{}: a dispersal ensemble with no dispersal.json: it did not finish (or its \
+             last run failed), so there are no landings to draw; run its command again",
+            dir.display()
+        )));
     }
+    guarded(dir, || match kind {
+        Drawn::Dispersal => dispersal_figures(dir),
+        Drawn::Run => run_figures(dir),
+        Drawn::Sweep => sweep_figures(dir),
+        Drawn::Branch => branch_figures(dir),
+        Drawn::Frontier => indexed(vec![frontier_figure(dir)?]),
+        Drawn::Optimize => indexed(design::optimize_figures(dir)?),
+        Drawn::Fit => indexed(vec![design::fit_figure(dir)?]),
+        Drawn::Validate => {
+            let mut figs = vec![validation_figure(dir)?, polar_figure(dir)?];
+            figs.extend(dataset_figures(dir)?);
+            indexed(figs)
+        }
+        Drawn::Seed => indexed(vec![seed_figure(dir)?]),
+    })
 }
 
 /// The figure files of a folder, for reports.

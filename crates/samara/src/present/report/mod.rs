@@ -527,24 +527,17 @@ pub fn plot_and_report(dir: &Path) -> Result<(Vec<FigureInfo>, PathBuf)> {
     if let Some((path, text)) = page.transpose()? {
         crate::folder::write_file(&path, text)?;
     }
-    let path = if dir.join("dispersal.json").exists() {
-        dispersal_report(dir, &figs)?
-    } else if dir.join("summary.json").exists() {
-        run_report(dir, &figs)?
-    } else if dir.join("sweep.json").exists() {
-        sweep_report(dir, &figs)?
-    } else if dir.join("branch.csv").exists() {
-        branch_report(dir, &figs)?
-    } else if dir.join("optimum.json").exists() {
-        optimize_report(dir, &figs)?
-    } else if dir.join("fit.json").exists() {
-        fit_report(dir, &figs)?
-    } else if dir.join("validation.json").exists() {
-        validation_report(dir, &figs)?
-    } else if dir.join("seed.json").exists() {
-        seed_report(dir, &figs)?
-    } else {
-        frontier_report(dir, &figs)?
+    use crate::present::Drawn;
+    let path = match crate::present::drawn_kind(dir)? {
+        Drawn::Dispersal => dispersal_report(dir, &figs)?,
+        Drawn::Run => run_report(dir, &figs)?,
+        Drawn::Sweep => sweep_report(dir, &figs)?,
+        Drawn::Branch => branch_report(dir, &figs)?,
+        Drawn::Optimize => optimize_report(dir, &figs)?,
+        Drawn::Fit => fit_report(dir, &figs)?,
+        Drawn::Validate => validation_report(dir, &figs)?,
+        Drawn::Seed => seed_report(dir, &figs)?,
+        Drawn::Frontier => frontier_report(dir, &figs)?,
     };
     Ok((figs, path))
 }
