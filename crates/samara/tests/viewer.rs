@@ -231,3 +231,116 @@ fn the_page_holds_the_runs_data() {
     assert!(data["frames"]["t"].as_array().unwrap().len() > 100);
     assert_eq!(page_json(&html), serde_json::to_string(&data).unwrap());
 }
+
+/// The data set's curved two-winged seed (a spine of 33 hinges, pitched):
+/// the page gets every rigid piece placed in 3-D, not the flat wing. Each
+/// piece keeps its flat shape (a rigid move), the span line runs on
+/// through every hinge, and the span turns, from the first piece of the arc to the
+/// last, by the hinges' angles between them; the arc's hinges add up to
+/// its `arc_length / arc_radius` of the configuration.
+#[test]
+fn a_curved_spine_is_drawn_bent_at_every_hinge() {
+    let cfg = Config::from_file(
+        Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/seeds/rabault2019.toml"
+        )),
+        None,
+    )
+    .unwrap();
+    let seed = samara::model::seed::Seed::from_config(&cfg).unwrap();
+    let g = &seed.geometry;
+    let hinges = &g.rotor.hinges;
+    assert!(hinges.len() > 30, "{} hinges", hinges.len());
+    // The root rises straight up the spin axis (base angle 0: a quarter
+    // turn at the root offset), then the arc turns back by 60/26 rad.
+    assert!((hinges[0].angle - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let arc: f64 = hinges[1..].iter().map(|h| h.angle).sum();
+    assert!((arc + 60.0 / 26.0).abs() < 1e-9, "the arc turns {arc} rad");
+    let v = viewer::seed_geometry(g, [0.0; 3]);
+    let pt = |p: &Value| [0, 1, 2].map(|i| p[i].as_f64().unwrap());
+    let panels: Vec<Vec<[f64; 3]>> = v["panels3d"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|q| q.as_array().unwrap().iter().map(pt).collect())
+        .collect();
+    let pieces = hinges.len() + 1;
+    assert_eq!(panels.len(), 2 * pieces, "every piece of both wings");
+    // The flat pieces, cut as the page's are.
+    let flat: Vec<Vec<[f64; 2]>> = {
+        let outline = v["planform"].as_array().unwrap();
+        let outline: Vec<[f64; 2]> = outline
+            .iter()
+            .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+            .collect();
+        let mut cuts = vec![f64::MIN];
+        cuts.extend(hinges.iter().map(|h| h.y));
+        cuts.push(f64::MAX);
+        cuts.windows(2)
+            .map(|w| samara::plane::clip_slab(&outline, w[0], w[1]))
+            .collect()
+    };
+    let d3 = |a: [f64; 3], b: [f64; 3]| {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
+    let d2 = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+    let mut z_extent = 0.0f64;
+    for wing in 0..2 {
+        for j in 0..pieces {
+            let (p3, p2) = (&panels[wing * pieces + j], &flat[j]);
+            assert_eq!(p3.len(), p2.len());
+            for a in 0..p2.len() {
+                for b in (a + 1)..p2.len() {
+                    assert!(
+                        (d3(p3[a], p3[b]) - d2(p2[a], p2[b])).abs() < 1e-12,
+                        "piece {j} is not rigid"
+                    );
+                }
+                z_extent = z_extent.max(p3[a][2].abs());
+            }
+        }
+        // The mean of a piece's two vertices on a cut is on its span line
+        // (the outline is symmetric about it).
+        let on_cut = |j: usize, y: f64| -> Vec<[f64; 3]> {
+            flat[j]
+                .iter()
+                .zip(&panels[wing * pieces + j])
+                .filter(|(p, _)| (p[1] - y).abs() < 1e-12)
+                .map(|(_, q)| *q)
+                .collect()
+        };
+        let mid = |q: &[[f64; 3]]| {
+            let n = q.len() as f64;
+            [0, 1, 2].map(|i| q.iter().map(|p| p[i]).sum::<f64>() / n)
+        };
+        for (j, h) in hinges.iter().enumerate() {
+            let (a, b) = (on_cut(j, h.y), on_cut(j + 1, h.y));
+            assert_eq!((a.len(), b.len()), (2, 2), "hinge {j}");
+            // The span line is continuous through every hinge (each piece's
+            // sections are pitched about it, so their edges part there).
+            assert!(d3(mid(&a), mid(&b)) < 1e-12, "hinge {j}: the spine breaks");
+        }
+        let dir = |j: usize| {
+            let (a, b) = (
+                mid(&on_cut(j, hinges[j - 1].y)),
+                mid(&on_cut(j, hinges[j].y)),
+            );
+            let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            d.map(|x| x / n)
+        };
+        let (first, last) = (dir(1), dir(hinges.len() - 1));
+        let cos = first.iter().zip(&last).map(|(a, b)| a * b).sum::<f64>();
+        let between: f64 = hinges[1..hinges.len() - 1].iter().map(|h| h.angle).sum();
+        assert!(
+            (cos.clamp(-1.0, 1.0).acos() - between.abs()).abs() < 1e-9,
+            "wing {wing}: the span turns {} rad, its hinges {between}",
+            cos.acos()
+        );
+    }
+    assert!(
+        z_extent > 0.5,
+        "the drawn wing rises out of its plane: {z_extent} c"
+    );
+}

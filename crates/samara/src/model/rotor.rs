@@ -312,10 +312,21 @@ impl Rotor {
     /// A point `p` of the flat wing (its own frame) where wing `k` holds it
     /// in C: bent at its hinges, pitched, then turned into place.
     pub fn place(&self, k: usize, p: Vector3<f64>) -> Vector3<f64> {
-        let piece = self.hinges.iter().rposition(|h| p.y > h.y);
-        let q = match piece {
-            Some(j) => {
-                let h = &self.hinges[j];
+        let piece = self
+            .hinges
+            .iter()
+            .rposition(|h| p.y > h.y)
+            .map_or(0, |j| j + 1);
+        self.place_on(k, piece, p)
+    }
+
+    /// [`Rotor::place`] with the rigid piece named: `0` the root's, `j` the
+    /// one beyond hinge `j − 1`. A point on a hinge line belongs to both
+    /// pieces, and where the sections are pitched the two place it apart
+    /// (each turns about its own span line).
+    pub fn place_on(&self, k: usize, piece: usize, p: Vector3<f64>) -> Vector3<f64> {
+        let q = match piece.checked_sub(1).and_then(|j| self.hinges.get(j)) {
+            Some(h) => {
                 let local = p - Vector3::new(0.0, h.y, 0.0);
                 let local = match &self.pitch {
                     Some(pt) => pt * local,

@@ -78,15 +78,59 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
                 .collect::<Vec<_>>()
         };
         v["wings"] = json!(g.rotor.axes.iter().map(rows).collect::<Vec<_>>());
-        // A spine of many hinges is drawn flat (not yet bent in the page).
-        if let Some(f) = g.rotor.fold() {
-            // The outline in two pieces, before and beyond the fold line,
-            // each drawn flat, so that the bend is drawn where it is.
-            v["pieces"] = json!([
-                crate::plane::clip_slab(&outline, f64::MIN, f.y),
-                crate::plane::clip_slab(&outline, f.y, f64::MAX)
-            ]);
-            v["fold"] = json!({ "y": f.y, "axes": rows(&f.axes) });
+        // Every rigid piece of every wing placed in C as the model holds it
+        // (bent at each hinge of its spine, pitched, turned into place):
+        // the page draws these as they are, however many hinges there are.
+        let mut cuts = vec![f64::MIN];
+        cuts.extend(g.rotor.stations());
+        cuts.push(f64::MAX);
+        let place = |k: usize, piece: usize, p: [f64; 3]| {
+            let q = g
+                .rotor
+                .place_on(k, piece, nalgebra::Vector3::new(p[0], p[1], p[2]));
+            [q.x, q.y, q.z]
+        };
+        let mut panels = Vec::new();
+        let mut rods = Vec::new();
+        for k in 0..g.rotor.axes.len() {
+            for (j, w) in cuts.windows(2).enumerate() {
+                let piece = crate::plane::clip_slab(&outline, w[0], w[1]);
+                if piece.len() >= 3 {
+                    panels.push(
+                        piece
+                            .iter()
+                            .map(|p| place(k, j, [p[0], p[1], 0.0]))
+                            .collect::<Vec<_>>(),
+                    );
+                }
+            }
+            if let Some(r) = &g.rod {
+                // The rod in pieces between the hinges it crosses, each
+                // placed by its own piece.
+                const NS: usize = 12;
+                let (y0, y1) = (r.y - r.length / 2.0, r.y + r.length / 2.0);
+                let mut ys = vec![y0];
+                ys.extend(g.rotor.stations().into_iter().filter(|&h| y0 < h && h < y1));
+                ys.push(y1);
+                let ring = |y: f64, piece: usize| {
+                    (0..NS)
+                        .map(|i| {
+                            let a = std::f64::consts::TAU * i as f64 / NS as f64;
+                            let rad = r.diameter / 2.0;
+                            place(k, piece, [r.x + rad * a.cos(), y, rad * a.sin()])
+                        })
+                        .collect::<Vec<_>>()
+                };
+                let piece_of = |y: f64| g.rotor.stations().iter().filter(|&&h| h < y).count();
+                for s in ys.windows(2) {
+                    let j = piece_of(0.5 * (s[0] + s[1]));
+                    rods.push(json!([ring(s[0], j), ring(s[1], j)]));
+                }
+            }
+        }
+        v["panels3d"] = json!(panels);
+        if g.rod.is_some() {
+            v["rods3d"] = json!(rods);
         }
     }
     v
