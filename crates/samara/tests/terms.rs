@@ -320,3 +320,34 @@ fn prandtl_factor_is_one_inside_and_vanishes_at_the_tip() {
     let want = 2.0 / PI * (-(2.0 - 1.0) / (2.0 * sphi)).exp().acos();
     assert!((f(1.0) - want).abs() < 1e-15);
 }
+
+/// Issue 41: the switches of the optional terms are declared once
+/// (`config::TERM_SWITCHES`). Each one's values are valid and do what they
+/// say (on, the term is built for the thesis seed with a rod; off, it is
+/// not), and the `samara-plus` preset turns on exactly these.
+#[test]
+fn every_declared_switch_turns_its_term_on_and_off() {
+    use samara::config::TERM_SWITCHES;
+    for t in TERM_SWITCHES {
+        let on = Config::default()
+            .with_overrides(&[&t.set_on(), "geometry.rod.enabled=true"])
+            .unwrap();
+        let off = Config::default()
+            .with_overrides(&[&format!("{}={}", t.key, t.off), "geometry.rod.enabled=true"])
+            .unwrap();
+        assert!(
+            Seed::from_config(&on).unwrap().aero.terms.any(),
+            "{}",
+            t.key
+        );
+        assert!(
+            !Seed::from_config(&off).unwrap().aero.terms.any(),
+            "{}",
+            t.key
+        );
+    }
+    let plus = Config::preset("samara-plus").unwrap();
+    assert!(plus.aero.nut_drag && plus.aero.rod_drag && plus.aero.spanwise_friction);
+    assert_eq!(plus.aero.inflow, InflowKind::Momentum);
+    assert!(!plus.aero.tip_loss);
+}

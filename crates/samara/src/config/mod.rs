@@ -21,6 +21,8 @@ mod keys;
 pub use keys::*;
 mod validate;
 pub use validate::*;
+mod terms;
+pub use terms::*;
 
 /// Largest configuration file samara reads [bytes].
 pub const MAX_CONFIG_BYTES: u64 = 1_000_000;
@@ -131,11 +133,13 @@ impl Config {
             // leaves out, on the polar without jumps.
             "samara-plus" => {
                 cfg.mass.inertia = InertiaSource::Geometry;
+                // Every declared term switch on (config/terms.rs), set on
+                // the exact-inertia preset (an override of this one would
+                // build this preset again).
+                let on: Vec<String> = TERM_SWITCHES.iter().map(TermSwitch::set_on).collect();
+                let on: Vec<&str> = on.iter().map(String::as_str).collect();
+                cfg.aero = Config::preset("thesis-geometry")?.with_overrides(&on)?.aero;
                 cfg.aero.polar = PolarKind::Dickinson1999Smooth;
-                cfg.aero.nut_drag = true;
-                cfg.aero.rod_drag = true;
-                cfg.aero.spanwise_friction = true;
-                cfg.aero.inflow = InflowKind::Momentum;
             }
             other => {
                 return Err(Error::Config(format!(

@@ -34,21 +34,32 @@ pub struct Variant {
     pub physics: Option<Vec<String>>,
 }
 
-const PLUS: [&str; 5] = [
-    "aero.nut_drag=true",
-    "aero.rod_drag=true",
-    "aero.spanwise_friction=true",
-    "aero.inflow=\"momentum\"",
-    "aero.polar=\"dickinson1999-smooth\"",
-];
+/// What `samara-plus` sets on top of `thesis-geometry`: every declared
+/// term switch (`config::TERM_SWITCHES`) on, and the smooth polar.
+fn plus() -> Vec<String> {
+    crate::config::TERM_SWITCHES
+        .iter()
+        .map(|t| t.set_on())
+        .chain(std::iter::once(
+            "aero.polar=\"dickinson1999-smooth\"".to_string(),
+        ))
+        .collect()
+}
 
 fn variant(name: &str, about: &str, preset: &str, sets: &[&str]) -> Result<Variant> {
     let mut o = vec![format!("preset={preset}")];
     o.extend(sets.iter().map(|s| s.to_string()));
     let refs: Vec<&str> = o.iter().map(String::as_str).collect();
+    let plus_sets = plus();
     let physics: Option<Vec<&str>> = match preset {
         "thesis-geometry" => Some(sets.to_vec()),
-        "samara-plus" => Some(PLUS.iter().chain(sets).copied().collect()),
+        "samara-plus" => Some(
+            plus_sets
+                .iter()
+                .map(String::as_str)
+                .chain(sets.iter().copied())
+                .collect(),
+        ),
         _ => None,
     };
     Ok(Variant {
@@ -64,33 +75,20 @@ fn variant(name: &str, about: &str, preset: &str, sets: &[&str]) -> Result<Varia
 /// (`samara-plus`, with and without tip loss), and the `samara-plus`
 /// physics on the thesis's published inertia.
 pub fn variants() -> Result<Vec<Variant>> {
-    Ok(vec![
+    let mut v = vec![
         variant("thesis", "published inertia (Table 2.2)", "thesis", &[])?,
         variant("thesis-geometry", "exact inertia", "thesis-geometry", &[])?,
-        variant(
-            "+nut drag",
-            "thesis-geometry + aero.nut_drag",
+    ];
+    // Each declared term alone on the exact-inertia seed.
+    for t in crate::config::TERM_SWITCHES {
+        v.push(variant(
+            &format!("+{}", t.name),
+            &format!("thesis-geometry + {}", t.described()),
             "thesis-geometry",
-            &["aero.nut_drag=true"],
-        )?,
-        variant(
-            "+rod drag",
-            "thesis-geometry + aero.rod_drag",
-            "thesis-geometry",
-            &["aero.rod_drag=true"],
-        )?,
-        variant(
-            "+spanwise friction",
-            "thesis-geometry + aero.spanwise_friction",
-            "thesis-geometry",
-            &["aero.spanwise_friction=true"],
-        )?,
-        variant(
-            "+inflow",
-            "thesis-geometry + aero.inflow = momentum",
-            "thesis-geometry",
-            &["aero.inflow=\"momentum\""],
-        )?,
+            &[&t.set_on()],
+        )?);
+    }
+    v.extend([
         variant(
             "+inflow, tip loss",
             "thesis-geometry + momentum inflow + aero.tip_loss",
@@ -119,9 +117,10 @@ pub fn variants() -> Result<Vec<Variant>> {
             "thesis, full physics",
             "the samara-plus terms on the published inertia",
             "thesis",
-            &PLUS,
+            &plus().iter().map(String::as_str).collect::<Vec<_>>(),
         )?,
-    ])
+    ]);
+    Ok(v)
 }
 
 /// The equilibrium of a variant.

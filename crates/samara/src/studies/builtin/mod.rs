@@ -400,8 +400,8 @@ pub fn rod_position_axes() -> Vec<Axis> {
     ]
 }
 
-/// Both thesis presets × each of the four switchable terms of MODEL §11
-/// on or off (the inflow as `none` or `momentum`).
+/// Both thesis presets × each switchable term of MODEL §11 on or off (the
+/// inflow as `none` or `momentum`).
 pub fn physics_axes() -> Vec<Axis> {
     let on_off = |key: &str| Axis {
         key: key.to_string(),
@@ -410,13 +410,18 @@ pub fn physics_axes() -> Vec<Axis> {
             toml::Value::Boolean(true),
         ]),
     };
-    vec![
-        Axis::words("preset", &["thesis", "thesis-geometry"]),
-        on_off("aero.nut_drag"),
-        on_off("aero.rod_drag"),
-        on_off("aero.spanwise_friction"),
-        Axis::words("aero.inflow", &["none", "momentum"]),
-    ]
+    // Each declared switch (config::TERM_SWITCHES) off, then on: a choice
+    // of words by its words, a switch as false and true.
+    std::iter::once(Axis::words("preset", &["thesis", "thesis-geometry"]))
+        .chain(crate::config::TERM_SWITCHES.iter().map(|t| {
+            let word = |v: &str| v.trim_matches('"').to_string();
+            if t.on.starts_with('"') {
+                Axis::words(t.key, &[&word(t.off), &word(t.on)])
+            } else {
+                on_off(t.key)
+            }
+        }))
+        .collect()
 }
 
 /// `f` from 0 to 0.5 in 41 points.

@@ -289,22 +289,17 @@ pub fn summarize_physics(t: &Table) -> String {
     use crate::model::measured::Envelope;
     let env = Envelope::maples();
     let mut s = counts(t) + "\n";
+    use crate::config::TERM_SWITCHES;
+    // One column per declared term switch, then tip loss (on when the
+    // inflow is, in the study's tip-loss half).
+    let term_header: String = TERM_SWITCHES
+        .iter()
+        .map(|t| format!(" {:>w$}", t.column.0, w = t.column.1))
+        .collect();
     let _ = writeln!(
         s,
-        "  {:<16} {:>4} {:>4} {:>4} {:>9} {:>4}  {:<17} {:>6} {:>6} {:>6} {:>6} {:>7} {:>7}  equilibrium",
-        "preset",
-        "nut",
-        "rod",
-        "fric",
-        "inflow",
-        "tip",
-        "outcome",
-        "w_d",
-        "Omega",
-        "lambda",
-        "beta",
-        "|theta|",
-        "w_d*Om"
+        "  {:<16}{term_header} {:>4}  {:<17} {:>6} {:>6} {:>6} {:>6} {:>7} {:>7}  equilibrium",
+        "preset", "tip", "outcome", "w_d", "Omega", "lambda", "beta", "|theta|", "w_d*Om"
     );
     let mut inside = 0;
     for r in 0..t.rows.len() {
@@ -339,18 +334,23 @@ pub fn summarize_physics(t: &Table) -> String {
             })
             .collect();
         let eq = equilibrium(t, r);
+        // A switch reads `on` or `-`, a choice its word; a key the row
+        // does not vary (the tip-loss half fixes the inflow on) its `on`.
+        let terms: String = TERM_SWITCHES
+            .iter()
+            .map(|t| {
+                let cell = match text(t.key) {
+                    v if v.is_empty() => t.on.trim_matches('"').replace("true", "on"),
+                    _ if t.on == "true" => yes(t.key).to_string(),
+                    v => v,
+                };
+                format!(" {cell:>w$}", w = t.column.1)
+            })
+            .collect();
         let _ = writeln!(
             s,
-            "  {:<16} {:>4} {:>4} {:>4} {:>9} {:>4}  {:<17} {:>6} {:>6} {:>6} {:>6} {:>7} {:>7}  {eq}",
+            "  {:<16}{terms} {:>4}  {:<17} {:>6} {:>6} {:>6} {:>6} {:>7} {:>7}  {eq}",
             text("preset"),
-            yes("aero.nut_drag"),
-            yes("aero.rod_drag"),
-            yes("aero.spanwise_friction"),
-            if text("aero.inflow").is_empty() {
-                "momentum".to_string()
-            } else {
-                text("aero.inflow")
-            },
             if text("aero.inflow").is_empty() {
                 "on"
             } else {

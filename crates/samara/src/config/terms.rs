@@ -1,0 +1,73 @@
+//! The switches of the optional terms of MODEL §11, declared once: their
+//! key, the values that turn them on and off, and what they are called in
+//! variants and tables. The `samara-plus` preset, `samara study physics`,
+//! the variants of `samara validate` and the physics study's table all
+//! read this list, so a new term is added to them here. (Its physics is
+//! its own file in `model/terms/`, built in `Terms::new`; its keys and
+//! their ranges are in `sections.rs` and `validate.rs`.)
+
+/// One switchable term.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TermSwitch {
+    /// Its key (`aero.nut_drag`).
+    pub key: &'static str,
+    /// The TOML value that turns it on (`true`, `"momentum"`).
+    pub on: &'static str,
+    /// The TOML value that turns it off.
+    pub off: &'static str,
+    /// Its name in words (a variant of `samara validate`: `+nut drag`).
+    pub name: &'static str,
+    /// Its column in the physics study's table, and the column's width.
+    pub column: (&'static str, usize),
+}
+
+impl TermSwitch {
+    /// The `--set` override that turns it on (`aero.nut_drag=true`).
+    pub fn set_on(&self) -> String {
+        format!("{}={}", self.key, self.on)
+    }
+
+    /// Its key with the value that turns it on, in words: `aero.nut_drag`
+    /// for a switch, `aero.inflow = momentum` for a choice.
+    pub fn described(&self) -> String {
+        if self.on == "true" {
+            self.key.to_string()
+        } else {
+            format!("{} = {}", self.key, self.on.trim_matches('"'))
+        }
+    }
+}
+
+/// The terms the `samara-plus` preset turns on, in the order every list of
+/// them is shown. Tip loss (`aero.tip_loss`) refines the inflow and is not
+/// a switch of its own here.
+pub const TERM_SWITCHES: [TermSwitch; 4] = [
+    TermSwitch {
+        key: "aero.nut_drag",
+        on: "true",
+        off: "false",
+        name: "nut drag",
+        column: ("nut", 4),
+    },
+    TermSwitch {
+        key: "aero.rod_drag",
+        on: "true",
+        off: "false",
+        name: "rod drag",
+        column: ("rod", 4),
+    },
+    TermSwitch {
+        key: "aero.spanwise_friction",
+        on: "true",
+        off: "false",
+        name: "spanwise friction",
+        column: ("fric", 4),
+    },
+    TermSwitch {
+        key: "aero.inflow",
+        on: "\"momentum\"",
+        off: "\"none\"",
+        name: "inflow",
+        column: ("inflow", 9),
+    },
+];
