@@ -214,17 +214,7 @@ pub fn sweep(args: &SweepArgs) -> anyhow::Result<()> {
         )
         .into());
     }
-    let name = axes
-        .iter()
-        .map(|a| a.key.rsplit('.').next().unwrap_or(&a.key).to_string())
-        .collect::<Vec<_>>()
-        .join("-");
-    let sweep = Sweep {
-        name,
-        base,
-        axes,
-        command: command_line(),
-    };
+    let sweep = Sweep::named_by_axes(base, axes, command_line());
     // The axes are checked (as the engine does again) before the options,
     // so that a bad sweep gets its error alone, not the --jobs warning.
     sweep.check_keys()?;

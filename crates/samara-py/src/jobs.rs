@@ -193,17 +193,11 @@ pub(crate) fn job(cfg: &PyConfig, kind: &str, spec: &Bound<'_, PyDict>) -> PyRes
                 Some(v) => v.extract()?,
                 None => false,
             };
-            let name = axes
-                .iter()
-                .map(|a| a.key.rsplit('.').next().unwrap_or(&a.key).to_string())
-                .collect::<Vec<_>>()
-                .join("-");
-            let sweep = Sweep {
-                name,
-                base: cfg.resolve_with(SWEEP_DEFAULTS)?,
+            let sweep = Sweep::named_by_axes(
+                cfg.resolve_with(SWEEP_DEFAULTS)?,
                 axes,
-                command: "samara.sweep (Python)".into(),
-            };
+                "samara.sweep (Python)".into(),
+            );
             Ok(Job::Sweep(Box::new(sweep), Simulate { steady }))
         }
         "disperse" => {

@@ -116,6 +116,24 @@ pub struct Sweep {
     pub command: String,
 }
 
+impl Sweep {
+    /// A sweep over `axes` named by them (`dx-dy`: each key's last part,
+    /// joined), as `samara sweep` and Python's `samara.sweep` name theirs.
+    pub fn named_by_axes(base: Config, axes: Vec<Axis>, command: String) -> Sweep {
+        let name = axes
+            .iter()
+            .map(|a| a.key.rsplit('.').next().unwrap_or(&a.key).to_string())
+            .collect::<Vec<_>>()
+            .join("-");
+        Sweep {
+            name,
+            base,
+            axes,
+            command,
+        }
+    }
+}
+
 /// One of `count` deterministic slices of a sweep's points: point `i`
 /// belongs to shard `i mod count` (round robin, so that slow corners of a
 /// grid are shared out).
