@@ -400,3 +400,49 @@ fn the_fast_accuracy_says_its_budget_is_not_for_tumbling_seeds() {
     assert!(run("thesis-geometry").contains("this case has no steady autorotation"));
     assert!(!run("thesis").contains("no steady autorotation"));
 }
+
+/// Issue 41, item 3: an ensemble's rows are typed. A flight whose drawn
+/// configuration is invalid says so in `outcome`, `false` in `landed` (a
+/// boolean column, whatever the row) and its error in `reason`; a flight
+/// has an empty `reason`.
+#[test]
+fn an_invalid_draw_keeps_its_error_in_its_own_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("d");
+    let (code, _, err) = samara(&[
+        "disperse",
+        "--n",
+        "6",
+        "--set",
+        "release.height=10",
+        "--vary",
+        "geometry.nut_radius=uniform(0.2,0.9)",
+        "--quiet",
+        "--no-plots",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let t = samara::table::Table::read(&out.join("results.csv")).unwrap();
+    let (mut invalid, mut flown) = (0, 0);
+    for r in 0..t.rows.len() {
+        let landed = t.text(r, "landed").unwrap();
+        assert!(
+            landed == "true" || landed == "false",
+            "row {r}: landed = {landed}"
+        );
+        let reason = t.text(r, "reason").unwrap();
+        if t.text(r, "outcome") == Some("invalid") {
+            invalid += 1;
+            assert_eq!(landed, "false");
+            assert!(
+                reason.contains("geometry.nut_radius") && reason.contains("must be < 0.5"),
+                "{reason}"
+            );
+        } else {
+            flown += 1;
+            assert!(reason.is_empty(), "row {r}: {reason}");
+        }
+    }
+    assert!(invalid > 0 && flown > 0, "{invalid} invalid, {flown} flown");
+}

@@ -150,7 +150,38 @@ pub const LANDING_COLUMNS: &[&str] = &[
     "distance",
     "time",
     "mean_descent",
+    "reason",
 ];
+
+/// One flight's row of [`LANDING_COLUMNS`], typed: built here and nowhere
+/// else, so that no cell is placed by position and no text stands in a
+/// boolean column.
+struct LandingRow<'a> {
+    outcome: &'a str,
+    /// `(x, y, time, release height)` of a flight that landed.
+    landing: Option<(f64, f64, f64, f64)>,
+    /// Why an invalid row is invalid; empty for a flight.
+    reason: String,
+}
+
+impl LandingRow<'_> {
+    fn cells(self) -> Vec<String> {
+        let num = |v: Option<f64>| v.map_or(String::new(), fmt_f64);
+        let l = self.landing;
+        let row = vec![
+            self.outcome.to_string(),
+            l.is_some().to_string(),
+            num(l.map(|l| l.0)),
+            num(l.map(|l| l.1)),
+            num(l.map(|l| l.0.hypot(l.1))),
+            num(l.map(|l| l.2)),
+            num(l.map(|l| l.3 / l.2)),
+            self.reason.replace(['\n', ','], " "),
+        ];
+        debug_assert_eq!(row.len(), LANDING_COLUMNS.len());
+        row
+    }
+}
 
 impl Disperse {
     /// The configuration of flight `cfg.wind.seed` with its drawn values.
@@ -214,17 +245,14 @@ impl Disperse {
                 (o, r.landing.map(|l| (l.x, l.y, l.time)))
             }
         };
-        row.push(outcome.into());
-        match landing {
-            Some((x, y, t)) => {
-                row.push("true".into());
-                row.extend([x, y, x.hypot(y), t, h / t].iter().map(|v| fmt_f64(*v)));
+        row.extend(
+            LandingRow {
+                outcome,
+                landing: landing.map(|(x, y, t)| (x, y, t, h)),
+                reason: String::new(),
             }
-            None => {
-                row.push("false".into());
-                row.extend((0..5).map(|_| String::new()));
-            }
-        }
+            .cells(),
+        );
         Ok(row)
     }
 }
@@ -273,9 +301,14 @@ impl Evaluator for Disperse {
             Ok(r) => r,
             Err(e) => {
                 let mut r: Vec<String> = self.varies.iter().map(|_| String::new()).collect();
-                r.push("invalid".into());
-                r.push(e.to_string().replace(['\n', ','], " "));
-                r.extend((0..5).map(|_| String::new()));
+                r.extend(
+                    LandingRow {
+                        outcome: "invalid",
+                        landing: None,
+                        reason: e.to_string(),
+                    }
+                    .cells(),
+                );
                 r
             }
         }

@@ -27,7 +27,7 @@ pub struct Landings {
 }
 
 impl Landings {
-    fn push(&mut self, outcome: &str, landed: &str, distance: &str) {
+    fn push(&mut self, outcome: &str, landed: &str, distance: &str, reason: &str) {
         self.flights += 1;
         match outcome {
             "diverged" => {
@@ -37,9 +37,11 @@ impl Landings {
             "not_autorotating" => self.not_autorotating += 1,
             "invalid" => {
                 self.invalid += 1;
-                // An invalid row keeps its error where a flight's `landed` would be.
+                // Its error is in `reason` (a folder of an earlier version
+                // kept it where a flight's `landed` would be).
                 if self.first_invalid_reason.is_empty() {
-                    self.first_invalid_reason = landed.chars().take(300).collect();
+                    let why = if reason.is_empty() { landed } else { reason };
+                    self.first_invalid_reason = why.chars().take(300).collect();
                 }
             }
             _ => {}
@@ -55,12 +57,17 @@ impl Landings {
     pub fn of_table(t: &Table) -> Landings {
         let mut l = Landings::default();
         let col = |n: &str| t.col(n);
-        let (o, la, d) = (col("outcome"), col("landed"), col("distance"));
+        let (o, la, d, why) = (
+            col("outcome"),
+            col("landed"),
+            col("distance"),
+            col("reason"),
+        );
         let cell = |r: &Vec<String>, c: Option<usize>| -> String {
             c.and_then(|c| r.get(c)).cloned().unwrap_or_default()
         };
         for r in &t.rows {
-            l.push(&cell(r, o), &cell(r, la), &cell(r, d));
+            l.push(&cell(r, o), &cell(r, la), &cell(r, d), &cell(r, why));
         }
         l
     }
@@ -79,11 +86,13 @@ impl Landings {
                 .ok_or_else(|| Error::Request(format!("{}: no column `{n}`", path.display())))
         };
         let (o, la, d) = (col("outcome")?, col("landed")?, col("distance")?);
+        let why = col("reason").ok();
         let mut l = Landings::default();
         let mut rec = csv::StringRecord::new();
         while rdr.read_record(&mut rec).map_err(bad)? {
             if rec.len() == header.len() {
-                l.push(&rec[o], &rec[la], &rec[d]);
+                let reason = why.map_or("", |k| &rec[k]);
+                l.push(&rec[o], &rec[la], &rec[d], reason);
             }
         }
         Ok(l)
