@@ -34,6 +34,22 @@ def test_run_matches_the_cli_to_the_last_digit(cli, tmp_path):
     pd.testing.assert_frame_equal(flight.span, span, check_exact=True)
 
 
+def test_four_threads_at_once_give_the_single_thread_results():
+    # Issue 41, item 4: the core releases the GIL while it flies, so these
+    # four runs fly at once; no state is shared between them (the model is
+    # immutable, the panic guard and the column cache are thread-safe),
+    # and each gives the single-thread flight to the last bit.
+    from concurrent.futures import ThreadPoolExecutor
+
+    cfg = samara.Config("thesis")
+    one = samara.run(cfg)
+    with ThreadPoolExecutor(4) as pool:
+        many = list(pool.map(lambda _: samara.run(cfg), range(4)))
+    for f in many:
+        assert f.steady == one.steady
+        pd.testing.assert_frame_equal(f.timeseries, one.timeseries, check_exact=True)
+
+
 def test_si_columns_follow_units(cli, tmp_path):
     cfg = samara.Config().set("units.chord_m", 0.02).set("integrator.t_end", 5.0)
     flight = samara.run(cfg)
