@@ -32,7 +32,9 @@ pub const MAX_FRAMES: usize = 20_000;
 /// Points of the planform outline along the quarter-circle tip.
 const ARC_POINTS: usize = 96;
 
-/// The columns of `timeseries.csv` the page plays.
+/// The columns of `timeseries.csv` the page plays: a choice among the
+/// columns the run writes (`flight::output::COLUMNS`, where they are
+/// defined; the test below keeps this list inside that one).
 const FRAME_COLUMNS: &[&str] = &[
     "t",
     "x",
@@ -485,6 +487,14 @@ pub fn viewer_page(dir: &Path) -> Result<(PathBuf, String)> {
 
 #[cfg(test)]
 mod tests {
+    /// The page plays only columns the run writes, by their one name.
+    #[test]
+    fn the_played_columns_are_the_runs_own() {
+        for c in super::FRAME_COLUMNS.iter().chain(super::EXACT) {
+            assert!(crate::flight::output::COLUMNS.contains(c), "{c}");
+        }
+    }
+
     use super::*;
 
     #[test]
