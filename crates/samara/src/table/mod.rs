@@ -228,9 +228,27 @@ impl Selected {
     }
 }
 
-/// What [`Columns::remember`] holds: one file's columns.
-static REMEMBERED: std::sync::Mutex<Option<(std::path::PathBuf, std::sync::Arc<Columns>)>> =
-    std::sync::Mutex::new(None);
+/// What [`Columns::remember`] holds: the columns of the last files written.
+static REMEMBERED: std::sync::Mutex<Vec<Remembered>> = std::sync::Mutex::new(Vec::new());
+
+/// Most files [`Columns::remember`] holds at once: the last ones written
+/// (one a run; a few when Python flies runs on several threads).
+const REMEMBER_FILES: usize = 4;
+
+/// A file's columns, with the file's length and modification time when
+/// they were remembered: a file written since (by this process's other
+/// threads, or anyone) is read again, not answered from memory.
+struct Remembered {
+    path: std::path::PathBuf,
+    stamp: Option<(u64, std::time::SystemTime)>,
+    columns: std::sync::Arc<Columns>,
+}
+
+/// The length and modification time of `path`, when it has them.
+fn stamp_of(path: &Path) -> Option<(u64, std::time::SystemTime)> {
+    let m = std::fs::metadata(path).ok()?;
+    Some((m.len(), m.modified().ok()?))
+}
 
 /// Numeric columns of a large CSV file, read with a uniform stride so that
 /// at most `max_rows` rows (the first and the last among them) are kept:
@@ -331,26 +349,37 @@ impl Columns {
     /// second parse (the numbers are written shortest-round-trip, so both
     /// are the same to the bit).
     pub fn remember(path: &Path, columns: Columns) {
+        let stamp = stamp_of(path);
         if let Ok(mut c) = REMEMBERED.lock() {
-            *c = Some((path.to_path_buf(), std::sync::Arc::new(columns)));
+            c.retain(|r| r.path != path);
+            c.insert(
+                0,
+                Remembered {
+                    path: path.to_path_buf(),
+                    stamp,
+                    columns: std::sync::Arc::new(columns),
+                },
+            );
+            c.truncate(REMEMBER_FILES);
         }
     }
 
     /// Drops what [`Columns::remember`] holds for `path`.
     pub fn forget(path: &Path) {
         if let Ok(mut c) = REMEMBERED.lock() {
-            if c.as_ref().is_some_and(|(p, _)| p == path) {
-                *c = None;
-            }
+            c.retain(|r| r.path != path);
         }
     }
 
     /// Everything [`Columns::remember`] holds for `path`.
     fn remembered_all(path: &Path) -> Option<std::sync::Arc<Columns>> {
         let c = REMEMBERED.lock().ok()?;
-        match c.as_ref() {
-            Some((p, cols)) if p == path => Some(cols.clone()),
-            _ => None,
+        let r = c.iter().find(|r| r.path == path)?;
+        // A file rewritten since is read again; one removed since (the
+        // command that wrote it drawing its own numbers) is not.
+        match stamp_of(path) {
+            Some(now) if r.stamp != Some(now) => None,
+            _ => Some(r.columns.clone()),
         }
     }
 
@@ -509,6 +538,34 @@ impl Columns {
 
 #[cfg(test)]
 mod tests {
+    /// What is remembered of a file is answered only while the file is as
+    /// it was: rewritten (by another thread, another process), it is read
+    /// again.
+    #[test]
+    fn remembered_columns_are_dropped_when_their_file_changes() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("series.csv");
+        std::fs::write(&path, "t,w_d\n0,1\n1,2\n").unwrap();
+        let cols = |v: f64| Columns {
+            header: vec!["t".into(), "w_d".into()],
+            cols: vec![vec![0.0, 1.0], vec![v, v]],
+            stride: 1,
+        };
+        Columns::remember(&path, cols(7.0));
+        assert_eq!(
+            Columns::read_shared(&path, 100).unwrap().cols[1],
+            vec![7.0, 7.0]
+        );
+        std::fs::write(&path, "t,w_d\n0,1\n1,2\n5,6\n").unwrap();
+        let read = Columns::read_shared(&path, 100).unwrap();
+        assert_eq!(
+            read.cols[1],
+            vec![1.0, 2.0, 6.0],
+            "the file, not the memory"
+        );
+        Columns::forget(&path);
+    }
+
     #[test]
     fn the_cheap_check_accepts_only_what_parses_to_a_finite_number() {
         let yes = [
