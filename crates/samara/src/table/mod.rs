@@ -231,23 +231,15 @@ impl Selected {
 /// What [`Columns::remember`] holds: the columns of the last files written.
 static REMEMBERED: std::sync::Mutex<Vec<Remembered>> = std::sync::Mutex::new(Vec::new());
 
-/// Most files [`Columns::remember`] holds at once: the last ones written
-/// (one a run; a few when Python flies runs on several threads).
-const REMEMBER_FILES: usize = 4;
+/// Most files [`Columns::remember`] holds at once: one a run being
+/// written, each until its [`Columns::forget`]; runs written on several
+/// threads at once (Python's) each keep their own.
+const REMEMBER_FILES: usize = 64;
 
-/// A file's columns, with the file's length and modification time when
-/// they were remembered: a file written since (by this process's other
-/// threads, or anyone) is read again, not answered from memory.
+/// One file's remembered columns.
 struct Remembered {
     path: std::path::PathBuf,
-    stamp: Option<(u64, std::time::SystemTime)>,
     columns: std::sync::Arc<Columns>,
-}
-
-/// The length and modification time of `path`, when it has them.
-fn stamp_of(path: &Path) -> Option<(u64, std::time::SystemTime)> {
-    let m = std::fs::metadata(path).ok()?;
-    Some((m.len(), m.modified().ok()?))
 }
 
 /// Numeric columns of a large CSV file, read with a uniform stride so that
@@ -349,14 +341,12 @@ impl Columns {
     /// second parse (the numbers are written shortest-round-trip, so both
     /// are the same to the bit).
     pub fn remember(path: &Path, columns: Columns) {
-        let stamp = stamp_of(path);
         if let Ok(mut c) = REMEMBERED.lock() {
             c.retain(|r| r.path != path);
             c.insert(
                 0,
                 Remembered {
                     path: path.to_path_buf(),
-                    stamp,
                     columns: std::sync::Arc::new(columns),
                 },
             );
@@ -374,13 +364,7 @@ impl Columns {
     /// Everything [`Columns::remember`] holds for `path`.
     fn remembered_all(path: &Path) -> Option<std::sync::Arc<Columns>> {
         let c = REMEMBERED.lock().ok()?;
-        let r = c.iter().find(|r| r.path == path)?;
-        // A file rewritten since is read again; one removed since (the
-        // command that wrote it drawing its own numbers) is not.
-        match stamp_of(path) {
-            Some(now) if r.stamp != Some(now) => None,
-            _ => Some(r.columns.clone()),
-        }
+        c.iter().find(|r| r.path == path).map(|r| r.columns.clone())
     }
 
     /// The remembered columns of `path`, decimated as a read of the file
@@ -538,32 +522,39 @@ impl Columns {
 
 #[cfg(test)]
 mod tests {
-    /// What is remembered of a file is answered only while the file is as
-    /// it was: rewritten (by another thread, another process), it is read
-    /// again.
+    /// Runs written at once each keep their own columns: one remembered
+    /// file does not push out another's (a single slot did, and the run
+    /// that lost it drew from its own half-written file).
     #[test]
-    fn remembered_columns_are_dropped_when_their_file_changes() {
+    fn files_remembered_at_once_are_each_answered() {
         let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("series.csv");
-        std::fs::write(&path, "t,w_d\n0,1\n1,2\n").unwrap();
         let cols = |v: f64| Columns {
             header: vec!["t".into(), "w_d".into()],
             cols: vec![vec![0.0, 1.0], vec![v, v]],
             stride: 1,
         };
-        Columns::remember(&path, cols(7.0));
+        let (a, b) = (dir.path().join("a.csv"), dir.path().join("b.csv"));
+        Columns::remember(&a, cols(7.0));
+        Columns::remember(&b, cols(8.0));
+        // Neither file exists: both answers come from memory.
         assert_eq!(
-            Columns::read_shared(&path, 100).unwrap().cols[1],
+            Columns::read_shared(&a, 100).unwrap().cols[1],
             vec![7.0, 7.0]
         );
-        std::fs::write(&path, "t,w_d\n0,1\n1,2\n5,6\n").unwrap();
-        let read = Columns::read_shared(&path, 100).unwrap();
         assert_eq!(
-            read.cols[1],
-            vec![1.0, 2.0, 6.0],
-            "the file, not the memory"
+            Columns::read_shared(&b, 100).unwrap().cols[1],
+            vec![8.0, 8.0]
         );
-        Columns::forget(&path);
+        Columns::forget(&a);
+        assert!(
+            Columns::read_shared(&a, 100).is_err(),
+            "forgotten, and no file"
+        );
+        assert_eq!(
+            Columns::read_shared(&b, 100).unwrap().cols[1],
+            vec![8.0, 8.0]
+        );
+        Columns::forget(&b);
     }
 
     #[test]
