@@ -221,35 +221,17 @@ fn outline_from_table(
             let lines = t.lines;
             let p = plane::validate(&name, t.points, &|k| format!("line {}", lines[k]))?;
             let (p, r) = plane::to_seed_frame(&p, args.flip_span, args.flip_chord);
-            let length = p.iter().map(|q| q[1]).fold(0.0, f64::max);
-            let per_unit = match scale {
-                ImageScale::MmPerPixel(s) => s,
-                ImageScale::LengthMm(l) => l / length,
-            };
-            let flag = scale_flag.unwrap_or("--outline-unit");
-            if !(per_unit.is_finite() && per_unit > 0.0) {
-                return Err(Error::Request(format!(
-                    "{flag}: the scale must be a finite number > 0"
-                )));
-            }
-            let (lo, hi) = plane::SEED_LENGTH_MM;
-            let mm = length * per_unit;
-            if !(lo..=hi).contains(&mm) {
-                return Err(Error::Request(format!(
-                    "{name}: read in {} the seed would be {} mm long (nut end to tip), \
-                     outside the {lo}..={hi} mm of any seed: check {flag}",
-                    match unit {
-                        OutlineUnit::Mm => "mm".to_string(),
-                        OutlineUnit::Px =>
-                            format!("pixels of {} mm", samara::table::fmt_sig(per_unit, 6)),
+            let (p, per_unit) = scale
+                .apply(
+                    &p,
+                    if unit == OutlineUnit::Px {
+                        "pixel"
+                    } else {
+                        "unit"
                     },
-                    samara::table::fmt_sig(mm, 6)
-                )));
-            }
-            let p: Vec<[f64; 2]> = p
-                .iter()
-                .map(|q| [q[0] * per_unit, q[1] * per_unit])
-                .collect();
+                    scale_flag.unwrap_or("--outline-unit"),
+                )
+                .map_err(|e| Error::Request(format!("{name}: {e}")))?;
             let p = plane::validate(&name, p, &|k| format!("point {}", k + 1))?;
             let unsure = |nearly_even: bool| {
                 if nearly_even {

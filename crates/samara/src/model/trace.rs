@@ -110,6 +110,43 @@ pub enum ImageScale {
     LengthMm(f64),
 }
 
+impl ImageScale {
+    /// `frame`, an outline in the seed's frame in some unit (nut end at
+    /// `y = 0`), in mm at this scale, with the mm per `unit` used: checked
+    /// finite and positive, and the seed it gives within
+    /// [`plane::SEED_LENGTH_MM`]; `hint` names what to check otherwise. The
+    /// photograph's pixels and an outline table's come here alike.
+    pub fn apply(
+        self,
+        frame: &[[f64; 2]],
+        unit: &str,
+        hint: &str,
+    ) -> std::result::Result<(Vec<[f64; 2]>, f64), String> {
+        let length = frame.iter().map(|q| q[1]).fold(f64::NEG_INFINITY, f64::max);
+        let per = match self {
+            ImageScale::MmPerPixel(s) => s,
+            ImageScale::LengthMm(l) => l / length,
+        };
+        if !(per.is_finite() && per > 0.0) {
+            return Err(format!("the scale must be a finite number > 0, not {per}"));
+        }
+        let mm = length * per;
+        let (lo, hi) = plane::SEED_LENGTH_MM;
+        if !(lo..=hi).contains(&mm) {
+            return Err(format!(
+                "at {} mm per {unit} the seed would be {} mm long, outside the {lo}..={hi} mm \
+                 of any seed: check {hint}",
+                crate::table::fmt_sig(per, 6),
+                crate::table::fmt_sig(mm, 6)
+            ));
+        }
+        Ok((
+            frame.iter().map(|q| [q[0] * per, q[1] * per]).collect(),
+            per,
+        ))
+    }
+}
+
 /// How a traced image was read.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ImageTrace {
@@ -399,84 +436,27 @@ pub fn trace_gray(
     }
     // The long axis: the eigenvector of the larger eigenvalue.
     let angle = 0.5 * (2.0 * cxy).atan2(cxx - cyy);
-    let (mut ex, mut ey) = (angle.cos(), angle.sin());
-    // Along the span, the nut end is the one farther from the centroid.
-    let along = |q: &[f64; 2]| (q[0] - cx) * ex + (q[1] - cy) * ey;
-    let lo = simplified.iter().map(along).fold(f64::INFINITY, f64::min);
-    let hi = simplified
-        .iter()
-        .map(along)
-        .fold(f64::NEG_INFINITY, f64::max);
-    if (-lo < hi) != flip_span {
-        ex = -ex;
-        ey = -ey;
-    }
-    // Across: x = the span axis turned a quarter; the trailing edge is on
-    // the side of the longer tail (positive skew).
-    let (mut fx, mut fy) = (-ey, ex);
-    let mut skew = 0.0;
-    for (x, y) in pixels() {
-        let d = (x - cx) * fx + (y - cy) * fy;
-        skew += d * d * d;
-    }
-    if (skew < 0.0) != flip_chord {
-        fx = -fx;
-        fy = -fy;
-    }
-    let principal: Vec<[f64; 2]> = simplified
-        .iter()
-        .map(|q| {
-            let (dx, dy) = (q[0] - cx, q[1] - cy);
-            [dx * fx + dy * fy, dx * ex + dy * ey]
-        })
-        .collect();
-    // The span axis of a seed is its leading edge's line (the thesis's
-    // straight leading edge, the vein), which the area's principal axis
-    // misses by a few degrees on an asymmetric wing (MODEL §13.1).
-    let (ux, uy) = plane::leading_edge_direction(&principal);
-    let seed_frame: Vec<[f64; 2]> = principal
-        .iter()
-        .map(|q| [q[0] * uy - q[1] * ux, q[0] * ux + q[1] * uy])
-        .collect();
-    let (ex, ey) = (ux * fx + uy * ex, ux * fy + uy * ey);
-    let y0 = seed_frame
-        .iter()
-        .map(|q| q[1])
-        .fold(f64::INFINITY, f64::min);
-    let y1 = seed_frame
-        .iter()
-        .map(|q| q[1])
-        .fold(f64::NEG_INFINITY, f64::max);
-    let mm_per_px = match scale {
-        ImageScale::MmPerPixel(s) => s,
-        ImageScale::LengthMm(l) => l / (y1 - y0),
+    // The chordwise third moment of the pixels (its sign is the rule's).
+    let skew = |fx: f64, fy: f64| {
+        pixels()
+            .map(|(x, y)| {
+                let d = (x - cx) * fx + (y - cy) * fy;
+                d * d * d
+            })
+            .sum::<f64>()
     };
-    if !(mm_per_px.is_finite() && mm_per_px > 0.0) {
-        return Err(bad(format!(
-            "the scale must be a finite number > 0, not {mm_per_px}"
-        )));
-    }
-    let length = (y1 - y0) * mm_per_px;
-    let (lo, hi) = plane::SEED_LENGTH_MM;
-    if !(lo..=hi).contains(&length) {
-        return Err(bad(format!(
-            "at {} mm per pixel the seed would be {} mm long, outside the {lo}..={hi} mm of \
-             any seed: check --mm-per-pixel or --length-mm",
-            crate::table::fmt_sig(mm_per_px, 6),
-            crate::table::fmt_sig(length, 6)
-        )));
-    }
-    let outline: Vec<[f64; 2]> = seed_frame
-        .iter()
-        .map(|q| [q[0] * mm_per_px, (q[1] - y0) * mm_per_px])
-        .collect();
+    let (seed_frame, reading) =
+        plane::orient_outline(&simplified, (cx, cy), angle, &skew, flip_span, flip_chord);
+    let (outline, mm_per_px) = scale
+        .apply(&seed_frame, "pixel", "--mm-per-pixel or --length-mm")
+        .map_err(bad)?;
     let outline = plane::validate(name, outline, &|k| format!("traced point {}", k + 1))?;
     Ok(ImageTrace {
         outline_mm: outline,
         mm_per_pixel: mm_per_px,
         threshold: level,
         pixels: largest,
-        axis_deg: ey.atan2(ex).to_degrees(),
+        axis_deg: reading.axis_deg,
         traced_points,
     })
 }

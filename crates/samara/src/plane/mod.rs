@@ -15,7 +15,7 @@ mod table;
 pub use check::validate;
 #[cfg(test)]
 use check::{first_crossing, segments_meet};
-pub use orient::{hints, leading_edge_direction, to_seed_frame, Reading};
+pub use orient::{hints, orient_outline, to_seed_frame, Reading};
 pub use table::{
     outline_from_csv, outline_from_csv_text, read_outline_table, read_outline_table_file,
     OutlineFrame, OutlineTable,

@@ -64,7 +64,8 @@ pub fn hints(p: &[[f64; 2]]) -> (f64, f64) {
 /// into the seed's frame by the rules of the module doc, in the same
 /// length unit: `y` from the nut end (0) to the tip, `x` across from the
 /// leading edge's side, through the centroid. `flip_span` and
-/// `flip_chord` turn either choice over.
+/// `flip_chord` turn either choice over. The area's moments are the
+/// polygon's, exact.
 pub fn to_seed_frame(
     p: &[[f64; 2]],
     flip_span: bool,
@@ -77,6 +78,38 @@ pub fn to_seed_frame(
     let cxy = m.sxy / m.a - cx * cy;
     // The long axis: the eigenvector of the larger eigenvalue.
     let angle = 0.5 * (2.0 * cxy).atan2(cxx - cyy);
+    // The skewness along (fx, fy), in the frame whose other axis is the
+    // span (fy, −fx) (the area's sign is taken care of by `moments_u`).
+    let skewness = |fx: f64, fy: f64| {
+        let uv: Vec<[f64; 2]> = p
+            .iter()
+            .map(|q| {
+                let (dx, dy) = (q[0] - cx, q[1] - cy);
+                [dx * fx + dy * fy, dx * fy - dy * fx]
+            })
+            .collect();
+        let (a, _, m2, m3) = moments_u(&uv);
+        m3 / a / (m2 / a).powf(1.5)
+    };
+    orient_outline(p, (cx, cy), angle, &skewness, flip_span, flip_chord)
+}
+
+/// The rules of the module doc on an outline `p` whose area has its
+/// centroid at `c` and its long principal axis at `angle` (from `x`
+/// towards `y`), and `skew(fx, fy)` its chordwise skewness along the unit
+/// vector `(fx, fy)` (or any quantity of the same sign): the seed-frame
+/// outline (`y` from 0 at the nut end) and how it was read. The polygon
+/// ([`to_seed_frame`]) and the photograph's pixels (`model::trace`) both
+/// come here, each with its own moments.
+pub fn orient_outline(
+    p: &[[f64; 2]],
+    c: (f64, f64),
+    angle: f64,
+    skew: &dyn Fn(f64, f64) -> f64,
+    flip_span: bool,
+    flip_chord: bool,
+) -> (Vec<[f64; 2]>, Reading) {
+    let (cx, cy) = c;
     let (mut ex, mut ey) = (angle.cos(), angle.sin());
     let along = |q: &[f64; 2], ex: f64, ey: f64| (q[0] - cx) * ex + (q[1] - cy) * ey;
     let (lo, hi) = p
@@ -95,12 +128,7 @@ pub fn to_seed_frame(
     // Across: the span axis turned a quarter; the trailing edge on the
     // side of the longer tail.
     let (mut fx, mut fy) = (-ey, ex);
-    let uv: Vec<[f64; 2]> = p
-        .iter()
-        .map(|q| [along(q, fx, fy), along(q, ex, ey)])
-        .collect();
-    let (a, _, m2, m3) = moments_u(&uv);
-    let mut skewness = m3 / a / (m2 / a).powf(1.5);
+    let mut skewness = skew(fx, fy);
     if (skewness < 0.0) != flip_chord {
         fx = -fx;
         fy = -fy;
@@ -110,6 +138,9 @@ pub fn to_seed_frame(
         .iter()
         .map(|q| [along(q, fx, fy), along(q, ex, ey)])
         .collect();
+    // The span axis of a seed is its leading edge's line (the thesis's
+    // straight leading edge, the vein), which the area's principal axis
+    // misses by a few degrees on an asymmetric wing (MODEL §13.1).
     let (ux, uy) = leading_edge_direction(&principal);
     let turned: Vec<[f64; 2]> = principal
         .iter()
@@ -142,7 +173,7 @@ const LEADING_EDGE_SHARE: f64 = 0.25;
 /// on that side, if it leans at most [`LEADING_EDGE_LEAN_DEG`] from `y` and
 /// runs along at least [`LEADING_EDGE_SHARE`] of the span; `(0, 1)`, the
 /// principal axis itself, otherwise.
-pub fn leading_edge_direction(p: &[[f64; 2]]) -> (f64, f64) {
+fn leading_edge_direction(p: &[[f64; 2]]) -> (f64, f64) {
     let hull = convex_hull(p);
     let span = {
         let (lo, hi) = p

@@ -83,9 +83,15 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
         // Every rigid piece of every wing placed in C as the model holds it
         // (bent at each hinge of its spine, pitched, turned into place):
         // the page draws these as they are, however many hinges there are.
+        let stations = g.rotor.stations();
         let mut cuts = vec![f64::MIN];
-        cuts.extend(g.rotor.stations());
+        cuts.extend(&stations);
         cuts.push(f64::MAX);
+        // The flat pieces, cut once for all the wings.
+        let pieces: Vec<Vec<[f64; 2]>> = cuts
+            .windows(2)
+            .map(|w| crate::plane::clip_slab(&outline, w[0], w[1]))
+            .collect();
         let place = |k: usize, piece: usize, p: [f64; 3]| {
             let q = g
                 .rotor
@@ -95,8 +101,7 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
         let mut panels = Vec::new();
         let mut rods = Vec::new();
         for k in 0..g.rotor.axes.len() {
-            for (j, w) in cuts.windows(2).enumerate() {
-                let piece = crate::plane::clip_slab(&outline, w[0], w[1]);
+            for (j, piece) in pieces.iter().enumerate() {
                 if piece.len() >= 3 {
                     panels.push(
                         piece
@@ -112,7 +117,7 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
                 const NS: usize = 12;
                 let (y0, y1) = (r.y - r.length / 2.0, r.y + r.length / 2.0);
                 let mut ys = vec![y0];
-                ys.extend(g.rotor.stations().into_iter().filter(|&h| y0 < h && h < y1));
+                ys.extend(stations.iter().copied().filter(|&h| y0 < h && h < y1));
                 ys.push(y1);
                 let ring = |y: f64, piece: usize| {
                     (0..NS)
@@ -123,7 +128,7 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
                         })
                         .collect::<Vec<_>>()
                 };
-                let piece_of = |y: f64| g.rotor.stations().iter().filter(|&&h| h < y).count();
+                let piece_of = |y: f64| stations.iter().filter(|&&h| h < y).count();
                 for s in ys.windows(2) {
                     let j = piece_of(0.5 * (s[0] + s[1]));
                     rods.push(json!([ring(s[0], j), ring(s[1], j)]));

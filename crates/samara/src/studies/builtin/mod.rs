@@ -319,7 +319,14 @@ fn run_inner(
             axes.pop();
             let s2 = sweep("physics/tip-loss", tip, axes);
             let o2 = s2.run(&sim, &dir.join("tip-loss"), opts, progress)?;
-            let mut text = "the four terms on and off (inflow without tip loss):\n".to_string();
+            let names: Vec<&str> = crate::config::TERM_SWITCHES
+                .iter()
+                .map(|t| t.name)
+                .collect();
+            let mut text = format!(
+                "each term on and off ({}; the inflow without tip loss):\n",
+                names.join(", ")
+            );
             text += &summarize_physics(&o1.table);
             text += "\nwith momentum inflow and tip loss:\n";
             text += &summarize_physics(&o2.table);

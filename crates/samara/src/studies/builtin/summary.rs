@@ -339,9 +339,11 @@ pub fn summarize_physics(t: &Table) -> String {
         let terms: String = TERM_SWITCHES
             .iter()
             .map(|t| {
+                let switch = t.on == "true";
                 let cell = match text(t.key) {
-                    v if v.is_empty() => t.on.trim_matches('"').replace("true", "on"),
-                    _ if t.on == "true" => yes(t.key).to_string(),
+                    v if v.is_empty() && switch => "on".to_string(),
+                    v if v.is_empty() => t.on.trim_matches('"').to_string(),
+                    _ if switch => yes(t.key).to_string(),
                     v => v,
                 };
                 format!(" {cell:>w$}", w = t.column.1)
