@@ -138,6 +138,70 @@ fn the_three_quarter_chord_rule_is_thin_aerofoil_theory() {
     assert!((d[10].cl - 2.0 * std::f64::consts::PI * alpha).abs() < 1e-6);
 }
 
+/// MODEL §15.3 at finite angles: thin-aerofoil theory sets the circulation
+/// by the normal velocity at the three-quarter chord, but the force is the
+/// Kutta–Joukowski force of the bound vortex at the quarter chord,
+/// `ρ W × Γ`: normal to the quarter chord's wind `W`, with its dynamic
+/// pressure. At `α = 0.15` and a pitch term `q c/(2U)` of 0.2 every strip's
+/// force is normal to `W` (a force normal to the three-quarter chord's
+/// wind would lean `atan(0.2/…)`, about 10°, forward of it) and equals
+/// `½ |W|² c Δy C_L(α_k)` with `tan α_k = tan α + q c/(2U)`.
+#[test]
+fn the_three_quarter_chord_force_is_normal_to_the_quarter_chords_wind() {
+    let mut cfg = Config::preset("thesis").unwrap();
+    cfg.aero.polar = PolarKind::Sinusoidal;
+    cfg.aero.sinusoidal.a = std::f64::consts::PI;
+    cfg.aero.sinusoidal.b = 0.0;
+    cfg.aero.sinusoidal.c = 0.0;
+    cfg.aero.kinematics = Kinematics::ThreeQuarterChord;
+    let seed = Seed::from_config(&cfg).unwrap();
+    let s = &seed.aero.strips;
+    let (big_u, alpha): (f64, f64) = (1.0, 0.15);
+    let mut d = Vec::new();
+    let mut checked = 0;
+    for j in 0..s.n {
+        let c = s.chord[j];
+        if c <= 0.0 {
+            continue;
+        }
+        let q = 0.4 * big_u / c;
+        let u = Vector3::new(-big_u, 0.0, -big_u * alpha.tan() + q * s.rx[j]);
+        seed.aero
+            .loads_detailed(&u, &Vector3::new(0.0, q, 0.0), &Vector3::z(), &mut d);
+        let (f, w) = (d[j].force, Vector3::new(big_u, 0.0, big_u * alpha.tan()));
+        assert!(
+            f.dot(&w).abs() < 1e-12 * f.norm() * w.norm(),
+            "strip {j}: force {f} leans off the normal of the wind {w}"
+        );
+        let alpha_k = (alpha.tan() + q * c / (2.0 * big_u)).atan();
+        let cl = std::f64::consts::PI * (2.0 * alpha_k).sin();
+        assert!(
+            (d[j].cl - cl).abs() < 1e-12,
+            "strip {j}: C_L {} vs {cl}",
+            d[j].cl
+        );
+        assert!((d[j].q - 0.5 * w.norm_squared()).abs() < 1e-12);
+        let want = w.norm_squared() * s.area(j) / 2.0 * cl;
+        assert!(
+            (f.norm() - want).abs() < 1e-12 * want,
+            "strip {j}: |F| {} vs {want}",
+            f.norm()
+        );
+        // The grouped loop the solvers use gives the same loads.
+        let fast = seed
+            .aero
+            .loads(&u, &Vector3::new(0.0, q, 0.0), &Vector3::z());
+        let slow = seed
+            .aero
+            .loads_detailed(&u, &Vector3::new(0.0, q, 0.0), &Vector3::z(), &mut d)
+            .0;
+        assert!((fast.force - slow.force).norm() < 1e-12 * slow.force.norm());
+        assert!((fast.moment - slow.moment).norm() < 1e-12 * slow.moment.norm());
+        checked += 1;
+    }
+    assert!(checked > 10);
+}
+
 /// MODEL §15.4: with `aero.alpha_shift_deg` every strip's coefficients
 /// are the polar's at `α + Δα`, and `aero.drag_scale` multiplies the drag.
 #[test]

@@ -447,6 +447,22 @@ fn accumulate_lanes<P: PolarEval>(
     u: &Vector3<f64>,
     w: &Vector3<f64>,
 ) -> Loads {
+    if s.split {
+        accumulate_lanes_as::<P, true>(s, polar, u, w)
+    } else {
+        accumulate_lanes_as::<P, false>(s, polar, u, w)
+    }
+}
+
+/// [`accumulate_lanes`] with the chord point of the angle of attack apart
+/// from the force's (`SPLIT`) or the same.
+#[inline(always)]
+fn accumulate_lanes_as<P: PolarEval, const SPLIT: bool>(
+    s: &Strips,
+    polar: &P,
+    u: &Vector3<f64>,
+    w: &Vector3<f64>,
+) -> Loads {
     let motion = [u.x, u.z, w.x, w.y, w.z].map(Lanes::splat);
     let add = |acc: &mut [Lanes; 5], g: [Lanes; 5]| {
         for (a, g) in acc.iter_mut().zip(g) {
@@ -460,12 +476,15 @@ fn accumulate_lanes<P: PolarEval>(
     let n = s.kf.len();
     let mut j = 0;
     while j + 2 * LANES <= n {
-        add(&mut even, strip_group(s, polar, &motion, j));
-        add(&mut odd, strip_group(s, polar, &motion, j + LANES));
+        add(&mut even, strip_group::<P, SPLIT>(s, polar, &motion, j));
+        add(
+            &mut odd,
+            strip_group::<P, SPLIT>(s, polar, &motion, j + LANES),
+        );
         j += 2 * LANES;
     }
     if j < n {
-        add(&mut even, strip_group(s, polar, &motion, j));
+        add(&mut even, strip_group::<P, SPLIT>(s, polar, &motion, j));
     }
     let sum = |q: usize| {
         even[q]
@@ -481,22 +500,34 @@ fn accumulate_lanes<P: PolarEval>(
 }
 
 /// Force x, z and moment x, y, z of the strips `j .. j + LANES`, for the
-/// motion `[u_x, u_z, ω_x, ω_y, ω_z]` (each in every lane).
+/// motion `[u_x, u_z, ω_x, ω_y, ω_z]` (each in every lane). With `SPLIT`
+/// the coefficients are read at the wind of the chord point `rk` and act
+/// along the quarter chord's wind (MODEL §15.3).
 #[inline(always)]
-fn strip_group<P: PolarEval>(s: &Strips, polar: &P, motion: &[Lanes; 5], j: usize) -> [Lanes; 5] {
+fn strip_group<P: PolarEval, const SPLIT: bool>(
+    s: &Strips,
+    polar: &P,
+    motion: &[Lanes; 5],
+    j: usize,
+) -> [Lanes; 5] {
     let [ux, uz, wx, wy, wz] = *motion;
     let (zero, one) = (Lanes::splat(0.0), Lanes::splat(1.0));
     let at = |a: &[f64]| load(&a[j..j + LANES]);
     let (rx, ry, kf, km) = (at(&s.rx), at(&s.ry), at(&s.kf), at(&s.km));
-    let rk = at(&s.rk);
     let wind_x = -(ux - wz * ry);
-    let wind_z = -(uz + wx * ry - wy * rk);
+    let wind_z = -(uz + wx * ry - wy * rx);
     let w2 = wind_x * wind_x + wind_z * wind_z;
-    let calm = w2.eq(zero);
+    let (wind_zk, w2k) = if SPLIT {
+        let zk = -(uz + wx * ry - wy * at(&s.rk));
+        (zk, wind_x * wind_x + zk * zk)
+    } else {
+        (wind_z, w2)
+    };
+    let calm = w2k.eq(zero);
     let [cl, cd, cm] = polar.eval_lanes(
         Lanes::select(calm, one, wind_x),
-        Lanes::select(calm, zero, wind_z),
-        Lanes::select(calm, one, w2),
+        Lanes::select(calm, zero, wind_zk),
+        Lanes::select(calm, one, w2k),
     );
     let k = kf * w2.sqrt();
     let fx = k * (cd * wind_x - cl * wind_z);
@@ -524,8 +555,15 @@ fn accumulate<P: PolarEval>(
     for j in 0..s.n {
         let (rx, ry) = (s.rx[j], s.ry[j]);
         let wind_x = -(ux - wz * ry);
-        let wind_z = -(uz + wx * ry - wy * s.rk[j]);
+        let wind_z = -(uz + wx * ry - wy * rx);
         let w2 = wind_x * wind_x + wind_z * wind_z;
+        // The wind whose angle the coefficients are read at (MODEL §15.3).
+        let (wind_zk, w2k) = if s.split {
+            let zk = -(uz + wx * ry - wy * s.rk[j]);
+            (zk, wind_x * wind_x + zk * zk)
+        } else {
+            (wind_z, w2)
+        };
         if w2 == 0.0 {
             if let Some(d) = detail.as_deref_mut() {
                 d.push(StripDetail {
@@ -538,7 +576,13 @@ fn accumulate<P: PolarEval>(
             continue;
         }
         let wmag = w2.sqrt();
-        let [cl, cd, cm] = polar.eval(wind_x, wind_z, w2);
+        // (A strip calm at `rk` but not at its quarter chord takes the
+        // coefficients of a chordwise wind, as the grouped loop does.)
+        let [cl, cd, cm] = if w2k == 0.0 {
+            polar.eval(1.0, 0.0, 1.0)
+        } else {
+            polar.eval(wind_x, wind_zk, w2k)
+        };
         let tip_factor = match tip {
             Some(t) => t.factor(&s.r(j), &Vector3::new(wind_x, 0.0, wind_z)),
             None => 1.0,
@@ -557,7 +601,7 @@ fn accumulate<P: PolarEval>(
             d.push(StripDetail {
                 y_c: s.y_c[j],
                 chord: s.chord[j],
-                alpha: wind_z.atan2(wind_x),
+                alpha: wind_zk.atan2(wind_x),
                 cl,
                 cd,
                 cm,

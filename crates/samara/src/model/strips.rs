@@ -39,6 +39,10 @@ pub struct Strips {
     /// strip's angle of attack (MODEL §15.3): `rx` at the quarter chord,
     /// `rx + c/2` at the three-quarter chord [c]. Padded like `rx`.
     pub(crate) rk: Vec<f64>,
+    /// Whether `rk` differs from `rx` (the three-quarter-chord rule): the
+    /// coefficients are then read at `rk`'s wind, the force directions
+    /// and dynamic pressure taken at the quarter chord's.
+    pub(crate) split: bool,
     /// `½ c_j Δy`: force per `|W| × (coefficient-weighted wind)`; the
     /// arrays `rx, ry, kf, km` are padded to a multiple of [`LANES`]
     /// with zero-chord strips that carry no load.
@@ -107,6 +111,7 @@ impl Strips {
             rx: Vec::with_capacity(n),
             ry: Vec::with_capacity(n),
             rk: Vec::new(),
+            split: false,
             kf: Vec::with_capacity(n),
             km: Vec::with_capacity(n),
         };
@@ -182,6 +187,7 @@ impl Strips {
         for j in 0..self.n {
             self.rk[j] = self.rx[j] + 0.5 * self.chord[j];
         }
+        self.split = true;
     }
 
     /// Quarter-chord point of strip `j` relative to G in B [c].

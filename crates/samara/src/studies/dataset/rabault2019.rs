@@ -21,20 +21,24 @@
 //!   wing_pitch`): the leading edge turned *down* from the local plate
 //!   normal, `rotor.incidence_deg = −15` in samara's sign;
 //! - water: ρ = 1000 kg/m³, ν = 1.0·10⁻⁶ m²/s, g = 9.81 m/s²;
-//! - the standard loading (data label 2.16) has a net weight (weight less
-//!   buoyancy) of 1.2 g (`seed_loading_kilograms = 0.0012`); how the
-//!   other labels map to net weight is not stated, and is calibrated here
-//!   (`loading_offset_g`, below);
+//! - the loading label is the lead's mass in grams (ASSUMED: the labels
+//!   are multiples of 0.54 g up to 2.16, as lead shot would be; the
+//!   repository does not say). The model scripts' net weight of 1.2 g for
+//!   the standard label 2.16 (`seed_loading_kilograms = 0.0012`) is not
+//!   used: 2.16 g of lead alone weighs 1.97 g in water, more than that.
+//!   The net weight is computed from the parts instead (lead, flooded
+//!   shell and plates, each less the water it displaces), with the resin's
+//!   density calibrated (`resin_density_g_cm3`, below). Before, the map
+//!   `1.2 g (label + b)/(2.16 + b)` was fitted, and `b` came out at
+//!   0.63 ± 0.28 g: the resin's net weight over lead's, 0.63 g at
+//!   1.18 g/cm³ — the loading trend of the flights is that of the parts;
 //! - the polar: the Dickinson et al. (1999) fit with its drag halved and
 //!   a +2.5° shift of α for the sections' camber — the starting values of
 //!   the calibrated `drag_scale` and `alpha_shift_deg`.
 //!
-//! ASSUMED (no source; they move only the total mass and its inertia, so
-//! only the stability, never the steady descent and spin of this upright
-//! symmetric rotor, whose axis is a principal axis): the printing resin's
-//! density 1.18 g/cm³ and the label as the lead's mass in grams (lead
-//! 11.34 g/cm³), which set how much of the net weight is lead and so the
-//! displaced volume.
+//! Lead's density is 11.34 g/cm³ (CRC Handbook). The resin's density is
+//! not stated: calibrated, starting from 1.18 g/cm³ (a typical cured
+//! photopolymer).
 
 use super::{Calibration, DataSet};
 use crate::config::Config;
@@ -75,12 +79,6 @@ const ROOT_MM: f64 = 15.0;
 const ARC_MM: f64 = 60.0;
 /// Section pitch about the span line, samara's sign [deg].
 const INCIDENCE_DEG: f64 = -15.0;
-/// Net weight of the standard loading [g] and its label.
-const STANDARD_NET_G: f64 = 1.2;
-/// The label of the standard loading.
-const STANDARD_LABEL: f64 = 2.16;
-/// ASSUMED resin density [mg/mm³].
-const RESIN_MG_MM3: f64 = 1.18;
 /// Lead density [mg/mm³].
 const LEAD_MG_MM3: f64 = 11.34;
 /// The drag coefficient of the pod, a sphere at `Re = w d/ν ≈ 10³–10⁴`
@@ -93,25 +91,36 @@ const CIRCLE_SEGMENTS: usize = 96;
 /// The calibration samara ships: fitted by `samara predict --calibrate`
 /// on `flights.csv` (28 cases; docs/MODEL.md §15 gives the fit and its
 /// leave-one-radius-out errors). Names: `drag_scale` (`aero.drag_scale`),
-/// `alpha_shift_deg` (`aero.alpha_shift_deg`), `loading_offset_g` (`b` of
-/// the net weight `1.2 g (label + b)/(2.16 + b)`).
+/// `alpha_shift_deg` (`aero.alpha_shift_deg`), `resin_density_g_cm3` (the
+/// printing resin's density, which sets the net weight of shell and
+/// plates).
 pub fn calibration() -> Calibration {
     Calibration {
         // CALIBRATED on flights.csv (28 case means, 56 residuals,
         // `samara predict --dataset rabault2019 --calibrate`, started from
-        // the authors' 0.5, +2.5° and b = 0.73): χ² = 957.9 for 53 degrees of
-        // freedom at σ = 5 %; standard errors scaled by χ²/dof.
+        // the authors' 0.5 and +2.5° and a resin of 1.18 g/cm³): χ² = 351.2 for 53 degrees of freedom at σ = 5 %;
+        // standard errors scaled by χ²/dof.
         params: vec![
-            ("drag_scale".into(), 0.4376, 0.0251),
-            ("alpha_shift_deg".into(), -5.174, 1.033),
-            ("loading_offset_g".into(), 0.629, 0.275),
+            ("drag_scale".into(), 0.6304, 0.0268),
+            ("alpha_shift_deg".into(), 9.263, 1.687),
+            ("resin_density_g_cm3".into(), 1.3864, 0.0662),
         ],
     }
 }
 
-/// The net weight (weight less buoyancy) of a loading label [g].
-pub fn net_weight_g(label: f64, offset: f64) -> f64 {
-    STANDARD_NET_G * (label + offset) / (STANDARD_LABEL + offset)
+/// The pod's shell: a sphere less its hollow and the two holes [mm³].
+fn shell_mm3() -> f64 {
+    let r = POD_RADIUS_MM;
+    4.0 / 3.0 * PI * (r.powi(3) - (r - POD_WALL_MM).powi(3))
+        - 2.0 * PI * HOLE_RADIUS_MM.powi(2) * POD_WALL_MM
+}
+
+/// The net weight in water (weight less buoyancy) of a seed with the lead
+/// `label` [g] and resin of density `resin` [g/cm³] [g]: the lead, the
+/// flooded shell and the two plates, each less the water it displaces.
+pub fn net_weight_g(label: f64, resin: f64) -> f64 {
+    let resin_mm3 = shell_mm3() + 2.0 * plate_area_mm2() * THICKNESS_MM;
+    label * (1.0 - 1.0 / LEAD_MG_MM3) + (resin - 1.0) * resin_mm3 * 1e-3
 }
 
 fn check(v: &[f64]) -> super::RowCheck {
@@ -171,17 +180,14 @@ pub fn config_text(v: &[f64], cal: &Calibration) -> String {
     let tip = yc + ROOT_OFFSET_MM + ROOT_MM + ARC_MM;
     pts.push([-h, tip]);
     pts.push([h, tip]);
-    // Volumes and masses: the flooded shell, the lead, the plates.
-    let shell = 4.0 / 3.0 * PI * (r.powi(3) - (r - POD_WALL_MM).powi(3))
-        - 2.0 * PI * HOLE_RADIUS_MM.powi(2) * POD_WALL_MM;
+    // Volumes and masses: the flooded shell and the lead make the nut,
+    // each plate is its area times its thickness (water: 1 mg/mm³).
+    let shell = shell_mm3();
     let lead = label * 1e3 / LEAD_MG_MM3;
     let plate_v = plate_area_mm2() * THICKNESS_MM;
-    let rotor_v = shell + lead + 2.0 * plate_v;
-    let net_mg = net_weight_g(label, cal.get("loading_offset_g")) * 1e3;
-    let plate_m = RESIN_MG_MM3 * plate_v;
-    // Water of 1 mg/mm³: the rotor's mass is its net weight plus the
-    // water it displaces.
-    let nut_m = net_mg + rotor_v - 2.0 * plate_m;
+    let resin = cal.get("resin_density_g_cm3");
+    let plate_m = resin * plate_v;
+    let nut_m = resin * shell + label * 1e3;
     let mut t = String::new();
     let _ = writeln!(t, "name = \"rabault2019-psi{psi}-R{radius}-L{label}\"");
     let _ = writeln!(t, "[measured]");
@@ -249,10 +255,27 @@ mod tests {
         );
     }
 
+    /// The configuration's mass less its displaced water is the net
+    /// weight of the parts: 2.16 g of lead (1.9695 g in water) and, at
+    /// 1.18 g/cm³, the shell of 1121.02 mm³ (a sphere of 10 mm less one of
+    /// 9 mm and two holes of 1.5 mm through 1 mm) and two plates of
+    /// 1028.09 mm³ each (3177.20 mm³ of resin, 0.5719 g in water), by hand.
     #[test]
-    fn the_standard_label_has_the_scripts_net_weight_whatever_the_offset() {
-        for b in [0.0, 0.5, 3.0] {
-            assert!((net_weight_g(STANDARD_LABEL, b) - 1.2).abs() < 1e-15);
+    fn the_net_weight_is_that_of_the_parts() {
+        let by_hand = 2.16 * (1.0 - 1.0 / 11.34) + 0.18 * 3.177_20;
+        assert!(
+            (net_weight_g(2.16, 1.18) - by_hand).abs() < 2e-5,
+            "{}",
+            net_weight_g(2.16, 1.18)
+        );
+        for (label, resin) in [(0.54, 1.1), (2.16, 1.18), (4.0, 1.4)] {
+            let cal = calibration().with(&[0.5, 0.0, resin]);
+            let cfg = build(&[0.0, 26.0, label], &cal).unwrap();
+            let m = cfg.measured.as_ref().unwrap();
+            let plate = plate_area_mm2() * THICKNESS_MM;
+            // The file's volume counts one plate; the rotor adds the other.
+            let net = (m.mass_mg + resin * plate - (m.volume_mm3.unwrap() + plate)) * 1e-3;
+            assert!((net - net_weight_g(label, resin)).abs() < 1e-12, "{net}");
         }
     }
 }
