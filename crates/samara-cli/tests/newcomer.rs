@@ -557,11 +557,11 @@ fn a_slow_spinner_is_told_how_long_a_verdict_over_enough_revolutions_is() {
     let (code, text, err) = run("short", &[]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        text.contains("only 3.31 revolutions by t = 60.00")
-            && text.contains("integrator.t_end = 366.0 flies 20 spin periods"),
+        text.contains("only 3.73 revolutions by t = 60.00")
+            && text.contains("integrator.t_end = 326.0 flies 20 spin periods"),
         "{text}"
     );
-    let (code, text, err) = run("long", &["--set", "integrator.t_end=366"]);
+    let (code, text, err) = run("long", &["--set", "integrator.t_end=326"]);
     assert_eq!(code, 0, "{err}");
     assert!(
         !text.contains("note:") && text.contains("20.04 revolutions"),
@@ -653,13 +653,13 @@ fn parallel_commands_take_jobs_and_counts_and_si_read_the_same_everywhere() {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        text.contains("SI: descent 0.104 m/s, spin 7.6 rad/s (1.21 rev/s)"),
+        text.contains("SI: descent 0.103 m/s, spin 8.5 rad/s (1.36 rev/s)"),
         "{text}"
     );
     let (code, text, err) = samara(&["steady", "--config", seed.to_str().unwrap(), "--quiet"]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        text.contains("SI: descent 0.104 m/s, spin 7.6 rad/s (1.21 rev/s)"),
+        text.contains("SI: descent 0.103 m/s, spin 8.5 rad/s (1.36 rev/s)"),
         "{text}"
     );
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_samara"))

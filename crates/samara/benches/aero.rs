@@ -124,6 +124,23 @@ fn bench_loads(c: &mut Criterion) {
         group.bench_function(format!("hinges_{n}"), |b| {
             b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
         });
+        if n == 32 {
+            // The three-quarter-chord rule (MODEL §15.3): a second wind per
+            // strip, its angle read by the polar, its pitch moment added.
+            let cfg = Config::from_toml_str(
+                &format!(
+                    "{NARROW}\n[rotor]\nwings = 2\nhinges = [{}]\n[aero]\n\
+                     kinematics = \"three-quarter-chord\"\ncamber = 0.1\n",
+                    hinges.join(",")
+                ),
+                None,
+            )
+            .unwrap();
+            let seed = Seed::from_config(&cfg).unwrap();
+            group.bench_function("hinges_32_three_quarter_chord", |b| {
+                b.iter(|| seed.aero.loads(black_box(&u), black_box(&w), &Vector3::z()))
+            });
+        }
     }
     group.finish();
 }

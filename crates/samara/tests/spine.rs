@@ -181,6 +181,16 @@ fn the_three_quarter_chord_force_is_normal_to_the_quarter_chords_wind() {
             d[j].cl
         );
         assert!((d[j].q - 0.5 * w.norm_squared()).abs() < 1e-12);
+        // The pitch term's moment about the quarter chord: the virtual
+        // camber's `−π h/c` with `h/c = q c/(8U)` (the camber line whose
+        // slope is the normal wind's rise along the chord), here
+        // `−(π/4) (q c/2)/|W|` with the preset's constant `C_m` beside it.
+        let cm = cfg.aero.cm - std::f64::consts::FRAC_PI_4 * (q * c / 2.0) / w.norm();
+        assert!(
+            (d[j].cm - cm).abs() < 1e-12,
+            "strip {j}: C_m {} vs {cm}",
+            d[j].cm
+        );
         let want = w.norm_squared() * s.area(j) / 2.0 * cl;
         assert!(
             (f.norm() - want).abs() < 1e-12 * want,
@@ -221,6 +231,65 @@ fn the_polar_shift_and_drag_scale_act_on_every_strip() {
         assert!((s.cl - cl).abs() < 1e-12, "{} vs {cl}", s.cl);
         assert!((s.cd - 0.5 * cd).abs() < 1e-12, "{} vs {}", s.cd, 0.5 * cd);
     }
+}
+
+/// MODEL §15.4: `aero.camber` is thin-aerofoil theory's cambered plate.
+/// For the parabolic camber line `z = 4h (x/c)(1 − x/c)` the theory's
+/// Fourier coefficients of the camber slope, `A_0 = α − (1/π)∫ z' dθ`,
+/// `A_n = (2/π)∫ z' cos nθ dθ` (`x = c(1 − cos θ)/2`), give
+/// `C_L = π (2A_0 + A_1)` and `C_m,c/4 = π (A_2 − A_1)/4` (e.g. Anderson,
+/// *Fundamentals of Aerodynamics*, §4.8). Computed here by quadrature,
+/// they must be what every strip of a flat wing with the lift slope `2π`
+/// reports at a small `α` with `camber = h/c`.
+#[test]
+fn the_camber_key_is_thin_aerofoil_theorys_cambered_plate() {
+    let (h, alpha): (f64, f64) = (0.001, 0.002);
+    let pi = std::f64::consts::PI;
+    // The theory, by the midpoint rule in θ (the integrands are smooth).
+    let n = 20_000;
+    let slope = |t: f64| 4.0 * h * (1.0 - (1.0 - t.cos()));
+    let quad = |f: &dyn Fn(f64) -> f64| {
+        (0..n)
+            .map(|i| f((i as f64 + 0.5) * pi / n as f64))
+            .sum::<f64>()
+            * pi
+            / n as f64
+    };
+    let a0 = alpha - quad(&slope) / pi;
+    let a1 = 2.0 / pi * quad(&|t| slope(t) * t.cos());
+    let a2 = 2.0 / pi * quad(&|t| slope(t) * (2.0 * t).cos());
+    let (cl_theory, cm_theory) = (pi * (2.0 * a0 + a1), pi / 4.0 * (a2 - a1));
+    let mut cfg = Config::preset("thesis").unwrap();
+    cfg.aero.polar = PolarKind::Sinusoidal;
+    cfg.aero.sinusoidal.a = pi;
+    cfg.aero.sinusoidal.b = 0.0;
+    cfg.aero.sinusoidal.c = 0.0;
+    cfg.aero.camber = h;
+    cfg.aero.cm = 0.0;
+    let seed = Seed::from_config(&cfg).unwrap();
+    let u = Vector3::new(-1.0, 0.0, -alpha.tan());
+    let mut d = Vec::new();
+    seed.aero
+        .loads_detailed(&u, &Vector3::zeros(), &Vector3::z(), &mut d);
+    let strips: Vec<_> = d.iter().filter(|s| s.q > 0.0).collect();
+    assert!(strips.len() > 10);
+    for s in strips {
+        // π sin 2(α + 2h) against 2π (α + 2h): π (2α + 4h)³/6 = 2.7e-7 apart.
+        assert!(
+            (s.cl - cl_theory).abs() < 1e-6,
+            "C_L {} vs {cl_theory}",
+            s.cl
+        );
+        assert!(
+            (s.cm - cm_theory).abs() < 1e-9,
+            "C_m {} vs {cm_theory}",
+            s.cm
+        );
+    }
+    assert!(
+        (cm_theory + pi * h).abs() < 1e-9
+            && (cl_theory - 2.0 * pi * (alpha + 2.0 * h)).abs() < 1e-9
+    );
 }
 
 /// The data set's rows are checked by column, naming it.

@@ -144,6 +144,12 @@ pub struct AeroConfig {
     /// usual stand-in for a section's camber (MODEL §15.4). Default 0.
     #[serde(skip_serializing_if = "is_zero")]
     pub alpha_shift_deg: f64,
+    /// The section's relative camber `h/c` (a parabolic or shallow
+    /// circular-arc camber line of height `h`): by thin-aerofoil theory the
+    /// polar is read at `α + 2h/c` and `C_m` about the quarter chord gains
+    /// `−π h/c` (MODEL §15.4). Default 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub camber: f64,
     /// Where along the chord a strip takes its normal velocity (MODEL
     /// §15.3): `"quarter-chord"` (default, the thesis's) or
     /// `"three-quarter-chord"` (thin-aerofoil theory's rule for a section
@@ -200,6 +206,7 @@ impl Default for AeroConfig {
             tip_loss: false,
             drag_scale: 1.0,
             alpha_shift_deg: 0.0,
+            camber: 0.0,
             kinematics: Kinematics::QuarterChord,
         }
     }

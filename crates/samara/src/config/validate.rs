@@ -249,6 +249,14 @@ impl AeroConfig {
                 "must be an angle in -20..=20 deg",
             ));
         }
+        if !(self.camber.is_finite() && self.camber.abs() <= 0.2) {
+            return Err(Error::invalid(
+                "aero.camber",
+                self.camber,
+                "must be a relative camber h/c in -0.2..=0.2 (thin-aerofoil theory is for thin, \
+                 gently cambered sections)",
+            ));
+        }
         let s = &self.sinusoidal;
         finite("aero.sinusoidal.a", s.a)?;
         finite("aero.sinusoidal.b", s.b)?;

@@ -128,17 +128,23 @@ pub struct Adjust {
     pub sin: f64,
     /// `k_D`.
     pub drag_scale: f64,
+    /// Added to `C_m`: the camber's `−π h/c`.
+    pub cm: f64,
 }
 
 impl Adjust {
     /// The adjustment of a configuration; `None` when it changes nothing.
+    /// The angle is `Δα + 2h/c`: the shift and thin-aerofoil theory's
+    /// zero-lift angle of the camber `h/c` (MODEL §15.4).
     pub fn of(cfg: &AeroConfig) -> Option<Adjust> {
-        (cfg.drag_scale != 1.0 || cfg.alpha_shift_deg != 0.0).then(|| {
-            let (sin, cos) = cfg.alpha_shift_deg.to_radians().sin_cos();
+        (cfg.drag_scale != 1.0 || cfg.alpha_shift_deg != 0.0 || cfg.camber != 0.0).then(|| {
+            let shift = cfg.alpha_shift_deg.to_radians() + 2.0 * cfg.camber;
+            let (sin, cos) = shift.sin_cos();
             Adjust {
                 cos,
                 sin,
                 drag_scale: cfg.drag_scale,
+                cm: -std::f64::consts::PI * cfg.camber,
             }
         })
     }
@@ -159,14 +165,18 @@ impl<P: PolarEval> PolarEval for Adjusted<'_, P> {
     fn eval(&self, wx: f64, wz: f64, w2: f64) -> [f64; 3] {
         let (c, s) = (self.a.cos, self.a.sin);
         let [cl, cd, cm] = self.inner.eval(wx * c - wz * s, wx * s + wz * c, w2);
-        [cl, self.a.drag_scale * cd, cm]
+        [cl, self.a.drag_scale * cd, cm + self.a.cm]
     }
 
     #[inline(always)]
     fn eval_lanes(&self, wx: Lanes, wz: Lanes, w2: Lanes) -> [Lanes; 3] {
         let (c, s) = (Lanes::splat(self.a.cos), Lanes::splat(self.a.sin));
         let [cl, cd, cm] = self.inner.eval_lanes(wx * c - wz * s, wx * s + wz * c, w2);
-        [cl, Lanes::splat(self.a.drag_scale) * cd, cm]
+        [
+            cl,
+            Lanes::splat(self.a.drag_scale) * cd,
+            cm + Lanes::splat(self.a.cm),
+        ]
     }
 }
 
@@ -529,10 +539,18 @@ fn strip_group<P: PolarEval, const SPLIT: bool>(
         Lanes::select(calm, zero, wind_zk),
         Lanes::select(calm, one, w2k),
     );
-    let k = kf * w2.sqrt();
+    let wm = w2.sqrt();
+    let k = kf * wm;
     let fx = k * (cd * wind_x - cl * wind_z);
     let fz = k * (cl * wind_x + cd * wind_z);
-    [fx, fz, ry * fz, km * w2 * cm - rx * fz, -(ry * fx)]
+    // The pitch term's own moment about the quarter chord (MODEL §15.3):
+    // `C_m = −(π/4) Δw/|W|`, `Δw` the normal wind's rise to `rk`.
+    let my = if SPLIT {
+        km * (w2 * cm - Lanes::splat(std::f64::consts::FRAC_PI_4) * (wind_zk - wind_z) * wm)
+    } else {
+        km * w2 * cm
+    };
+    [fx, fz, ry * fz, my - rx * fz, -(ry * fx)]
 }
 
 /// The reference strip loop (one strip at a time, with per-strip detail),
@@ -588,6 +606,11 @@ fn accumulate<P: PolarEval>(
             None => 1.0,
         };
         let (cl, cd) = (tip_factor * cl, tip_factor * cd);
+        let cm = if s.split {
+            cm - std::f64::consts::FRAC_PI_4 * (wind_zk - wind_z) / wmag
+        } else {
+            cm
+        };
         let k = s.kf[j] * wmag;
         let fx = k * (cd * wind_x - cl * wind_z);
         let fz = k * (cl * wind_x + cd * wind_z);

@@ -32,9 +32,14 @@
 //!   `1.2 g (label + b)/(2.16 + b)` was fitted, and `b` came out at
 //!   0.63 ± 0.28 g: the resin's net weight over lead's, 0.63 g at
 //!   1.18 g/cm³ — the loading trend of the flights is that of the parts;
-//! - the polar: the Dickinson et al. (1999) fit with its drag halved and
-//!   a +2.5° shift of α for the sections' camber — the starting values of
-//!   the calibrated `drag_scale` and `alpha_shift_deg`.
+//! - the section: in the CAD file a circular arc of radius 20 mm across
+//!   the 15 mm chord (`wing_radius_curvature`), a camber `h/c = 0.0973`
+//!   that thin-aerofoil theory turns into a zero-lift angle and a pitching
+//!   moment (`aero.camber`, MODEL §15.4); the authors' scripts stand for it
+//!   by a +2.5° shift instead, which is not used;
+//! - the polar: the Dickinson et al. (1999) fit, its drag scale calibrated
+//!   (`drag_scale`, below; the authors halve it);
+//! - the rotor's induced inflow by momentum theory (MODEL §15.6).
 //!
 //! Lead's density is 11.34 g/cm³ (CRC Handbook). The resin's density is
 //! not stated: calibrated, starting from 1.18 g/cm³ (a typical cured
@@ -85,25 +90,27 @@ const LEAD_MG_MM3: f64 = 11.34;
 /// (0.47 on the standard drag curve, e.g. F. M. White, Fluid Mechanics,
 /// Fig. 7.16): MODEL §11's nut drag.
 const POD_CD: f64 = 0.47;
+/// The radius of the plate's cross-section, a circular arc across the
+/// chord (the CAD's `wing_radius_curvature`) [mm].
+const SECTION_RADIUS_MM: f64 = 20.0;
 /// Segments of the pod's outline circle.
 const CIRCLE_SEGMENTS: usize = 96;
 
 /// The calibration samara ships: fitted by `samara predict --calibrate`
 /// on `flights.csv` (28 cases; docs/MODEL.md §15 gives the fit and its
-/// leave-one-radius-out errors). Names: `drag_scale` (`aero.drag_scale`),
-/// `alpha_shift_deg` (`aero.alpha_shift_deg`), `resin_density_g_cm3` (the
-/// printing resin's density, which sets the net weight of shell and
-/// plates).
+/// leave-one-radius-out errors). Names: `drag_scale` (`aero.drag_scale`)
+/// and `resin_density_g_cm3` (the printing resin's density, which sets the
+/// net weight of shell and plates). Nothing else is fitted: the camber
+/// comes from the CAD's section.
 pub fn calibration() -> Calibration {
     Calibration {
         // CALIBRATED on flights.csv (28 case means, 56 residuals,
         // `samara predict --dataset rabault2019 --calibrate`, started from
-        // the authors' 0.5 and +2.5° and a resin of 1.18 g/cm³): χ² = 351.2 for 53 degrees of freedom at σ = 5 %;
-        // standard errors scaled by χ²/dof.
+        // 0.37 and 1.19 g/cm³): χ² = 73.3 for 54 degrees of freedom at
+        // σ = 5 %; standard errors scaled by χ²/dof.
         params: vec![
-            ("drag_scale".into(), 0.6304, 0.0268),
-            ("alpha_shift_deg".into(), 9.263, 1.687),
-            ("resin_density_g_cm3".into(), 1.3864, 0.0662),
+            ("drag_scale".into(), 0.3687, 0.0112),
+            ("resin_density_g_cm3".into(), 1.1904, 0.0105),
         ],
     }
 }
@@ -145,6 +152,15 @@ fn check(v: &[f64]) -> super::RowCheck {
         ));
     }
     Ok(())
+}
+
+/// The section's relative camber `h/c`: the sagitta of the CAD's arc of
+/// radius 20 mm over the 15 mm chord, 1.459 mm, so 0.0973 (thin-aerofoil
+/// theory then gives the zero-lift angle −2h/c = −11.1° and
+/// `C_m,c/4 = −π h/c = −0.306`, MODEL §15.4).
+pub fn camber() -> f64 {
+    let (r, h) = (SECTION_RADIUS_MM, 0.5 * CHORD_MM);
+    (r - (r * r - h * h).sqrt()) / CHORD_MM
 }
 
 /// Area of one flat wing outside the pod's footprint circle [mm²].
@@ -225,10 +241,10 @@ pub fn config_text(v: &[f64], cal: &Calibration) -> String {
     let _ = writeln!(t, "[units]\nfluid_density = 1000.0\ng = 9.81");
     let _ = writeln!(
         t,
-        "[aero]\nkinematics = \"three-quarter-chord\"\nnut_drag = true\nnut_cd = {POD_CD:?}\n\
-         drag_scale = {:?}\nalpha_shift_deg = {:?}",
+        "[aero]\nkinematics = \"three-quarter-chord\"\ninflow = \"momentum\"\nnut_drag = true\n\
+         nut_cd = {POD_CD:?}\ncamber = {:?}\ndrag_scale = {:?}",
+        camber(),
         cal.get("drag_scale"),
-        cal.get("alpha_shift_deg")
     );
     t
 }
@@ -269,7 +285,7 @@ mod tests {
             net_weight_g(2.16, 1.18)
         );
         for (label, resin) in [(0.54, 1.1), (2.16, 1.18), (4.0, 1.4)] {
-            let cal = calibration().with(&[0.5, 0.0, resin]);
+            let cal = calibration().with(&[0.5, resin]);
             let cfg = build(&[0.0, 26.0, label], &cal).unwrap();
             let m = cfg.measured.as_ref().unwrap();
             let plate = plate_area_mm2() * THICKNESS_MM;
