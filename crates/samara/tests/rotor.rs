@@ -269,6 +269,7 @@ fn one_wing_through_the_rotor_transform_carries_the_single_wing_loads() {
             part: 0,
         }],
         parts: vec![rotor.strips.clone()],
+        flat: None,
     });
     assert!(Aero::new(&seed.geometry, &cg, &cfg.aero)
         .unwrap()

@@ -212,6 +212,40 @@ fn the_three_quarter_chord_force_is_normal_to_the_quarter_chords_wind() {
     assert!(checked > 10);
 }
 
+/// A spine of many short pieces lays its strips out flat, each with its
+/// own piece's frame (`model/strip_kernel.rs`): the loads must be those of
+/// the pieces' own loops (`loads_detailed` flies wing 0 strip by strip and
+/// wing 1 piece by piece), for the data set's seed (32 hinges, pitched,
+/// three-quarter chord, cambered) and for the quarter-chord rule, at a
+/// tilted, wobbling motion.
+#[test]
+fn a_flat_spine_gives_the_pieces_own_loads() {
+    let ds = &rabault2019::DATASET;
+    let mut cfg = (ds.build)(&[0.0, 26.0, 2.16], &(ds.calibration)()).unwrap();
+    cfg.aero.inflow = samara::config::InflowKind::None;
+    for kinematics in [Kinematics::ThreeQuarterChord, Kinematics::QuarterChord] {
+        cfg.aero.kinematics = kinematics;
+        let seed = Seed::from_config(&cfg).unwrap();
+        let wings = seed.aero.wings.as_ref().unwrap();
+        assert!(wings.flat.is_some(), "32 hinges are laid out flat");
+        let (u, w) = (
+            Vector3::new(0.03, -0.02, -0.25),
+            Vector3::new(0.05, 0.02, 0.3),
+        );
+        let fast = seed.aero.loads(&u, &w, &Vector3::z());
+        let mut d = Vec::new();
+        let slow = seed.aero.loads_detailed(&u, &w, &Vector3::z(), &mut d).0;
+        let scale = slow.force.norm() + slow.moment.norm();
+        assert!(
+            (fast.force - slow.force).norm() + (fast.moment - slow.moment).norm() < 1e-12 * scale,
+            "{kinematics:?}: {fast:?} vs {slow:?}"
+        );
+    }
+    // A single fold keeps its pieces' own loop (bit for bit as before).
+    let one = rotor_with(&["rotor.wings=2", "rotor.hinges=[{station=0.5,angle_deg=10}]"]);
+    assert!(one.aero.wings.as_ref().unwrap().flat.is_none());
+}
+
 /// MODEL §15.4: with `aero.alpha_shift_deg` every strip's coefficients
 /// are the polar's at `α + Δα`, and `aero.drag_scale` multiplies the drag.
 #[test]

@@ -8,12 +8,13 @@ use crate::config::AeroConfig;
 use crate::error::Result;
 use crate::model::geometry::Geometry;
 use crate::model::polar::{Polar, PolarEval};
+use crate::model::strip_kernel::{self, FlatStrips, StripGroup};
 use crate::model::terms::{InflowState, Terms, TipLoss};
 use nalgebra::{Matrix3, Vector3};
 
 pub use crate::model::strips::{gauss_legendre, Loads, Strips, MAX_STRIPS};
 
-use crate::model::lanes::{load, Lanes, Real, LANES};
+use crate::model::lanes::{load, Lanes, LANES};
 
 /// What one strip sees and carries.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -71,6 +72,10 @@ pub struct Wings {
     /// The strips of a piece, measured from its origin in its own frame:
     /// the whole wing, or the parts before and beyond the fold.
     pub parts: Vec<Strips>,
+    /// Every piece's strips in one array, when padding the pieces to lane
+    /// groups one by one would cost more than a quarter more strips (a
+    /// spine of many short pieces): the grouped loop then runs over it.
+    pub flat: Option<FlatStrips>,
 }
 
 /// One rigid piece of a rotor as the loads see it.
@@ -205,7 +210,15 @@ impl Aero {
                     part: p.piece,
                 })
                 .collect();
-            Wings { panels, parts }
+            let panels: Vec<WingPanel> = panels;
+            let padded: usize = panels.iter().map(|p| parts[p.part].kf.len()).sum();
+            let flat = FlatStrips::new(panels.iter().map(|p| (&p.axes, &p.origin, &parts[p.part])));
+            let flat = (4 * padded > 5 * flat.len()).then_some(flat);
+            Wings {
+                panels,
+                parts,
+                flat,
+            }
         });
         // A rotor's inflow disk is swept by the outermost of its strips:
         // the disk radius is the largest distance from the spin axis of
@@ -344,6 +357,10 @@ impl Aero {
         }
         if let Some(d) = detail.as_deref_mut() {
             d.clear();
+        }
+        if let (Some(flat), None, None) = (&wings.flat, &detail, tip) {
+            let (force, moment) = with_polar!(self, p => flat.loads(p, u, w));
+            return Loads { force, moment };
         }
         for pn in &wings.panels {
             let r = &pn.axes;
@@ -520,37 +537,16 @@ fn strip_group<P: PolarEval, const SPLIT: bool>(
     motion: &[Lanes; 5],
     j: usize,
 ) -> [Lanes; 5] {
-    let [ux, uz, wx, wy, wz] = *motion;
-    let (zero, one) = (Lanes::splat(0.0), Lanes::splat(1.0));
     let at = |a: &[f64]| load(&a[j..j + LANES]);
-    let (rx, ry, kf, km) = (at(&s.rx), at(&s.ry), at(&s.kf), at(&s.km));
-    let wind_x = -(ux - wz * ry);
-    let wind_z = -(uz + wx * ry - wy * rx);
-    let w2 = wind_x * wind_x + wind_z * wind_z;
-    let (wind_zk, w2k) = if SPLIT {
-        let zk = -(uz + wx * ry - wy * at(&s.rk));
-        (zk, wind_x * wind_x + zk * zk)
-    } else {
-        (wind_z, w2)
+    let rx = at(&s.rx);
+    let group = StripGroup {
+        rx,
+        ry: at(&s.ry),
+        rk: if SPLIT { at(&s.rk) } else { rx },
+        kf: at(&s.kf),
+        km: at(&s.km),
     };
-    let calm = w2k.eq(zero);
-    let [cl, cd, cm] = polar.eval_lanes(
-        Lanes::select(calm, one, wind_x),
-        Lanes::select(calm, zero, wind_zk),
-        Lanes::select(calm, one, w2k),
-    );
-    let wm = w2.sqrt();
-    let k = kf * wm;
-    let fx = k * (cd * wind_x - cl * wind_z);
-    let fz = k * (cl * wind_x + cd * wind_z);
-    // The pitch term's own moment about the quarter chord (MODEL §15.3):
-    // `C_m = −(π/4) Δw/|W|`, `Δw` the normal wind's rise to `rk`.
-    let my = if SPLIT {
-        km * (w2 * cm - Lanes::splat(std::f64::consts::FRAC_PI_4) * (wind_zk - wind_z) * wm)
-    } else {
-        km * w2 * cm
-    };
-    [fx, fz, ry * fz, my - rx * fz, -(ry * fx)]
+    strip_kernel::group_loads::<P, SPLIT>(&group, polar, motion)
 }
 
 /// The reference strip loop (one strip at a time, with per-strip detail),
