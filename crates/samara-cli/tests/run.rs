@@ -186,6 +186,10 @@ fn bad_configuration_exits_2_naming_the_key() {
         ("aero.strips=1.5", "aero.strips"),
         ("units.chord_m=-1", "units.chord_m"),
         ("analysis.beta_max_deg=-5", "analysis.beta_max_deg"),
+        ("aero.camber=0.5", "aero.camber"),
+        ("aero.camber=nan", "aero.camber"),
+        ("aero.drag_scale=0", "aero.drag_scale"),
+        ("aero.alpha_shift_deg=45", "aero.alpha_shift_deg"),
     ] {
         let (code, _, err) = samara(&["run", "--out", o, "--no-plots", "--set", set]);
         assert_eq!(code, 2, "{set}: {err}");
