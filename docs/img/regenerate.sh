@@ -15,6 +15,7 @@ cargo run --release -q -- regime out/readme-rod-position --quiet >/dev/null
 cp out/readme-rod-position/regime.png docs/img/rod-position-regime.png
 cargo run --release -q -- validate --quiet --out out/readme-validate >/dev/null
 cp out/readme-validate/validation.png docs/img/validation.png
+cp out/readme-validate/dataset-rabault2019.png docs/img/rabault2019-validate.png
 cargo run --release -q -- disperse --n 200 --set units.chord_m=0.03 --set release.height_m=15 --set wind.model=log --set wind.u_star=0.55 --set wind.turbulence=ou --quiet --fresh --out out/readme-disperse >/dev/null
 cp out/readme-disperse/kernel.png docs/img/dispersal-kernel.png
 cp out/readme-disperse/landings.png docs/img/dispersal-landings.png

@@ -91,6 +91,17 @@ fn the_arc_converges_like_one_over_n_squared() {
     }
 }
 
+/// The thesis wing with the lift slope `2π` and no drag: the sinusoidal
+/// polar `C_L = π sin 2α`, `C_D = 0`.
+fn lift_slope_two_pi() -> Config {
+    let mut cfg = Config::preset("thesis").unwrap();
+    cfg.aero.polar = PolarKind::Sinusoidal;
+    cfg.aero.sinusoidal.a = std::f64::consts::PI;
+    cfg.aero.sinusoidal.b = 0.0;
+    cfg.aero.sinusoidal.c = 0.0;
+    cfg
+}
+
 /// MODEL §15.3: a flat plate pitching at a steady rate `q` about its
 /// quarter chord in a uniform stream `U` at a small angle `α` has
 /// `C_L = 2π (α + q c / (2U))`. Every strip of a flat wing flown with the
@@ -99,11 +110,7 @@ fn the_arc_converges_like_one_over_n_squared() {
 /// the pitch term.
 #[test]
 fn the_three_quarter_chord_rule_is_thin_aerofoil_theory() {
-    let mut cfg = Config::preset("thesis").unwrap();
-    cfg.aero.polar = PolarKind::Sinusoidal;
-    cfg.aero.sinusoidal.a = std::f64::consts::PI;
-    cfg.aero.sinusoidal.b = 0.0;
-    cfg.aero.sinusoidal.c = 0.0;
+    let mut cfg = lift_slope_two_pi();
     cfg.aero.kinematics = Kinematics::ThreeQuarterChord;
     let seed = Seed::from_config(&cfg).unwrap();
     let s = &seed.aero.strips;
@@ -148,11 +155,7 @@ fn the_three_quarter_chord_rule_is_thin_aerofoil_theory() {
 /// `½ |W|² c Δy C_L(α_k)` with `tan α_k = tan α + q c/(2U)`.
 #[test]
 fn the_three_quarter_chord_force_is_normal_to_the_quarter_chords_wind() {
-    let mut cfg = Config::preset("thesis").unwrap();
-    cfg.aero.polar = PolarKind::Sinusoidal;
-    cfg.aero.sinusoidal.a = std::f64::consts::PI;
-    cfg.aero.sinusoidal.b = 0.0;
-    cfg.aero.sinusoidal.c = 0.0;
+    let mut cfg = lift_slope_two_pi();
     cfg.aero.kinematics = Kinematics::ThreeQuarterChord;
     let seed = Seed::from_config(&cfg).unwrap();
     let s = &seed.aero.strips;
@@ -293,11 +296,7 @@ fn the_camber_key_is_thin_aerofoil_theorys_cambered_plate() {
     let a1 = 2.0 / pi * quad(&|t| slope(t) * t.cos());
     let a2 = 2.0 / pi * quad(&|t| slope(t) * (2.0 * t).cos());
     let (cl_theory, cm_theory) = (pi * (2.0 * a0 + a1), pi / 4.0 * (a2 - a1));
-    let mut cfg = Config::preset("thesis").unwrap();
-    cfg.aero.polar = PolarKind::Sinusoidal;
-    cfg.aero.sinusoidal.a = pi;
-    cfg.aero.sinusoidal.b = 0.0;
-    cfg.aero.sinusoidal.c = 0.0;
+    let mut cfg = lift_slope_two_pi();
     cfg.aero.camber = h;
     cfg.aero.cm = 0.0;
     let seed = Seed::from_config(&cfg).unwrap();

@@ -14,7 +14,7 @@ use nalgebra::{Matrix3, Vector3};
 
 pub use crate::model::strips::{gauss_legendre, Loads, Strips, MAX_STRIPS};
 
-use crate::model::lanes::{load, Lanes, LANES};
+use crate::model::lanes::{Lanes, LANES};
 
 /// What one strip sees and carries.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -209,11 +209,10 @@ impl Aero {
                     origin: p.origin - cg_c,
                     part: p.piece,
                 })
-                .collect();
-            let panels: Vec<WingPanel> = panels;
-            let padded: usize = panels.iter().map(|p| parts[p.part].kf.len()).sum();
-            let flat = FlatStrips::new(panels.iter().map(|p| (&p.axes, &p.origin, &parts[p.part])));
-            let flat = (4 * padded > 5 * flat.len()).then_some(flat);
+                .collect::<Vec<_>>();
+            let flat = FlatStrips::pays(panels.iter().map(|p| &parts[p.part])).then(|| {
+                FlatStrips::new(panels.iter().map(|p| (&p.axes, &p.origin, &parts[p.part])))
+            });
             Wings {
                 panels,
                 parts,
@@ -537,15 +536,7 @@ fn strip_group<P: PolarEval, const SPLIT: bool>(
     motion: &[Lanes; 5],
     j: usize,
 ) -> [Lanes; 5] {
-    let at = |a: &[f64]| load(&a[j..j + LANES]);
-    let rx = at(&s.rx);
-    let group = StripGroup {
-        rx,
-        ry: at(&s.ry),
-        rk: if SPLIT { at(&s.rk) } else { rx },
-        kf: at(&s.kf),
-        km: at(&s.km),
-    };
+    let group = StripGroup::at::<SPLIT>([&s.rx, &s.ry, &s.rk, &s.kf, &s.km], j);
     strip_kernel::group_loads::<P, SPLIT>(&group, polar, motion)
 }
 

@@ -26,6 +26,23 @@ pub struct StripGroup {
     pub km: Lanes,
 }
 
+impl StripGroup {
+    /// The group of the strips `j .. j + LANES` of the arrays `rx, ry, rk,
+    /// kf, km` (`rk` read only with `SPLIT`; else it is `rx`).
+    #[inline(always)]
+    pub fn at<const SPLIT: bool>(a: [&[f64]; 5], j: usize) -> StripGroup {
+        let at = |v: &[f64]| load(&v[j..j + LANES]);
+        let rx = at(a[0]);
+        StripGroup {
+            rx,
+            ry: at(a[1]),
+            rk: if SPLIT { at(a[2]) } else { rx },
+            kf: at(a[3]),
+            km: at(a[4]),
+        }
+    }
+}
+
 /// Force x, z and moment x, y, z (in the piece's frame, about its origin)
 /// of one group for the motion `[u_x, u_z, ω_x, ω_y, ω_z]` of each lane's
 /// piece. With `SPLIT` the coefficients are read at the wind of the chord
@@ -127,14 +144,14 @@ impl FlatStrips {
         f
     }
 
-    /// Load points, padding included.
-    pub fn len(&self) -> usize {
-        self.kf.len()
-    }
-
-    /// Whether it holds no load point at all (never: it is padded).
-    pub fn is_empty(&self) -> bool {
-        self.kf.is_empty()
+    /// Whether laying out `pieces` flat pays: their pieces padded one by
+    /// one to lane groups hold over a quarter more load points than their
+    /// strips padded once.
+    pub fn pays<'a>(pieces: impl IntoIterator<Item = &'a Strips>) -> bool {
+        let (padded, strips) = pieces
+            .into_iter()
+            .fold((0, 0), |(p, n), s| (p + s.kf.len(), n + s.n));
+        4 * padded > 5 * strips.div_ceil(LANES).max(1) * LANES
     }
 
     /// Force and moment about G (in B) of every strip for the motion `u`,
@@ -185,14 +202,7 @@ impl FlatStrips {
                 r01 * wx + r11 * wy + r21 * wz,
                 r02 * wx + r12 * wy + r22 * wz,
             ];
-            let rx = at(&self.rx);
-            let g = StripGroup {
-                rx,
-                ry: at(&self.ry),
-                rk: if SPLIT { at(&self.rk) } else { rx },
-                kf: at(&self.kf),
-                km: at(&self.km),
-            };
+            let g = StripGroup::at::<SPLIT>([&self.rx, &self.ry, &self.rk, &self.kf, &self.km], j);
             let [fx, fz, mx, my, mz] = group_loads::<P, SPLIT>(&g, polar, &motion);
             // Back into B: F = R (f_x, 0, f_z), M = R m + o × F.
             let (fbx, fby, fbz) = (
