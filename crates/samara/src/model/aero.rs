@@ -16,30 +16,7 @@ pub use crate::model::strips::{gauss_legendre, Loads, Strips, MAX_STRIPS};
 
 use crate::model::lanes::{Lanes, LANES};
 
-/// What one strip sees and carries.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct StripDetail {
-    /// Mid-span station in C [c].
-    pub y_c: f64,
-    /// Local chord [c].
-    pub chord: f64,
-    /// Angle of attack [rad] in (−π, π] (0 when the strip sees no wind).
-    pub alpha: f64,
-    /// Lift coefficient.
-    pub cl: f64,
-    /// Drag coefficient.
-    pub cd: f64,
-    /// Pitching-moment coefficient.
-    pub cm: f64,
-    /// Dynamic pressure `½ |W|²`.
-    pub q: f64,
-    /// Strip force in B.
-    pub force: Vector3<f64>,
-    /// Strip pitching moment about its quarter chord (along `y_B`).
-    pub pitch_moment: f64,
-    /// Prandtl's tip-loss factor applied (1 without tip loss).
-    pub tip_factor: f64,
-}
+pub use crate::model::strip_detail::{DetailSink, NoDetails, StripDetail};
 
 /// The aerodynamic model of a seed: strips, polar and the optional terms.
 #[derive(Debug, Clone, PartialEq)]
@@ -251,7 +228,9 @@ impl Aero {
 
     /// Total loads for the CG velocity `u_b` relative to the ambient air,
     /// the angular velocity `omega_b` and the unit gravity direction
-    /// `down_b` (which only the inflow's disk orientation needs), all in B.
+    /// `down_b` (which only the inflow's disk orientation needs), all in B:
+    /// [`Aero::evaluate`] without details, one flat wing without terms
+    /// going straight to the grouped strip loop.
     #[inline]
     pub fn loads(
         &self,
@@ -259,24 +238,19 @@ impl Aero {
         omega_b: &Vector3<f64>,
         down_b: &Vector3<f64>,
     ) -> Loads {
-        if !self.enabled {
-            return Loads::default();
-        }
-        if let Some(wings) = &self.wings {
-            return self.rotor_loads(wings, u_b, omega_b, down_b, None).0;
-        }
-        if !self.terms.any() {
+        if self.enabled && self.wings.is_none() && !self.terms.any() {
             return if self.wing {
                 self.wing_loads(u_b, omega_b, None)
             } else {
                 Loads::default()
             };
         }
-        self.with_terms(u_b, omega_b, down_b, None).0
+        self.evaluate(u_b, omega_b, down_b, &mut NoDetails).0
     }
 
-    /// Total loads plus what every strip sees (`out` is cleared and filled)
-    /// and the solved inflow when it is on.
+    /// [`Aero::evaluate`] into a list: total loads plus what every strip
+    /// sees (`out` is cleared and filled) and the solved inflow when it is
+    /// on.
     pub fn loads_detailed(
         &self,
         u_b: &Vector3<f64>,
@@ -284,80 +258,94 @@ impl Aero {
         down_b: &Vector3<f64>,
         out: &mut Vec<StripDetail>,
     ) -> (Loads, Option<InflowState>) {
-        out.clear();
-        if !self.enabled {
-            self.blank_details(out);
-            return (Loads::default(), None);
-        }
-        if let Some(wings) = &self.wings {
-            return self.rotor_loads(wings, u_b, omega_b, down_b, Some(out));
-        }
-        self.with_terms(u_b, omega_b, down_b, Some(out))
+        self.evaluate(u_b, omega_b, down_b, out)
     }
 
-    /// The loads of a rotor (MODEL §14.3): each wing's strips in its own
-    /// frame, at the motion of the nut centre turned into it, summed about
-    /// G in B, with the momentum inflow and tip loss of `N` wings when on
-    /// (MODEL §15.6); the nut's drag once. Details are wing 0's.
-    fn rotor_loads(
+    /// The one load evaluation, for one wing and a rotor alike (MODEL §5,
+    /// §11, §14.3): the wings' strips (each rigid piece in its own frame,
+    /// summed about G in B), at the wind of the solved momentum inflow when
+    /// it is on, then the additive terms ([`crate::model::terms::ADDED`];
+    /// on a rotor only those laid out for one). What each strip sees goes
+    /// to `details` (cleared first; a rotor's are wing 0's), in one more
+    /// pass at the solved inflow.
+    pub fn evaluate<D: DetailSink>(
         &self,
-        wings: &Wings,
-        u: &Vector3<f64>,
-        w: &Vector3<f64>,
-        down: &Vector3<f64>,
-        detail: Option<&mut Vec<StripDetail>>,
+        u_b: &Vector3<f64>,
+        omega_b: &Vector3<f64>,
+        down_b: &Vector3<f64>,
+        details: &mut D,
     ) -> (Loads, Option<InflowState>) {
-        let (mut total, inflow) = match &self.terms.inflow {
-            None => (self.rotor_wings(wings, u, w, None, detail), None),
+        details.clear();
+        if !self.enabled {
+            self.blank_details(details);
+            return (Loads::default(), None);
+        }
+        let (u, w) = (u_b, omega_b);
+        let (mut loads, inflow, u_wing) = match &self.terms.inflow {
+            None => (self.wing_pass(u, w, None, details), None, *u),
             Some(m) => {
                 let tip_loss = m.tip_loss;
-                let (l, st) = m.solve(u, w, down, |ue, disk| {
+                let (l, st) = m.solve(u, w, down_b, |ue, disk| {
                     let tip = (tip_loss && disk.r_d.is_finite()).then_some(disk);
-                    self.rotor_wings(wings, ue, w, tip, None)
+                    self.wing_pass(ue, w, tip, &mut NoDetails)
                 });
-                let l = match detail {
-                    // One more pass at the solved inflow for the details.
-                    Some(d) => {
-                        let disk = m.disk_of(&st);
-                        let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
-                        self.rotor_wings(wings, &(u + st.v_i * st.n_hat), w, tip, Some(d))
-                    }
-                    None => l,
+                let u_wing = u + st.v_i * st.n_hat;
+                let l = if D::WANTED {
+                    let disk = m.disk_of(&st);
+                    let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
+                    self.wing_pass(&u_wing, w, tip, details)
+                } else {
+                    l
                 };
-                (l, (st.omega > 0.0).then_some(st))
+                (l, (st.omega > 0.0).then_some(st), u_wing)
             }
         };
-        // The terms laid out for rotors (ADDED's `rotor`), at the nut centre's
-        // motion.
-        for (t, _) in self.terms.added.iter().filter(|(_, rotor)| *rotor) {
-            t.add(u, u, w, &mut total);
+        let rotor = self.wings.is_some();
+        for (term, for_rotors) in &self.terms.added {
+            if !rotor || *for_rotors {
+                term.add(u, &u_wing, w, &mut loads);
+            }
         }
-        (total, inflow)
+        (loads, inflow)
+    }
+
+    /// The wing strips alone (one wing, or a rotor's pieces) at the motion
+    /// `u`, `w` relative to the air they see, with an optional tip loss.
+    #[inline]
+    fn wing_pass<D: DetailSink>(
+        &self,
+        u: &Vector3<f64>,
+        w: &Vector3<f64>,
+        tip: Option<&TipLoss>,
+        details: &mut D,
+    ) -> Loads {
+        details.clear();
+        if !self.wing {
+            self.blank_details(details);
+            return Loads::default();
+        }
+        match &self.wings {
+            Some(wings) => self.rotor_wings(wings, u, w, tip, details),
+            None if D::WANTED => {
+                with_polar!(self, p => accumulate(&self.strips, p, u, w, tip, details))
+            }
+            None => self.wing_loads(u, w, tip),
+        }
     }
 
     /// The wing strips of a rotor alone at the nut-centre-and-G motion
     /// `u`, `w` (relative to the air the wings see), with an optional tip
-    /// loss (given in B).
-    fn rotor_wings(
+    /// loss (given in B); details are wing 0's.
+    fn rotor_wings<D: DetailSink>(
         &self,
         wings: &Wings,
         u: &Vector3<f64>,
         w: &Vector3<f64>,
         tip: Option<&TipLoss>,
-        mut detail: Option<&mut Vec<StripDetail>>,
+        details: &mut D,
     ) -> Loads {
         let mut total = Loads::default();
-        if !self.wing {
-            if let Some(d) = detail {
-                d.clear();
-                self.blank_details(d);
-            }
-            return total;
-        }
-        if let Some(d) = detail.as_deref_mut() {
-            d.clear();
-        }
-        if let (Some(flat), None, None) = (&wings.flat, &detail, tip) {
+        if let (Some(flat), false, None) = (&wings.flat, D::WANTED, tip) {
             let (force, moment) = with_polar!(self, p => flat.loads(p, u, w));
             return Loads { force, moment };
         }
@@ -367,20 +355,15 @@ impl Aero {
             let (uk, wk) = (r.tr_mul(&u_o), r.tr_mul(w));
             let s = &wings.parts[pn.part];
             let local = tip.map(|t| t.in_frame(r, &pn.origin));
-            let l = match (pn.wing, detail.as_deref_mut(), &local) {
-                (0, Some(d), _) => {
-                    let from = d.len();
-                    let l =
-                        with_polar!(self, p => accumulate(s, p, &uk, &wk, local.as_ref(), Some(d)));
-                    for sd in &mut d[from..] {
-                        sd.force = r * sd.force;
-                    }
-                    l
-                }
-                (_, _, Some(t)) => {
-                    with_polar!(self, p => accumulate(s, p, &uk, &wk, Some(t), None))
-                }
-                _ => with_polar!(self, p => accumulate_lanes(s, p, &uk, &wk)),
+            let l = if pn.wing == 0 && D::WANTED {
+                let from = details.held();
+                let l = with_polar!(self, p => accumulate(s, p, &uk, &wk, local.as_ref(), details));
+                details.turn_from(from, r);
+                l
+            } else if let Some(t) = &local {
+                with_polar!(self, p => accumulate(s, p, &uk, &wk, Some(t), &mut NoDetails))
+            } else {
+                with_polar!(self, p => accumulate_lanes(s, p, &uk, &wk))
             };
             let f = r * l.force;
             total.force += f;
@@ -390,75 +373,30 @@ impl Aero {
     }
 
     /// Details of strips that carry no load.
-    fn blank_details(&self, out: &mut Vec<StripDetail>) {
-        out.extend((0..self.strips.n).map(|j| StripDetail {
-            y_c: self.strips.y_c[j],
-            chord: self.strips.chord[j],
-            tip_factor: 1.0,
-            ..Default::default()
-        }));
+    fn blank_details<D: DetailSink>(&self, out: &mut D) {
+        if !D::WANTED {
+            return;
+        }
+        for j in 0..self.strips.n {
+            out.push(StripDetail {
+                y_c: self.strips.y_c[j],
+                chord: self.strips.chord[j],
+                tip_factor: 1.0,
+                ..Default::default()
+            });
+        }
     }
 
-    /// The wing strips alone at the CG velocity `u` relative to the air the
-    /// wing sees, with an optional tip loss.
+    /// One flat wing's strips alone at the CG velocity `u` relative to the
+    /// air the wing sees, with an optional tip loss.
     #[inline]
     fn wing_loads(&self, u: &Vector3<f64>, w: &Vector3<f64>, tip: Option<&TipLoss>) -> Loads {
         match tip {
             None => with_polar!(self, p => accumulate_lanes(&self.strips, p, u, w)),
             Some(t) => {
-                with_polar!(self, p => accumulate(&self.strips, p, u, w, Some(t), None))
+                with_polar!(self, p => accumulate(&self.strips, p, u, w, Some(t), &mut NoDetails))
             }
         }
-    }
-
-    fn with_terms(
-        &self,
-        u: &Vector3<f64>,
-        w: &Vector3<f64>,
-        down: &Vector3<f64>,
-        mut detail: Option<&mut Vec<StripDetail>>,
-    ) -> (Loads, Option<InflowState>) {
-        let t = &self.terms;
-        let wing = |ue: &Vector3<f64>, tip: Option<&TipLoss>, d: Option<&mut Vec<StripDetail>>| {
-            if !self.wing {
-                if let Some(d) = d {
-                    d.clear();
-                    self.blank_details(d);
-                }
-                return Loads::default();
-            }
-            match d {
-                Some(d) => {
-                    d.clear();
-                    with_polar!(self, p => accumulate(&self.strips, p, ue, w, tip, Some(d)))
-                }
-                None => self.wing_loads(ue, w, tip),
-            }
-        };
-        let (mut loads, inflow, u_wing) = match &t.inflow {
-            None => (wing(u, None, detail.as_deref_mut()), None, *u),
-            Some(m) => {
-                let tip_loss = m.tip_loss;
-                let (l, st) = m.solve(u, w, down, |ue, disk| {
-                    wing(ue, (tip_loss && disk.r_d.is_finite()).then_some(disk), None)
-                });
-                let u_wing = u + st.v_i * st.n_hat;
-                let l = match detail {
-                    // One more pass at the solved inflow for the details.
-                    Some(d) => {
-                        let disk = m.disk_of(&st);
-                        let tip = (tip_loss && st.r_d > 0.0).then_some(&disk);
-                        wing(&u_wing, tip, Some(d))
-                    }
-                    None => l,
-                };
-                (l, (st.omega > 0.0).then_some(st), u_wing)
-            }
-        };
-        for (term, _) in &t.added {
-            term.add(u, &u_wing, w, &mut loads);
-        }
-        (loads, inflow)
     }
 }
 
@@ -546,13 +484,13 @@ fn strip_group<P: PolarEval, const SPLIT: bool>(
 /// `f = ½ c Δy |W| [C_L (−W_z, 0, W_x) + C_D (W_x, 0, W_z)]`;
 /// `r × f = (ry f_z, −rx f_z, −ry f_x)`; `m = ½ |W|² c² Δy C_m ŷ`.
 #[inline(always)]
-fn accumulate<P: PolarEval>(
+fn accumulate<P: PolarEval, D: DetailSink>(
     s: &Strips,
     polar: &P,
     u: &Vector3<f64>,
     w: &Vector3<f64>,
     tip: Option<&TipLoss>,
-    mut detail: Option<&mut Vec<StripDetail>>,
+    detail: &mut D,
 ) -> Loads {
     let (ux, uz) = (u.x, u.z);
     let (wx, wy, wz) = (w.x, w.y, w.z);
@@ -570,8 +508,8 @@ fn accumulate<P: PolarEval>(
             (wind_z, w2)
         };
         if w2 == 0.0 {
-            if let Some(d) = detail.as_deref_mut() {
-                d.push(StripDetail {
+            if D::WANTED {
+                detail.push(StripDetail {
                     y_c: s.y_c[j],
                     chord: s.chord[j],
                     tip_factor: 1.0,
@@ -607,8 +545,8 @@ fn accumulate<P: PolarEval>(
         mx_t += ry * fz;
         my_t += my - rx * fz;
         mz_t -= ry * fx;
-        if let Some(d) = detail.as_deref_mut() {
-            d.push(StripDetail {
+        if D::WANTED {
+            detail.push(StripDetail {
                 y_c: s.y_c[j],
                 chord: s.chord[j],
                 alpha: wind_zk.atan2(wind_x),

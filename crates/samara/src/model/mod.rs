@@ -27,6 +27,7 @@ pub mod rotor;
 pub mod seed;
 pub mod smooth_polar;
 pub mod specimen;
+pub mod strip_detail;
 pub mod strip_kernel;
 pub mod strips;
 pub mod terms;

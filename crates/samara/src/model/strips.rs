@@ -31,9 +31,14 @@ pub struct Strips {
     /// Leading edge `x` of strip `j` in C [c] (constant on the parametric
     /// seed, from the outline on a measured one).
     pub x_le: Vec<f64>,
-    /// Quarter-chord point relative to G, x component in B [c].
+    /// Quarter-chord point, x component [c], relative to the strips'
+    /// origin: G, in B, for one flat wing; for a part of a rotor
+    /// ([`crate::model::aero::Wings::parts`]) its piece's origin, in the
+    /// piece's own frame. (The stations `y_c` and `x_le` are in C either
+    /// way: a term built from them and the CG is right for one wing; the
+    /// rotor's placement of each copy is its own, `Rotor::check_fit`.)
     pub rx: Vec<f64>,
-    /// Quarter-chord point relative to G, y component in B [c].
+    /// Quarter-chord point, y component [c], from the same origin as `rx`.
     pub ry: Vec<f64>,
     /// The `x` in B of the chord point whose normal velocity sets the
     /// strip's angle of attack (MODEL §15.3): `rx` at the quarter chord,
