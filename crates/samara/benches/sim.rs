@@ -130,6 +130,16 @@ fn bench(c: &mut Criterion) {
         group.bench_function(format!("{name}_fast"), |b| {
             b.iter(|| simulate(black_box(&seed), &fast, &mut NoObserver).unwrap())
         });
+        // And as an ensemble keeps it: its outcome and landing alone.
+        let stride = samara::flight::sim::analysis_stride(
+            samara::flight::sim::ENSEMBLE_ANALYSIS_SPACING,
+            fast.integrator.dt,
+        );
+        group.bench_function(format!("{name}_ensemble"), |b| {
+            b.iter(|| {
+                samara::flight::sim::simulate_landing(black_box(&seed), &fast, 0, stride).unwrap()
+            })
+        });
     }
     group.bench_function("thesis_geometry_until_tumbling", |b| {
         let cfg = Config::preset("thesis-geometry").unwrap();
@@ -214,5 +224,40 @@ fn gusts(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench, gusts);
+/// The mean log wind at 1000 heights a step's fall apart (MODEL §12.2):
+/// its own logarithm at each, and the series about the step's start
+/// (`Wind::speed_near`), as a flight's right-hand sides take it.
+fn log_wind(c: &mut Criterion) {
+    use samara::model::wind::Wind;
+    let cfg = Config::default()
+        .with_overrides(&["release.height=500", "wind.model=\"log\"", "wind.u_star=0.55"])
+        .unwrap();
+    let w = Wind::of(&cfg);
+    let heights: Vec<f64> = (0..1000).map(|k| 500.0 - 0.45 * k as f64).collect();
+    let mut group = c.benchmark_group("log_wind");
+    group.bench_function("speed_at_1000", |b| {
+        b.iter(|| {
+            heights
+                .iter()
+                .map(|z| w.speed_at(black_box(*z)))
+                .sum::<f64>()
+        })
+    });
+    group.bench_function("speed_near_1000", |b| {
+        b.iter(|| {
+            heights
+                .chunks(4)
+                .map(|step| {
+                    let a = w.anchor(step[0]);
+                    step.iter()
+                        .map(|z| w.speed_near(black_box(*z), a.as_ref()))
+                        .sum::<f64>()
+                })
+                .sum::<f64>()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench, gusts, log_wind);
 criterion_main!(benches);

@@ -181,3 +181,43 @@ fn the_gusts_a_flight_meets_do_not_depend_on_the_step() {
     // The coarser step is the further off (the error grows with dt).
     assert!((coarse.distance - r).abs() > (default.distance - r).abs());
 }
+
+/// An ensemble's flight (`simulate_landing`) analyses only what its
+/// outcome is judged on; its outcome and its landing are those of the
+/// fully analysed flight, bit for bit, for seeds that autorotate and seeds
+/// that tumble (a second method: the full analysis, in the same test).
+#[test]
+fn an_ensemble_flight_keeps_the_outcome_and_landing_of_the_full_flight() {
+    use samara::flight::analysis::Outcome;
+    use samara::flight::sim::{simulate_landing, simulate_member};
+    let sets = [
+        "release.height=150",
+        "wind.model=\"log\"",
+        "wind.u_star=0.55",
+        "wind.turbulence=\"ou\"",
+        "integrator.method=\"rk4\"",
+        "integrator.dt=0.25",
+        "integrator.t_end=450",
+        "aero.strip_rule=\"gauss\"",
+        "aero.strips=8",
+    ];
+    let mut outcomes = std::collections::BTreeSet::new();
+    for preset in ["thesis", "thesis-geometry"] {
+        let cfg = with(&Config::preset(preset).unwrap(), &sets);
+        let seed = Seed::from_config(&cfg).unwrap();
+        for member in 0..12 {
+            let full = simulate_member(&seed, &cfg, member, &mut NoObserver).unwrap();
+            let light = simulate_landing(&seed, &cfg, member, 1).unwrap();
+            assert_eq!(light.outcome, full.summary.outcome, "{preset} #{member}");
+            assert_eq!(light.reason, full.summary.reason, "{preset} #{member}");
+            assert_eq!(light.landing, full.landing, "{preset} #{member}");
+            assert!(light.landing.is_some(), "{preset} #{member} lands");
+            outcomes.insert(format!("{:?}", light.outcome));
+        }
+    }
+    assert!(
+        outcomes.contains(&format!("{:?}", Outcome::Autorotating))
+            && outcomes.contains(&format!("{:?}", Outcome::NotAutorotating)),
+        "both outcomes are met: {outcomes:?}"
+    );
+}

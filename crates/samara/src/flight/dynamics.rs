@@ -9,7 +9,7 @@ use crate::error::Result;
 use crate::flight::integrate::OdeSystem;
 use crate::model::aero::Loads;
 use crate::model::seed::Seed;
-use crate::model::wind::{OuStream, Wind};
+use crate::model::wind::{LogAnchor, OuStream, Wind};
 use nalgebra::{Matrix3, SVector, Vector3};
 
 /// Number of state components.
@@ -105,7 +105,9 @@ pub fn rotation(q: &[f64; 4]) -> Matrix3<f64> {
 /// their own time grid (see [`gust_step`]), drawn ahead of each step by
 /// [`Air::prepare`] and interpolated linearly between grid points: the
 /// gusts a flight meets do not depend on the integrator or its step, and
-/// [`Air::velocity`] is a pure function of time and place.
+/// [`Air::velocity`] is a pure function of time and place (to rounding:
+/// the log profile's logarithm is taken from the step's start,
+/// [`Wind::speed_near`]).
 #[derive(Debug, Clone)]
 pub struct Air {
     /// The mean profile and the turbulence statistics.
@@ -117,6 +119,9 @@ pub struct Air {
     /// Spacing of the fluctuations' grid.
     pub gust_dt: f64,
     gusts: Gusts,
+    /// The log profile's logarithm at the height where the current step
+    /// starts ([`Wind::speed_near`]).
+    anchor: Option<LogAnchor>,
 }
 
 /// The part of a flight's gust path the current step can reach: grid
@@ -165,6 +170,7 @@ impl Air {
                 path: std::collections::VecDeque::new(),
                 source,
             },
+            anchor: None,
         }
     }
 
@@ -181,6 +187,9 @@ impl Air {
     /// before `t`. Thomson's model draws them for the height and the fall
     /// speed through the air at the step's start (MODEL §12.6).
     pub fn prepare(&mut self, t: f64, h: f64, z_lab: f64, u_z: f64) {
+        if self.ground.is_some() {
+            self.anchor = self.wind.anchor(self.ground.map_or(0.0, |g| g - z_lab));
+        }
         let (from, _) = self.cell(t);
         let (to, _) = self.cell(t + h.max(0.0));
         if self.gusts.source.is_some() && self.gusts.first + self.gusts.path.len() < to + 2 {
@@ -212,7 +221,7 @@ impl Air {
     #[inline]
     pub fn velocity(&self, t: f64, z_lab: f64) -> Vector3<f64> {
         let z = self.ground.map_or(0.0, |h| h - z_lab);
-        let mut v = self.wind.mean(z);
+        let mut v = self.wind.speed_near(z, self.anchor.as_ref()) * self.wind.dir;
         let g = &self.gusts;
         if g.source.is_some() && !g.path.is_empty() {
             let (k, f) = self.cell(t);

@@ -132,6 +132,20 @@ pub fn simulate_member(
     Ok(fly(seed, cfg, state0, member, 1, obs))
 }
 
+/// What [`simulate_landing`] keeps of a flight: its outcome and its ground
+/// contact.
+#[derive(Debug, Clone)]
+pub struct LandingRun {
+    /// The outcome (MODEL §7.3).
+    pub outcome: Outcome,
+    /// Why, when it is not an autorotation.
+    pub reason: Option<String>,
+    /// The ground contact, when the flight reached the ground.
+    pub landing: Option<Landing>,
+    /// Integrator work.
+    pub stats: StepStats,
+}
+
 /// The checked initial state of flight `member`.
 fn initial_state(cfg: &Config, member: u64) -> Result<State> {
     cfg.integrator.validate()?;
@@ -198,17 +212,20 @@ pub fn analysis_stride(spacing: f64, dt: f64) -> u64 {
 
 /// [`simulate_member`] for a flight of which only the outcome and the
 /// landing are kept: the analysis sees every `stride`-th step (and the
-/// last); the landing and the runaway check see every step.
-pub fn simulate_landing(seed: &Seed, cfg: &Config, member: u64, stride: u64) -> Result<RunResult> {
+/// last), and computes only what the outcome is judged on
+/// ([`Analyzer::push_outcome`]); the landing and the runaway check see
+/// every step. The outcome and the landing are those of
+/// [`simulate_member`] with the same stride, bit for bit.
+pub fn simulate_landing(seed: &Seed, cfg: &Config, member: u64, stride: u64) -> Result<LandingRun> {
     let state0 = initial_state(cfg, member)?;
-    Ok(fly(
-        seed,
-        cfg,
-        state0,
-        member,
-        stride.max(1),
-        &mut NoObserver,
-    ))
+    let f = fly_with(seed, cfg, state0, member, stride.max(1), None);
+    let (outcome, reason) = f.analyzer.outcome(f.t_final, f.diverged);
+    Ok(LandingRun {
+        outcome,
+        reason,
+        landing: f.landing,
+        stats: f.stats,
+    })
 }
 
 /// Simulates from a given initial state (settings assumed valid).
@@ -221,14 +238,68 @@ pub fn simulate_from(
     fly(seed, cfg, state0, 0, 1, obs)
 }
 
+/// A flight flown, before its judgement.
+struct Flown<'a> {
+    analyzer: Analyzer<'a>,
+    /// The flight quantities of the last sample analysed (none when only
+    /// the outcome is kept).
+    last_flight: Option<Flight>,
+    /// The last state reached (finite).
+    final_state: State,
+    t_final: f64,
+    diverged: Option<String>,
+    landing: Option<Landing>,
+    stats: StepStats,
+    clock: Instant,
+}
+
 fn fly(
     seed: &Seed,
     cfg: &Config,
-    mut state0: State,
+    state0: State,
     member: u64,
     stride: u64,
     obs: &mut dyn Observer,
 ) -> RunResult {
+    let f = fly_with(seed, cfg, state0, member, stride, Some(obs));
+    let final_flight = f
+        .last_flight
+        .expect("the driver observes the initial point");
+    let is_diverged = f.diverged.is_some();
+    let summary = f.analyzer.finish(f.t_final, f.diverged);
+    let final_state = f.final_state;
+    let mut span = Vec::with_capacity(seed.aero.strips.n);
+    let r = final_state.rotation();
+    let u_body = r.transpose() * final_state.u_lab;
+    let down_body = r.transpose() * nalgebra::Vector3::z();
+    let (_, inflow) =
+        seed.aero
+            .loads_detailed(&u_body, &final_state.omega_body, &down_body, &mut span);
+    debug_assert!(summary.outcome != Outcome::Diverged || is_diverged);
+    RunResult {
+        summary,
+        final_state,
+        final_flight,
+        span,
+        inflow,
+        landing: f.landing,
+        stats: f.stats,
+        method: cfg.integrator.method,
+        wall_s: f.clock.elapsed().as_secs_f64(),
+    }
+}
+
+/// Flies one flight; with an observer, every analysed sample's flight
+/// quantities are computed and streamed to it, without one only what the
+/// outcome needs ([`Analyzer::push_outcome`]).
+fn fly_with<'a>(
+    seed: &'a Seed,
+    cfg: &Config,
+    mut state0: State,
+    member: u64,
+    stride: u64,
+    mut obs: Option<&mut dyn Observer>,
+) -> Flown<'a> {
     let clock = Instant::now();
     let ic = &cfg.integrator;
     let height = cfg.release_height();
@@ -291,18 +362,25 @@ fn fly(
                 k += 1;
                 return Control::Continue;
             }
-            // The air at the sample, as the evaluation there met it.
-            let (flight, stop) = analyzer.push_in_air(p.t, &state, &p.aux.loads, &p.aux.air);
+            let stop = match obs.as_deref_mut() {
+                Some(obs) => {
+                    // The air at the sample, as the evaluation there met it.
+                    let (flight, stop) =
+                        analyzer.push_in_air(p.t, &state, &p.aux.loads, &p.aux.air);
+                    if (k / stride).is_multiple_of(every) {
+                        obs.sample(&flight);
+                        last_written = k;
+                    }
+                    if k.is_multiple_of(progress_every) {
+                        obs.progress(p.t, ic.t_end);
+                    }
+                    last_flight = Some(flight);
+                    stop
+                }
+                None => analyzer.push_outcome(p.t, &state),
+            };
             // With a ground, a tumbling or steady seed still falls to it.
             let stop = landed || (stop && ground.is_none());
-            if (k / stride).is_multiple_of(every) {
-                obs.sample(&flight);
-                last_written = k;
-            }
-            if k.is_multiple_of(progress_every) {
-                obs.progress(p.t, ic.t_end);
-            }
-            last_flight = Some(flight);
             last_analysed = k;
             k += 1;
             if stop {
@@ -315,15 +393,28 @@ fn fly(
     // The last point is always analysed (a thinned analysis skipped it).
     if runaway.is_none() && last_analysed != k - 1 {
         let state = State::from_vec(&last.y);
-        let (flight, _) = analyzer.push_in_air(last.t, &state, &last.aux.loads, &last.aux.air);
-        last_flight = Some(flight);
+        match obs.as_deref_mut() {
+            Some(_) => {
+                let (flight, _) =
+                    analyzer.push_in_air(last.t, &state, &last.aux.loads, &last.aux.air);
+                last_flight = Some(flight);
+            }
+            None => {
+                analyzer.push_outcome(last.t, &state);
+            }
+        }
         last_analysed = k - 1;
     }
-    let final_flight = last_flight.expect("the driver observes the initial point");
-    if last_written != last_analysed {
-        obs.sample(&final_flight);
-    }
-    obs.progress(final_flight.t, ic.t_end);
+    let t_final = match (&last_flight, obs) {
+        (Some(f), Some(obs)) => {
+            if last_written != last_analysed {
+                obs.sample(f);
+            }
+            obs.progress(f.t, ic.t_end);
+            f.t
+        }
+        _ => analyzer.last_time().unwrap_or(last.t),
+    };
     let hint = divergence_hint(ic.method);
     let diverged = match (&runaway, end) {
         (Some((t, why)), _) => Some(format!("{why} at t = {t:.4} ({hint})")),
@@ -335,32 +426,21 @@ fn fly(
         )),
         _ => None,
     };
-    let is_diverged = diverged.is_some();
-    let summary = analyzer.finish(final_flight.t, diverged);
     // After a blow-up, the last state kept is the last one analysed.
-    let final_state = if runaway.is_some() {
-        final_flight.state
-    } else {
-        State::from_vec(&last.y)
+    let final_state = match (&runaway, &last_flight) {
+        (Some(_), Some(f)) => f.state,
+        (Some(_), None) => prev.map_or_else(|| State::from_vec(&last.y), |p| p.1),
+        (None, _) => State::from_vec(&last.y),
     };
-    let mut span = Vec::with_capacity(seed.aero.strips.n);
-    let r = final_state.rotation();
-    let u_body = r.transpose() * final_state.u_lab;
-    let down_body = r.transpose() * nalgebra::Vector3::z();
-    let (_, inflow) =
-        seed.aero
-            .loads_detailed(&u_body, &final_state.omega_body, &down_body, &mut span);
-    debug_assert!(summary.outcome != Outcome::Diverged || is_diverged);
-    RunResult {
-        summary,
+    Flown {
+        analyzer,
+        last_flight,
         final_state,
-        final_flight,
-        span,
-        inflow,
+        t_final,
+        diverged,
         landing,
         stats,
-        method: ic.method,
-        wall_s: clock.elapsed().as_secs_f64(),
+        clock,
     }
 }
 

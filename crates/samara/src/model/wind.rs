@@ -164,6 +164,31 @@ pub struct Wind {
     pub turbulence: Option<Turbulence>,
 }
 
+/// One height `z` of the log profile, with `1/(z − d)` and
+/// `ln s = ln((z − d)/z_0)` ([`Wind::anchor`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LogAnchor {
+    z: f64,
+    inv_above: f64,
+    ln_s: f64,
+}
+
+/// `ln(1 + x)` for `|x| ≤ 1/128` from its Taylor series to `x⁸`
+/// (alternating terms `(−1)^{k+1} x^k/k`), summed by Estrin's scheme: the
+/// remainder is below `x⁹/9 < 2e-20`.
+#[inline]
+fn ln_1p_series(x: f64) -> f64 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let a = x.mul_add(-1.0 / 2.0, 1.0);
+    let b = x.mul_add(-1.0 / 4.0, 1.0 / 3.0);
+    let c = x.mul_add(-1.0 / 6.0, 1.0 / 5.0);
+    let d = x.mul_add(-1.0 / 8.0, 1.0 / 7.0);
+    let ab = b.mul_add(x2, a);
+    let cd = d.mul_add(x2, c);
+    x * cd.mul_add(x4, ab)
+}
+
 impl Wind {
     /// The air of a (validated) case, its canopy height given in metres
     /// or in chords.
@@ -258,6 +283,49 @@ impl Wind {
         } else {
             0.0
         }
+    }
+
+    /// The log profile's logarithm at the height `z`, kept so that heights
+    /// near it take theirs from a series ([`Wind::speed_near`]); none for a
+    /// profile without a logarithm there.
+    pub fn anchor(&self, z: f64) -> Option<LogAnchor> {
+        let log = match self.model {
+            WindModel::Log => true,
+            WindModel::Canopy => self.canopy.is_none_or(|c| z >= c.h),
+            _ => false,
+        };
+        let above = z - self.d;
+        let s = above / self.z0;
+        (log && s > 1.0 && s.is_finite()).then(|| LogAnchor {
+            z,
+            inv_above: 1.0 / above,
+            ln_s: s.ln(),
+        })
+    }
+
+    /// [`Wind::speed_at`], the logarithm of the log profile taken from the
+    /// anchor's when the height is within a 128th of its `z − d`:
+    /// `ln s = ln s_a + ln(1 + x)`, `x = (z − z_a)/(z_a − d)`, the second
+    /// term from its series to `x⁸`, whose remainder (below `2e-20`) is far
+    /// under the rounding of `ln s` itself. A step's evaluations stay
+    /// within a 128th of its start above about 90 c (a seed falls less
+    /// than a chord a step), so they take no logarithm of their own there;
+    /// the speed equals [`Wind::speed_at`]'s to rounding (tested).
+    #[inline]
+    pub fn speed_near(&self, z: f64, anchor: Option<&LogAnchor>) -> f64 {
+        let Some(a) = anchor else {
+            return self.speed_at(z);
+        };
+        let above = match (self.model, self.canopy) {
+            (WindModel::Log, _) | (WindModel::Canopy, None) => true,
+            (WindModel::Canopy, Some(c)) => z >= c.h,
+            _ => false,
+        };
+        let x = (z - a.z) * a.inv_above;
+        if !above || x.abs() > 1.0 / 128.0 || z - self.d <= self.z0 {
+            return self.speed_at(z);
+        }
+        self.u_star / KARMAN * (a.ln_s + ln_1p_series(x))
     }
 
     /// Mean wind speed at the height `z` above the ground.
@@ -465,6 +533,50 @@ pub fn random_attitude(seed: u64, stream: u64) -> [f64; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_series_logarithm_is_the_logarithm_to_rounding() {
+        let mut c = WindConfig {
+            model: WindModel::Log,
+            u_star: 0.55,
+            ..Default::default()
+        };
+        for (model, canopy) in [(WindModel::Log, None), (WindModel::Canopy, Some(20.0))] {
+            c.model = model;
+            c.canopy_height = canopy;
+            let w = Wind::from_config(&c);
+            let mut worst = 0.0f64;
+            let mut series = 0;
+            for i in 0..4000 {
+                let za = 0.05 + 600.0 * (i as f64 / 4000.0).powi(2);
+                let a = w.anchor(za);
+                for dz in [-1.3, -0.7, -0.2, -1e-6, 0.0, 1e-9, 0.3, 0.9] {
+                    let z = za + dz;
+                    let (exact, near) = (w.speed_at(z), w.speed_near(z, a.as_ref()));
+                    if let Some(a) = &a {
+                        series += usize::from((z - a.z).abs() * a.inv_above <= 1.0 / 128.0);
+                    }
+                    worst = worst.max((near - exact).abs() / exact.abs().max(1e-300));
+                    if exact == 0.0 {
+                        assert_eq!(near, 0.0, "z = {z}");
+                    }
+                }
+            }
+            // Both are within an ulp or two of the true value.
+            assert!(worst < 1e-15, "{model:?}: {worst:e}");
+            assert!(
+                series > 20_000,
+                "{model:?}: the series was taken {series} times"
+            );
+        }
+        // Without an anchor, the profile's own logarithm, bit for bit.
+        let w = Wind::from_config(&c);
+        assert_eq!(w.speed_near(123.4, None), w.speed_at(123.4));
+        assert_eq!(ln_1p_series(0.0), 0.0);
+        let x = 1.0 / 128.0;
+        assert!((ln_1p_series(x) - x.ln_1p()).abs() < 1e-18);
+        assert!((ln_1p_series(-x) - (-x).ln_1p()).abs() < 1e-18);
+    }
 
     #[test]
     fn profiles_have_their_closed_forms() {

@@ -245,8 +245,53 @@ impl<'a> Analyzer<'a> {
             k[CF + i] = f.cf.map_or(nan, |v| v[i]);
             k[CM + i] = f.cm.map_or(nan, |v| v[i]);
         }
+        let stop = self.keep(k);
+        (f, stop)
+    }
+
+    /// Takes one sample of a flight of which only the outcome is kept
+    /// (an ensemble's): the quantities the outcome is judged on (MODEL
+    /// §7.3: `ψ`, `β`, `w_d`, `Ω`, `λ`), each computed as
+    /// [`Flight::compute`] computes it, so the outcome is the same bit for
+    /// bit; the others (pitch, `R_g`, coefficients, `|ω|`) are not
+    /// computed, and [`Analyzer::finish`] gives only [`Outcome`] and
+    /// reason a meaning ([`Analyzer::outcome`]). Returns whether the run
+    /// should stop early.
+    pub fn push_outcome(&mut self, t: f64, state: &State) -> bool {
+        let r = state.rotation();
+        let wing = self.seed.geometry.rotor.reading_axes().map(|a| r * a);
+        let j_b = match &wing {
+            Some(m) => m.column(1).into_owned(),
+            None => r.column(1).into_owned(),
+        };
+        let w_d = state.u_lab.z;
+        let omega = -(r * state.omega_body).z;
+        let nan = f64::NAN;
+        let mut k: Kept = [nan; NK];
+        k[T] = t;
+        k[PSI] = self.psi.update((-j_b.y).atan2(j_b.x));
+        k[WD] = w_d;
+        k[OM] = omega;
+        k[BETA] = (-j_b.z).clamp(-1.0, 1.0).asin();
+        if w_d.abs() > 1e-9 {
+            k[LAMBDA] = self.seed.tip_radius * omega / w_d;
+        }
+        self.keep(k)
+    }
+
+    /// The outcome of a run analysed by [`Analyzer::push_outcome`], and why.
+    pub fn outcome(&self, t_final: f64, diverged: Option<String>) -> (Outcome, Option<String>) {
+        let s = self.finish(t_final, diverged);
+        (s.outcome, s.reason)
+    }
+
+    /// Keeps one sample and judges whether to stop.
+    fn keep(&mut self, k: Kept) -> bool {
+        let t = k[T];
+        let f_psi = k[PSI];
+        let f_beta = k[BETA];
         if self.psi0.is_none() {
-            self.psi0 = Some(f.psi);
+            self.psi0 = Some(f_psi);
             self.t0 = t;
         }
         self.buf.push_back(k);
@@ -257,13 +302,13 @@ impl<'a> Analyzer<'a> {
                 .max(2 * self.cfg.average_revolutions.max(1))
                 + 1) as f64;
         while self.buf.len() > 2
-            && ((f.psi - self.buf[1][PSI]).abs() >= keep || self.buf.len() > MAX_KEPT)
+            && ((f_psi - self.buf[1][PSI]).abs() >= keep || self.buf.len() > MAX_KEPT)
         {
             self.buf.pop_front();
         }
         let mut stop = false;
         if self.cfg.stop_when_tumbling {
-            if f.beta.abs().to_degrees() > self.cfg.beta_max_deg {
+            if f_beta.abs().to_degrees() > self.cfg.beta_max_deg {
                 let since = *self.tumble_since.get_or_insert(t);
                 if t - since >= self.cfg.tumble_time {
                     self.stop = Some(format!(
@@ -276,7 +321,7 @@ impl<'a> Analyzer<'a> {
                 self.tumble_since = None;
             }
         }
-        let revs = ((f.psi - self.psi0.unwrap_or(f.psi)) / TAU).floor() as i64;
+        let revs = ((f_psi - self.psi0.unwrap_or(f_psi)) / TAU).floor() as i64;
         if revs > self.revs_seen {
             self.revs_seen = revs;
             if self.cfg.stop_when_steady && !stop {
@@ -290,7 +335,12 @@ impl<'a> Analyzer<'a> {
                 }
             }
         }
-        (f, stop)
+        stop
+    }
+
+    /// The time of the last sample taken.
+    pub fn last_time(&self) -> Option<f64> {
+        self.buf.back().map(|k| k[T])
     }
 
     /// Number of samples currently retained (bounded, independent of the

@@ -232,12 +232,12 @@ impl Disperse {
             None => {
                 let seed = seed_of(&cfg)?;
                 let mut r = simulate_landing(&seed, &cfg, 0, self.stride)?;
-                if r.summary.outcome == Outcome::Diverged && !self.reference.is_empty() {
+                if r.outcome == Outcome::Diverged && !self.reference.is_empty() {
                     let cfg = cfg.with_overrides(&self.reference)?;
                     let seed = Seed::from_config(&cfg)?;
                     r = simulate_landing(&seed, &cfg, 0, 1)?;
                 }
-                let o = match r.summary.outcome {
+                let o = match r.outcome {
                     Outcome::Autorotating => "autorotating",
                     Outcome::NotAutorotating => "not_autorotating",
                     Outcome::Diverged => "diverged",
