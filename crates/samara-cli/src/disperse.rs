@@ -36,11 +36,12 @@ pub struct DisperseArgs {
     #[arg(long)]
     pub seed: Option<u64>,
     /// `fast` (default): RK4 at dt = 0.25 (at least 7 steps a revolution
-    /// of the steady spin) on 8 strips of the Gauss rule, wherever the
-    /// case keeps the default integrator and strips (a measured seed keeps
-    /// its strips), measured to land within 0.028 % (median) of
+    /// of the steady spin; after 16 revolutions up to 0.3, at least 6) on
+    /// 8 strips of the Gauss rule, wherever the case keeps the default
+    /// integrator and strips (a measured seed keeps its strips), measured
+    /// to land within 0.049 % (median) of
     /// `reference`, the case's own integrator and strips (by default AB4
-    /// at dt = 0.01 on 100 midpoint strips), at about a sixteenth of the
+    /// at dt = 0.01 on 100 midpoint strips), at about a twentieth of the
     /// cost (README, "Accuracy and large ensembles").
     #[arg(long, default_value = "fast", value_name = "fast|reference")]
     pub accuracy: String,

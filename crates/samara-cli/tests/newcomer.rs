@@ -353,7 +353,7 @@ fn a_seed_lighter_than_the_fluid_is_refused_and_a_dense_fluid_named() {
 
 /// Issue 40, item 6: smaller mismatches. `samara config` takes `--json`
 /// and `--quiet` as every command does (its JSON is the TOML it prints);
-/// `disperse --help` quotes the README's "sixteenth"; `--preset` says a
+/// `disperse --help` quotes the README's "twentieth"; `--preset` says a
 /// measured seed starts from thesis-geometry, and `samara seed` honours
 /// the preset it is given, refusing `thesis` (whose tabulated moments are
 /// the thesis seed's, which made Sycamore A's γ −6.75°) and a `--config`
@@ -367,10 +367,10 @@ fn config_takes_json_and_help_texts_and_seed_presets_say_what_is_done() {
     let t: toml::Table = toml_text.parse().unwrap();
     assert_eq!(v, serde_json::to_value(&t).unwrap());
     let (_, help, _) = samara(&["disperse", "--help"]);
-    assert!(help.contains("a sixteenth of the"), "{help}");
+    assert!(help.contains("a twentieth of the"), "{help}");
     let readme =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")).unwrap();
-    assert!(readme.contains("at a sixteenth of the cost"));
+    assert!(readme.contains("about a twentieth of the cost"));
     let (_, help, _) = samara(&["seed", "--help"]);
     assert!(
         help.contains("thesis-geometry for a measured seed"),

@@ -190,6 +190,10 @@ fn bad_configuration_exits_2_naming_the_key() {
         ("aero.camber=nan", "aero.camber"),
         ("aero.drag_scale=0", "aero.drag_scale"),
         ("aero.alpha_shift_deg=45", "aero.alpha_shift_deg"),
+        // The late step is RK4's (the default method is AB4).
+        ("integrator.late_dt=0.05", "integrator.late_dt"),
+        ("integrator.late_dt=-1", "integrator.late_dt"),
+        ("integrator.late_from=nan", "integrator.late_from"),
     ] {
         let (code, _, err) = samara(&["run", "--out", o, "--no-plots", "--set", set]);
         assert_eq!(code, 2, "{set}: {err}");

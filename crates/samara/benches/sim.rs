@@ -230,7 +230,11 @@ fn gusts(c: &mut Criterion) {
 fn log_wind(c: &mut Criterion) {
     use samara::model::wind::Wind;
     let cfg = Config::default()
-        .with_overrides(&["release.height=500", "wind.model=\"log\"", "wind.u_star=0.55"])
+        .with_overrides(&[
+            "release.height=500",
+            "wind.model=\"log\"",
+            "wind.u_star=0.55",
+        ])
         .unwrap();
     let w = Wind::of(&cfg);
     let heights: Vec<f64> = (0..1000).map(|k| 500.0 - 0.45 * k as f64).collect();

@@ -627,7 +627,8 @@ fn the_fast_accuracy_keeps_a_measured_seeds_strips() {
     use samara::studies::disperse::Accuracy;
     let base = samara::model::library::SEEDS[0].config().unwrap();
     let (flown, sets) = Accuracy::Fast.apply(&base).unwrap();
-    assert_eq!(sets.len(), 2, "{sets:?}");
+    // The method, the step, and the late step with when it takes over.
+    assert_eq!(sets.len(), 4, "{sets:?}");
     assert_eq!(flown.aero.strips, 100);
     assert_eq!(flown.integrator.method, samara::config::MethodKind::Rk4);
     // The step: at most a quarter time unit, and at least 7 a revolution
@@ -640,7 +641,11 @@ fn the_fast_accuracy_keeps_a_measured_seeds_strips() {
         dt <= 0.25 && period / dt >= 7.0 - 1e-9,
         "dt {dt}, period {period}"
     );
+    // The late step: at most 0.3 and at least 6 a revolution, after 16.
+    let (late, from) = (flown.integrator.late_dt, flown.integrator.late_from);
+    assert!(late <= 0.3 && period / late >= 6.0, "late {late}, period {period}");
+    assert!(late > dt && from >= 16.0 * period, "from {from}, period {period}");
     let (flown, sets) = Accuracy::Fast.apply(&samara::Config::default()).unwrap();
-    assert_eq!(sets.len(), 4);
+    assert_eq!(sets.len(), 6);
     assert_eq!((flown.aero.strips, flown.integrator.dt), (8, 0.25));
 }

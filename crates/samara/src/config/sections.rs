@@ -317,6 +317,12 @@ pub struct IntegratorConfig {
     /// grid is refused before anything runs (it is almost always a `dt`
     /// typo). Default 100 000 000 (about two minutes of work).
     pub max_steps: u64,
+    /// RK4's step from the time `late_from` on, once the seed's spin has
+    /// settled [sqrt(c/g)]; 0 (default): `dt` throughout. The fast
+    /// accuracy of `samara disperse` sets it (MODEL §12.5).
+    pub late_dt: f64,
+    /// When `late_dt` takes over [sqrt(c/g)]. Default 0.
+    pub late_from: f64,
 }
 
 impl Default for IntegratorConfig {
@@ -329,6 +335,8 @@ impl Default for IntegratorConfig {
             atol: 1e-10,
             output_every: 1,
             max_steps: 100_000_000,
+            late_dt: 0.0,
+            late_from: 0.0,
         }
     }
 }

@@ -107,6 +107,26 @@ impl IntegratorConfig {
                 ),
             ));
         }
+        non_negative("integrator.late_dt", self.late_dt)?;
+        non_negative("integrator.late_from", self.late_from)?;
+        if self.late_dt > 0.0 && self.method != MethodKind::Rk4 {
+            return Err(Error::invalid(
+                "integrator.late_dt",
+                self.late_dt,
+                format!(
+                    "is a step of rk4 (integrator.method = \"{}\" keeps equal steps or chooses its own); \
+                     set integrator.method = \"rk4\", or integrator.late_dt = 0",
+                    self.method.name()
+                ),
+            ));
+        }
+        if self.late_dt > self.t_end {
+            return Err(Error::invalid(
+                "integrator.late_dt",
+                self.late_dt,
+                format!("must not exceed integrator.t_end = {}", self.t_end),
+            ));
+        }
         let steps = self.grid_steps();
         if steps > self.max_steps as f64 {
             return Err(Error::invalid(

@@ -584,16 +584,54 @@ pub fn run<const N: usize, S: OdeSystem<N>>(
     dt: f64,
     t_end: f64,
     tol: Tolerances,
+    observe: impl FnMut(&Point<N, S::Aux>) -> Control,
+) -> (End, Point<N, S::Aux>, StepStats) {
+    run_late(sys, method, t0, y0, dt, None, t_end, tol, observe)
+}
+
+/// When a run's step grows, and to what: from the first grid point at or
+/// past `from`, steps of `dt` (RK4 alone, whose steps need not be equal;
+/// `integrator.late_dt`, MODEL §12.5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateStep {
+    /// The time it takes over.
+    pub from: f64,
+    /// The step.
+    pub dt: f64,
+}
+
+/// [`run`] whose grid, with `late`, continues from the first point at or
+/// past `late.from` in steps of `late.dt`: `t_k = t0 + k dt` up to there,
+/// then `t_K + m late.dt` (the last point at or just past `t_end`).
+#[allow(clippy::too_many_arguments)]
+pub fn run_late<const N: usize, S: OdeSystem<N>>(
+    sys: &mut S,
+    method: MethodKind,
+    t0: f64,
+    y0: SVector<f64, N>,
+    dt: f64,
+    late: Option<LateStep>,
+    t_end: f64,
+    tol: Tolerances,
     mut observe: impl FnMut(&Point<N, S::Aux>) -> Control,
 ) -> (End, Point<N, S::Aux>, StepStats) {
     let mut integ = make(method, sys, t0, y0, tol);
-    let n = grid_steps(t0, t_end, dt);
+    let late = late.filter(|l| l.dt > 0.0 && l.from < t_end && method == MethodKind::Rk4);
+    let n = match late {
+        Some(l) => grid_steps(t0, l.from.max(t0), dt),
+        None => grid_steps(t0, t_end, dt),
+    };
     let mut last = *integ.current();
     if observe(&last) == Control::Stop {
         return (End::Stopped, last, integ.stats());
     }
-    for k in 1..=n {
-        let t = t0 + k as f64 * dt;
+    let grid = (1..=n).map(|k| t0 + k as f64 * dt);
+    let t_k = if n == 0 { t0 } else { t0 + n as f64 * dt };
+    let later = late.into_iter().flat_map(|l| {
+        let m = grid_steps(t_k, t_end, l.dt);
+        (1..=m).map(move |j| t_k + j as f64 * l.dt)
+    });
+    for t in grid.chain(later) {
         match integ.advance(sys, t) {
             Ok(p) => {
                 last = p;
@@ -643,6 +681,88 @@ mod tests {
             |_| Control::Continue,
         );
         (p.y - Vector2::new(5f64.cos(), -5f64.sin())).norm()
+    }
+
+    /// A run whose step grows at `t = 2` is the run to 2 at the first step
+    /// continued from its end point at the second, bit for bit (a second
+    /// method: two plain runs, here); its error lies between those of
+    /// the two steps throughout.
+    #[test]
+    fn a_late_step_continues_the_grid_from_where_it_takes_over() {
+        let tol = Tolerances {
+            rtol: 1e-12,
+            atol: 1e-14,
+        };
+        let late = LateStep {
+            from: 2.0,
+            dt: 0.02,
+        };
+        let mut seen = Vec::new();
+        let (_, p, stats) = run_late(
+            &mut Osc,
+            MethodKind::Rk4,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            0.01,
+            Some(late),
+            5.0,
+            tol,
+            |q| {
+                seen.push(q.t);
+                Control::Continue
+            },
+        );
+        let (_, mid, _) = run(
+            &mut Osc,
+            MethodKind::Rk4,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            0.01,
+            2.0,
+            tol,
+            |_| Control::Continue,
+        );
+        let (_, two, _) = run(
+            &mut Osc,
+            MethodKind::Rk4,
+            mid.t,
+            mid.y,
+            0.02,
+            5.0,
+            tol,
+            |_| Control::Continue,
+        );
+        assert_eq!(p.y, two.y);
+        assert_eq!(p.t, two.t);
+        assert_eq!(stats.steps, 200 + 150);
+        assert_eq!(seen.len(), 1 + 350);
+        assert!((seen[200] - 2.0).abs() < 1e-12 && (seen[201] - 2.02).abs() < 1e-12);
+        let exact = Vector2::new(5f64.cos(), -5f64.sin());
+        let e = (p.y - exact).norm();
+        assert!(err_at(MethodKind::Rk4, 0.01) < e && e < err_at(MethodKind::Rk4, 0.02));
+        // Ignored where it cannot apply: a multistep method keeps its step.
+        let (_, ab, _) = run_late(
+            &mut Osc,
+            MethodKind::Ab4,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            0.01,
+            Some(late),
+            5.0,
+            tol,
+            |_| Control::Continue,
+        );
+        let (_, ab_plain, _) = run(
+            &mut Osc,
+            MethodKind::Ab4,
+            0.0,
+            Vector2::new(1.0, 0.0),
+            0.01,
+            5.0,
+            tol,
+            |_| Control::Continue,
+        );
+        assert_eq!(ab.y, ab_plain.y);
     }
 
     #[test]

@@ -333,12 +333,17 @@ fn fly_with<'a>(
         rtol: ic.rtol,
         atol: ic.atol,
     };
-    let (end, last, stats) = integrate::run(
+    let late = (ic.late_dt > 0.0).then_some(integrate::LateStep {
+        from: ic.late_from,
+        dt: ic.late_dt,
+    });
+    let (end, last, stats) = integrate::run_late(
         &mut sys,
         ic.method,
         0.0,
         state0.to_vec(),
         ic.dt,
+        late,
         ic.t_end,
         tol,
         |p| {

@@ -28,12 +28,45 @@ pub enum Accuracy {
 /// stable at steps where AB4 is not (AB4 diverges beyond `dt = 0.04` on
 /// the thesis seed), and four right-hand sides a quarter of a time unit
 /// apart cost less than AB4's twenty-five.
+///
+/// Once the seed has spun [`FAST_LATE_AFTER_REVOLUTIONS`] revolutions of
+/// its steady spin, the step grows to [`fast_late_step`] (at most 0.3, at
+/// least 6 steps a revolution): the flights' outcomes are settled in the
+/// first revolutions after the release, where 0.3 throughout changes 16
+/// in 10⁴ of them and 0.3 after the first 16 revolutions one
+/// (`docs/PERFORMANCE.md`). A seed with no steady autorotation keeps `dt`.
 pub const FAST_SETTINGS: &[(&str, &str)] = &[
     ("integrator.method", "\"rk4\""),
     ("integrator.dt", "0.25"),
+    ("integrator.late_dt", "0.3"),
+    ("integrator.late_from", "28.8"),
     ("aero.strip_rule", "\"gauss\""),
     ("aero.strips", "8"),
 ];
+
+/// Largest step of the fast accuracy once the spin has settled.
+pub const FAST_LATE_MAX_STEP: f64 = 0.3;
+
+/// Fewest late steps a revolution of the steady spin.
+pub const FAST_LATE_STEPS_PER_REVOLUTION: f64 = 6.0;
+
+/// Revolutions of the steady spin after which the fast step grows.
+pub const FAST_LATE_AFTER_REVOLUTIONS: f64 = 16.0;
+
+/// The fast accuracy's late step and when it takes over, for a case
+/// spinning at `omega` in its steady autorotation (the step rounded down
+/// to a thousandth, the time up to a tenth); none without one.
+pub fn fast_late_step(omega: Option<f64>) -> Option<(f64, f64)> {
+    let w = omega.filter(|w| w.is_finite() && *w > 0.0)?;
+    let period = std::f64::consts::TAU / w;
+    // Rounded to be read: the step down to a thousandth, the time up to a
+    // tenth.
+    let dt = FAST_LATE_MAX_STEP.min(period / FAST_LATE_STEPS_PER_REVOLUTION);
+    Some((
+        (dt * 1000.0).floor() / 1000.0,
+        (FAST_LATE_AFTER_REVOLUTIONS * period * 10.0).ceil() / 10.0,
+    ))
+}
 
 /// What the fast accuracy gives where seeds tumble (no steady
 /// autorotation), measured flight by flight against the reference: the
@@ -81,20 +114,21 @@ pub fn steady_spin(cfg: &Config) -> Option<f64> {
 }
 
 /// The fast ensemble's measured agreement with the reference, flight by
-/// flight on the same draws (`docs/PERFORMANCE.md`: 10 000 flights from
-/// 500 c in a log wind, `u* = 0.55`, with Ornstein–Uhlenbeck gusts): the
+/// flight on the same draws (`docs/PERFORMANCE.md`: twice 10 000 flights
+/// from 500 c in a log wind, `u* = 0.55`, with Ornstein–Uhlenbeck gusts,
+/// flights 0–9 999 and 10 000–19 999; the larger of the two of each): the
 /// median and 99th percentile of `|Δr|/r`, the share of flights with
-/// another outcome, and the largest change of the mean, 90th and 99th
-/// percentile distance.
+/// another outcome (7 of the 20 000), and the largest change of the mean,
+/// 90th and 99th percentile distance.
 pub const FAST_BUDGET: [f64; 4] = [
     FAST_BUDGET_MEDIAN,
     FAST_BUDGET_P99,
-    2e-4,
+    3.5e-4,
     FAST_BUDGET_KERNEL,
 ];
-const FAST_BUDGET_MEDIAN: f64 = 2.8e-4;
-const FAST_BUDGET_P99: f64 = 2.9e-3;
-const FAST_BUDGET_KERNEL: f64 = 4.7e-4;
+const FAST_BUDGET_MEDIAN: f64 = 4.9e-4;
+const FAST_BUDGET_P99: f64 = 3.3e-3;
+const FAST_BUDGET_KERNEL: f64 = 4.8e-4;
 
 impl Accuracy {
     /// `fast` or `reference`.
@@ -132,12 +166,17 @@ impl Accuracy {
             cfg.integrator.method == d.integrator.method && cfg.integrator.dt == d.integrator.dt;
         // The step from the case's spin; a case that keeps its own step
         // (or holds the fast settings already) is judged at that step.
-        let dt = if step {
-            fast_step(steady_spin(cfg))
+        let (dt, late) = if step {
+            let spin = steady_spin(cfg);
+            (fast_step(spin), fast_late_step(spin))
         } else {
-            cfg.integrator.dt
+            let i = &cfg.integrator;
+            (i.dt, (i.late_dt > 0.0).then_some((i.late_dt, i.late_from)))
         };
-        let dt = fmt_f64(dt);
+        let steps = FastSteps {
+            dt: fmt_f64(dt),
+            late: late.map(|(d, from)| (fmt_f64(d), fmt_f64(from))),
+        };
         // On a measured outline the Gauss rule is not yet better than 100
         // midpoint strips (the polygon's chord kinks at every vertex and
         // jumps at the nut's edge): such a seed keeps its strips.
@@ -153,14 +192,14 @@ impl Accuracy {
                     strips
                 }
             })
-            .map(|(k, v)| fast_value(k, v, &dt))
+            .filter_map(|(k, v)| steps.value(k, v))
             .collect();
         let flown = cfg.with_overrides(&sets)?;
         // A case that holds the fast settings already (an ensemble's own
         // record, planned again by `samara merge`) is flown at them too.
         let all: Vec<String> = FAST_SETTINGS
             .iter()
-            .map(|(k, v)| fast_value(k, v, &dt))
+            .filter_map(|(k, v)| steps.value(k, v))
             .collect();
         if sets.is_empty() && cfg.with_overrides(&all)? == *cfg {
             return Ok((flown, all));
@@ -169,12 +208,23 @@ impl Accuracy {
     }
 }
 
-/// `KEY=VALUE` of a fast setting, with the case's own step `dt`.
-fn fast_value(key: &str, value: &str, dt: &str) -> String {
-    if key == "integrator.dt" {
-        format!("{key}={dt}")
-    } else {
-        format!("{key}={value}")
+/// The steps the fast accuracy flies a case at, written as they are set.
+struct FastSteps {
+    dt: String,
+    /// The late step and when it takes over (none: `dt` throughout).
+    late: Option<(String, String)>,
+}
+
+impl FastSteps {
+    /// `KEY=VALUE` of a fast setting at these steps; none for the late
+    /// step of a case that keeps `dt` throughout.
+    fn value(&self, key: &str, value: &str) -> Option<String> {
+        Some(match key {
+            "integrator.dt" => format!("{key}={}", self.dt),
+            "integrator.late_dt" => format!("{key}={}", self.late.as_ref()?.0),
+            "integrator.late_from" => format!("{key}={}", self.late.as_ref()?.1),
+            _ => format!("{key}={value}"),
+        })
     }
 }
 
@@ -207,5 +257,27 @@ mod tests {
             (std::f64::consts::TAU / (w * dt) - 7.0).abs() < 1e-12,
             "{dt}"
         );
+    }
+
+    #[test]
+    fn the_late_step_keeps_six_steps_a_revolution_after_sixteen() {
+        assert_eq!(fast_late_step(None), None);
+        assert_eq!(fast_late_step(Some(0.0)), None);
+        assert_eq!(fast_late_step(Some(f64::INFINITY)), None);
+        for w in [0.5, 3.55, 10.0, 40.0] {
+            let (dt, from) = fast_late_step(Some(w)).unwrap();
+            let period = std::f64::consts::TAU / w;
+            assert!(dt <= FAST_LATE_MAX_STEP && period / dt >= 6.0, "{w}: {dt}");
+            assert!(
+                dt > FAST_LATE_MAX_STEP.min(period / 6.0) - 1e-3,
+                "{w}: {dt}"
+            );
+            assert!(
+                from >= 16.0 * period && from < 16.0 * period + 0.1,
+                "{w}: {from}"
+            );
+        }
+        // Near the thesis seed's spin (a revolution in 1.77).
+        assert_eq!(fast_late_step(Some(3.55)), Some((0.294, 28.4)));
     }
 }
