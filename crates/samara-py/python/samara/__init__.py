@@ -241,7 +241,8 @@ def disperse(
     Returns the landings (the columns of ``landings.csv``) as a DataFrame;
     ``attrs["summary"]`` holds ``dispersal.json`` (quantiles, fitted kernels).
     ``accuracy="fast"`` (default) flies RK4 at ``dt = 0.25`` (at least 7
-    steps a revolution of the steady spin) on 8 strips of the Gauss rule
+    steps a revolution of the steady spin; after 16 revolutions up to 0.3,
+    at least 6) on 8 strips of the Gauss rule
     wherever the case keeps the default integrator and strips (a measured
     seed keeps its strips);
     ``"reference"`` flies the case's own (``samara disperse --accuracy``).
