@@ -190,6 +190,10 @@ fn bad_configuration_exits_2_naming_the_key() {
         ("aero.camber=nan", "aero.camber"),
         ("aero.drag_scale=0", "aero.drag_scale"),
         ("aero.alpha_shift_deg=45", "aero.alpha_shift_deg"),
+        // Each term's coefficients, checked from its switch's declaration.
+        ("aero.nut_cd=-1", "aero.nut_cd"),
+        ("aero.rod_cd=-0.5", "aero.rod_cd"),
+        ("aero.spanwise_cf=-0.01", "aero.spanwise_cf"),
         // The late step is RK4's (the default method is AB4).
         ("integrator.late_dt=0.05", "integrator.late_dt"),
         ("integrator.late_dt=-1", "integrator.late_dt"),

@@ -643,8 +643,14 @@ fn the_fast_accuracy_keeps_a_measured_seeds_strips() {
     );
     // The late step: at most 0.3 and at least 6 a revolution, after 16.
     let (late, from) = (flown.integrator.late_dt, flown.integrator.late_from);
-    assert!(late <= 0.3 && period / late >= 6.0, "late {late}, period {period}");
-    assert!(late > dt && from >= 16.0 * period, "from {from}, period {period}");
+    assert!(
+        late <= 0.3 && period / late >= 6.0,
+        "late {late}, period {period}"
+    );
+    assert!(
+        late > dt && from >= 16.0 * period,
+        "from {from}, period {period}"
+    );
     let (flown, sets) = Accuracy::Fast.apply(&samara::Config::default()).unwrap();
     assert_eq!(sets.len(), 6);
     assert_eq!((flown.aero.strips, flown.integrator.dt), (8, 0.25));

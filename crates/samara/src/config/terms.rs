@@ -2,9 +2,12 @@
 //! key, the values that turn them on and off, and what they are called in
 //! variants and tables. The `samara-plus` preset, `samara study physics`,
 //! the variants of `samara validate` and the physics study's table all
-//! read this list, so a new term is added to them here. (Its physics is
-//! its own file in `model/terms/`, listed in `ADDED` there; its keys and
-//! their ranges are in `sections.rs` and `validate.rs`.)
+//! read this list, so a new term is added to them here, and so does the
+//! check of its coefficients, which must not be negative. (Its physics is
+//! its own file in `model/terms/`, listed in `ADDED` there; its keys are
+//! fields of `[aero]` in `sections.rs`.)
+
+use super::AeroConfig;
 
 /// One switchable term.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -19,7 +22,13 @@ pub struct TermSwitch {
     pub name: &'static str,
     /// Its column in the physics study's table, and the column's width.
     pub column: (&'static str, usize),
+    /// Its coefficients under `[aero]`, each with its key: none may be
+    /// negative ([`AeroConfig::validate`] checks every switch's).
+    pub coefficients: &'static [Coefficient],
 }
+
+/// A term's coefficient: its key, and how to read it from `[aero]`.
+pub type Coefficient = (&'static str, fn(&AeroConfig) -> f64);
 
 impl TermSwitch {
     /// The `--set` override that turns it on (`aero.nut_drag=true`).
@@ -48,6 +57,7 @@ pub const TERM_SWITCHES: [TermSwitch; 4] = [
         off: "false",
         name: "nut drag",
         column: ("nut", 4),
+        coefficients: &[("aero.nut_cd", |a| a.nut_cd)],
     },
     TermSwitch {
         key: "aero.rod_drag",
@@ -55,6 +65,7 @@ pub const TERM_SWITCHES: [TermSwitch; 4] = [
         off: "false",
         name: "rod drag",
         column: ("rod", 4),
+        coefficients: &[("aero.rod_cd", |a| a.rod_cd)],
     },
     TermSwitch {
         key: "aero.spanwise_friction",
@@ -62,6 +73,7 @@ pub const TERM_SWITCHES: [TermSwitch; 4] = [
         off: "false",
         name: "spanwise friction",
         column: ("fric", 4),
+        coefficients: &[("aero.spanwise_cf", |a| a.spanwise_cf)],
     },
     TermSwitch {
         key: "aero.inflow",
@@ -69,5 +81,6 @@ pub const TERM_SWITCHES: [TermSwitch; 4] = [
         off: "\"none\"",
         name: "inflow",
         column: ("inflow", 9),
+        coefficients: &[],
     },
 ];

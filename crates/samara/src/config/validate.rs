@@ -240,12 +240,8 @@ impl AeroConfig {
                 format!("must be in 1..={MAX_STRIPS}"),
             ));
         }
-        for (k, v) in [
-            ("aero.nut_cd", self.nut_cd),
-            ("aero.rod_cd", self.rod_cd),
-            ("aero.spanwise_cf", self.spanwise_cf),
-        ] {
-            non_negative(k, v)?;
+        for (k, v) in TERM_SWITCHES.iter().flat_map(|t| t.coefficients) {
+            non_negative(k, v(self))?;
         }
         if self.tip_loss && self.inflow != InflowKind::Momentum {
             return Err(Error::invalid(
