@@ -187,8 +187,8 @@ impl Air {
     /// before `t`. Thomson's model draws them for the height and the fall
     /// speed through the air at the step's start (MODEL §12.6).
     pub fn prepare(&mut self, t: f64, h: f64, z_lab: f64, u_z: f64) {
-        if self.ground.is_some() {
-            self.anchor = self.wind.anchor(self.ground.map_or(0.0, |g| g - z_lab));
+        if let Some(g) = self.ground {
+            self.anchor = self.wind.anchor(g - z_lab);
         }
         let (from, _) = self.cell(t);
         let (to, _) = self.cell(t + h.max(0.0));

@@ -244,7 +244,8 @@ struct Flown<'a> {
     /// The flight quantities of the last sample analysed (none when only
     /// the outcome is kept).
     last_flight: Option<Flight>,
-    /// The last state reached (finite).
+    /// The last state reached (finite when every sample was analysed in
+    /// full; only [`fly`] reads it).
     final_state: State,
     t_final: f64,
     diverged: Option<String>,
@@ -398,15 +399,11 @@ fn fly_with<'a>(
     // The last point is always analysed (a thinned analysis skipped it).
     if runaway.is_none() && last_analysed != k - 1 {
         let state = State::from_vec(&last.y);
-        match obs.as_deref_mut() {
-            Some(_) => {
-                let (flight, _) =
-                    analyzer.push_in_air(last.t, &state, &last.aux.loads, &last.aux.air);
-                last_flight = Some(flight);
-            }
-            None => {
-                analyzer.push_outcome(last.t, &state);
-            }
+        if obs.is_some() {
+            let (flight, _) = analyzer.push_in_air(last.t, &state, &last.aux.loads, &last.aux.air);
+            last_flight = Some(flight);
+        } else {
+            analyzer.push_outcome(last.t, &state);
         }
         last_analysed = k - 1;
     }
@@ -434,8 +431,7 @@ fn fly_with<'a>(
     // After a blow-up, the last state kept is the last one analysed.
     let final_state = match (&runaway, &last_flight) {
         (Some(_), Some(f)) => f.state,
-        (Some(_), None) => prev.map_or_else(|| State::from_vec(&last.y), |p| p.1),
-        (None, _) => State::from_vec(&last.y),
+        _ => State::from_vec(&last.y),
     };
     Flown {
         analyzer,

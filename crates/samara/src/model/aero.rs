@@ -239,11 +239,7 @@ impl Aero {
         down_b: &Vector3<f64>,
     ) -> Loads {
         if self.enabled && self.wings.is_none() && !self.terms.any() {
-            return if self.wing {
-                self.wing_loads(u_b, omega_b, None)
-            } else {
-                Loads::default()
-            };
+            return self.wing_pass(u_b, omega_b, None, &mut NoDetails);
         }
         self.evaluate(u_b, omega_b, down_b, &mut NoDetails).0
     }

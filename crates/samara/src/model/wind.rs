@@ -289,18 +289,24 @@ impl Wind {
     /// near it take theirs from a series ([`Wind::speed_near`]); none for a
     /// profile without a logarithm there.
     pub fn anchor(&self, z: f64) -> Option<LogAnchor> {
-        let log = match self.model {
-            WindModel::Log => true,
-            WindModel::Canopy => self.canopy.is_none_or(|c| z >= c.h),
-            _ => false,
-        };
         let above = z - self.d;
         let s = above / self.z0;
-        (log && s > 1.0 && s.is_finite()).then(|| LogAnchor {
+        (self.is_log_at(z) && s > 1.0 && s.is_finite()).then(|| LogAnchor {
             z,
             inv_above: 1.0 / above,
             ln_s: s.ln(),
         })
+    }
+
+    /// Whether the mean wind at `z` is the log profile (the `"log"` model,
+    /// or above a canopy).
+    #[inline]
+    fn is_log_at(&self, z: f64) -> bool {
+        match self.model {
+            WindModel::Log => true,
+            WindModel::Canopy => self.canopy.is_none_or(|c| z >= c.h),
+            _ => false,
+        }
     }
 
     /// [`Wind::speed_at`], the logarithm of the log profile taken from the
@@ -316,13 +322,8 @@ impl Wind {
         let Some(a) = anchor else {
             return self.speed_at(z);
         };
-        let above = match (self.model, self.canopy) {
-            (WindModel::Log, _) | (WindModel::Canopy, None) => true,
-            (WindModel::Canopy, Some(c)) => z >= c.h,
-            _ => false,
-        };
         let x = (z - a.z) * a.inv_above;
-        if !above || x.abs() > 1.0 / 128.0 || z - self.d <= self.z0 {
+        if x.abs() > 1.0 / 128.0 || z - self.d <= self.z0 || !self.is_log_at(z) {
             return self.speed_at(z);
         }
         self.u_star / KARMAN * (a.ln_s + ln_1p_series(x))

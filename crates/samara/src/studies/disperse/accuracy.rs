@@ -39,7 +39,8 @@ pub const FAST_SETTINGS: &[(&str, &str)] = &[
     ("integrator.method", "\"rk4\""),
     ("integrator.dt", "0.25"),
     ("integrator.late_dt", "0.3"),
-    ("integrator.late_from", "28.8"),
+    // Written here as for the thesis seed; set from the case's own spin.
+    ("integrator.late_from", "28.4"),
     ("aero.strip_rule", "\"gauss\""),
     ("aero.strips", "8"),
 ];
@@ -59,8 +60,6 @@ pub const FAST_LATE_AFTER_REVOLUTIONS: f64 = 16.0;
 pub fn fast_late_step(omega: Option<f64>) -> Option<(f64, f64)> {
     let w = omega.filter(|w| w.is_finite() && *w > 0.0)?;
     let period = std::f64::consts::TAU / w;
-    // Rounded to be read: the step down to a thousandth, the time up to a
-    // tenth.
     let dt = FAST_LATE_MAX_STEP.min(period / FAST_LATE_STEPS_PER_REVOLUTION);
     Some((
         (dt * 1000.0).floor() / 1000.0,
