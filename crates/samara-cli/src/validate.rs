@@ -131,7 +131,7 @@ pub fn validate(args: &ValidateArgs) -> anyhow::Result<()> {
             c.morphology,
             plain(m.and_then(|m| m.w_m_s)),
             plain(m.and_then(|m| m.descent_factor)),
-            m.map_or("nothing observed", |m| m.source)
+            m.map_or("nothing observed", |m| &m.source)
         );
         println!(
             "  {:<22} {:<17} {:>6} {:>7} {:>6} {:>6} {:>6} {:>7}  equilibrium",
@@ -176,11 +176,9 @@ pub fn validate(args: &ValidateArgs) -> anyhow::Result<()> {
                 .join(", "),
             d.name
         );
-        print!("{}", crate::cases::table(d.columns, &d.cases));
-        print!(
-            "{}",
-            crate::cases::optima_line(d.columns[d.along], &d.optima)
-        );
+        let columns: Vec<&str> = d.columns.iter().map(|c| c.as_ref()).collect();
+        print!("{}", crate::cases::table(&columns, &d.cases));
+        print!("{}", crate::cases::optima_line(columns[d.along], &d.optima));
     }
     match html {
         Some(h) => println!("output: {} ({})", dir.display(), h.display()),

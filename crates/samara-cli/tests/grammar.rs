@@ -4,23 +4,37 @@
 mod common;
 use common::samara;
 
-/// Every subcommand that runs or reads a computation (not `config`, which
-/// prints TOML, nor `help`).
-const COMMANDS: &[&str] = &[
-    "run", "sweep", "study", "steady", "continue", "orbit", "frontier", "regime", "disperse",
-    "merge", "optimize", "fit", "validate", "view", "plot", "seed", "inertia",
-];
+/// Every subcommand the CLI lists in its help (all but `config`, which
+/// prints TOML, and `help`): a new command is checked without being
+/// listed here.
+fn commands() -> Vec<String> {
+    let (code, top, err) = samara(&["--help"]);
+    assert_eq!(code, 0, "{err}");
+    let list = top
+        .split_once("Commands:")
+        .map(|(_, rest)| rest.split("\n\n").next().unwrap_or(""))
+        .unwrap_or_else(|| panic!("no command list in\n{top}"));
+    let names: Vec<String> = list
+        .lines()
+        .filter(|l| l.starts_with("  ") && !l.starts_with("   "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|c| !["config", "help"].contains(c))
+        .map(String::from)
+        .collect();
+    // The commands of the issue that asked for this grammar are among them.
+    for c in [
+        "run", "sweep", "study", "steady", "continue", "orbit", "frontier", "regime", "disperse",
+        "merge", "optimize", "fit", "validate", "view", "plot", "seed", "inertia", "predict",
+    ] {
+        assert!(names.iter().any(|n| n == c), "{c} is not listed in\n{top}");
+    }
+    names
+}
 
 #[test]
 fn every_command_takes_quiet_and_json() {
-    // The list above is the CLI's: a new subcommand must be added to it.
-    let (_, top, _) = samara(&["--help"]);
-    for c in COMMANDS {
-        assert!(
-            top.contains(&format!("  {c} ")),
-            "{c} is not a command:\n{top}"
-        );
-        let (code, out, err) = samara(&[c, "--help"]);
+    for c in commands() {
+        let (code, out, err) = samara(&[&c, "--help"]);
         assert_eq!(code, 0, "{c}: {err}");
         for flag in ["--quiet", "--json"] {
             assert!(out.contains(flag), "samara {c} has no {flag}:\n{out}");

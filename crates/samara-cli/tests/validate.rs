@@ -144,6 +144,11 @@ fn validate_sets_the_variants_beside_the_measured_table() {
     assert!((d["median_errors"][0].as_f64().unwrap() - median).abs() < 1e-15);
     let table = std::fs::read_to_string(out.join("dataset-rabault2019.csv")).unwrap();
     assert_eq!(table.lines().count(), 1 + 28);
+    // The figures and the report read the file into the types that wrote
+    // it (issue 41: its fields are named once): read back and written
+    // again, it is the same document, missing numbers (NaN, null) and all.
+    let typed = samara::studies::validation::read(&out).unwrap();
+    assert_eq!(serde_json::to_value(&typed).unwrap(), v);
 }
 
 #[test]

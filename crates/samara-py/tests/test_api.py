@@ -82,6 +82,20 @@ def test_bad_keys_and_values_raise_config_error_naming_them():
     assert cfg.get("geometry.rod.dx") == 0.1
 
 
+def test_the_terms_declared_in_their_own_files_reach_python():
+    # The optional terms register their switches from their own files
+    # (issue 41); the extension module must carry every one of them.
+    plus = samara.Config("samara-plus")
+    for key in ["aero.nut_drag", "aero.rod_drag", "aero.spanwise_friction"]:
+        assert plus.get(key) is True, key
+        assert samara.Config().get(key) is False, key
+    assert samara.Config().get("aero.nut_cd") == 0.5
+    with pytest.raises(samara.ConfigError, match=r"^aero\.nut_cd = -1"):
+        samara.Config().set("aero.nut_cd", -1.0)
+    with pytest.raises(samara.ConfigError, match=r"^aero\.nut_dreg: unknown key"):
+        samara.Config().set("aero.nut_dreg", True)
+
+
 def test_config_sources_round_trip(tmp_path):
     cfg = samara.Config("thesis-geometry").set("geometry.rod.dx", 0.05).set("aero.polar", "sinusoidal")
     assert cfg.get("mass.inertia") == "geometry"

@@ -57,9 +57,11 @@ fn bench_loads(c: &mut Criterion) {
         ("smooth_polar", |c| {
             c.aero.polar = PolarKind::Dickinson1999Smooth
         }),
-        ("nut_drag", |c| c.aero.nut_drag = true),
-        ("rod_drag", |c| c.aero.rod_drag = true),
-        ("spanwise_friction", |c| c.aero.spanwise_friction = true),
+        ("nut_drag", |c| c.aero.terms.set_on("aero.nut_drag", true)),
+        ("rod_drag", |c| c.aero.terms.set_on("aero.rod_drag", true)),
+        ("spanwise_friction", |c| {
+            c.aero.terms.set_on("aero.spanwise_friction", true)
+        }),
         ("inflow", |c| c.aero.inflow = InflowKind::Momentum),
         ("samara_plus_terms", |c| {
             c.aero = Config::preset("samara-plus").unwrap().aero

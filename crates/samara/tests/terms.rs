@@ -62,7 +62,7 @@ const EDGE_ON: [f64; 4] = [
 
 #[test]
 fn a_nut_alone_falls_at_its_terminal_speed_broadside_and_edge_on() {
-    let seed = body_alone(|c| c.aero.nut_drag = true);
+    let seed = body_alone(|c| c.aero.terms.set_on("aero.nut_drag", true));
     let (r, h, cd) = (seed.geometry.r_n, seed.geometry.h_n, 0.5);
     for (q, area) in [(FLAT, PI * r * r), (EDGE_ON, PI * r * h)] {
         let v_t = (2.0 * seed.net_weight / (cd * area)).sqrt();
@@ -85,7 +85,7 @@ fn a_nut_alone_falls_at_its_terminal_speed_broadside_and_edge_on() {
 
 #[test]
 fn a_rod_alone_falls_broadside_at_its_terminal_speed_and_feels_no_axial_flow() {
-    let seed = body_alone(|c| c.aero.rod_drag = true);
+    let seed = body_alone(|c| c.aero.terms.set_on("aero.rod_drag", true));
     let rod = seed.geometry.rod.unwrap();
     let cd = 1.2;
     let v_t = (2.0 * seed.net_weight / (cd * rod.diameter * rod.length)).sqrt();
@@ -107,7 +107,7 @@ fn a_rod_alone_falls_broadside_at_its_terminal_speed_and_feels_no_axial_flow() {
 
 #[test]
 fn a_wing_sliding_along_its_span_slows_as_quadratic_friction_predicts() {
-    let mut seed = body_alone(|c| c.aero.spanwise_friction = true);
+    let mut seed = body_alone(|c| c.aero.terms.set_on("aero.spanwise_friction", true));
     seed.net_weight = 0.0;
     let st = &seed.aero.strips;
     let wetted: f64 = (0..st.n).map(|j| 2.0 * st.chord[j] * st.dy).sum();
@@ -141,7 +141,7 @@ fn a_wing_sliding_along_its_span_slows_as_quadratic_friction_predicts() {
 #[test]
 fn with_nut_drag_alone_the_kinetic_energy_only_decreases() {
     let mut cfg = Config::default();
-    cfg.aero.nut_drag = true;
+    cfg.aero.terms.set_on("aero.nut_drag", true);
     let mut seed = Seed::from_config(&cfg).unwrap();
     seed.aero.wing = false;
     seed.net_weight = 0.0;
@@ -203,9 +203,9 @@ fn no_term_loads_a_seed_moving_with_the_air() {
         Seed::from_config(&c).unwrap().aero.loads(&u, &w, &down)
     };
     for set in [
-        |c: &mut Config| c.aero.nut_drag = true,
-        |c: &mut Config| c.aero.rod_drag = true,
-        |c: &mut Config| c.aero.spanwise_friction = true,
+        |c: &mut Config| c.aero.terms.set_on("aero.nut_drag", true),
+        |c: &mut Config| c.aero.terms.set_on("aero.rod_drag", true),
+        |c: &mut Config| c.aero.terms.set_on("aero.spanwise_friction", true),
         |c: &mut Config| c.aero.inflow = InflowKind::Momentum,
     ] {
         let mut c = Config {
@@ -321,14 +321,24 @@ fn prandtl_factor_is_one_inside_and_vanishes_at_the_tip() {
     assert!((f(1.0) - want).abs() < 1e-15);
 }
 
-/// Issue 41: the switches of the optional terms are declared once
-/// (`config::TERM_SWITCHES`). Each one's values are valid and do what they
+/// Issue 41: the switches of the optional terms are declared once, each in
+/// its term's file (`config::term_switches`). Each one's values are valid and do what they
 /// say (on, the term is built for the thesis seed with a rod; off, it is
 /// not), and the `samara-plus` preset turns on exactly these.
 #[test]
 fn every_declared_switch_turns_its_term_on_and_off() {
-    use samara::config::TERM_SWITCHES;
-    for t in TERM_SWITCHES {
+    let switches = samara::config::term_switches();
+    let keys: Vec<&str> = switches.iter().map(|t| t.key).collect();
+    assert_eq!(
+        keys,
+        [
+            "aero.nut_drag",
+            "aero.rod_drag",
+            "aero.spanwise_friction",
+            "aero.inflow"
+        ]
+    );
+    for t in switches {
         let on = Config::default()
             .with_overrides(&[&t.set_on(), "geometry.rod.enabled=true"])
             .unwrap();
@@ -347,7 +357,9 @@ fn every_declared_switch_turns_its_term_on_and_off() {
         );
     }
     let plus = Config::preset("samara-plus").unwrap();
-    assert!(plus.aero.nut_drag && plus.aero.rod_drag && plus.aero.spanwise_friction);
+    for t in switches.iter().filter(|t| t.is_flag()) {
+        assert!(plus.aero.terms.is_on(t.key), "{}", t.key);
+    }
     assert_eq!(plus.aero.inflow, InflowKind::Momentum);
     assert!(!plus.aero.tip_loss);
 }

@@ -99,6 +99,13 @@ pub(crate) fn describe_de_error(path: &str, msg: &str) -> String {
     // The TOML layer appends its own location on a new line; the path says it.
     let msg = msg.split('\n').next().unwrap_or(msg).trim();
     let path = &crate::error::abbreviate(path);
+    // A key of `[aero]` declared by a term: serde's path stops at `aero`.
+    if let Some((key, rest)) = msg
+        .split_once(super::terms::KEY_MARK)
+        .and_then(|(_, r)| r.split_once("`: "))
+    {
+        return format!("{path}.{key}: {rest}");
+    }
     if let Some(rest) = msg.strip_prefix("unknown field `") {
         let field = &crate::error::abbreviate(rest.split('`').next().unwrap_or(""));
         let full = if path.is_empty() || path == "." {

@@ -137,7 +137,7 @@ impl Config {
                 // Every declared term switch on (config/terms.rs), set on
                 // the exact-inertia preset (an override of this one would
                 // build this preset again).
-                let on: Vec<String> = TERM_SWITCHES.iter().map(TermSwitch::set_on).collect();
+                let on: Vec<String> = term_switches().iter().map(|t| t.set_on()).collect();
                 let on: Vec<&str> = on.iter().map(String::as_str).collect();
                 cfg.aero = Config::preset("thesis-geometry")?.with_overrides(&on)?.aero;
                 cfg.aero.polar = PolarKind::Dickinson1999Smooth;

@@ -3,6 +3,7 @@
 //! and release — one type each, with their defaults (the `thesis`
 //! preset). The seed's own sections are in `seed_sections.rs`.
 
+use super::terms::TermValues;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -93,9 +94,11 @@ pub enum InflowKind {
     Momentum,
 }
 
-/// `[aero]`: blade-element aerodynamics (MODEL §5).
+/// `[aero]`: blade-element aerodynamics (MODEL §5). Its keys are those
+/// below and those the terms declare ([`TermValues`], which refuses any
+/// other key, as `deny_unknown_fields` does for the other sections).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct AeroConfig {
     /// Whether aerodynamic loads act at all (false: a rigid body in vacuum,
     /// for physics checks). Default true.
@@ -118,19 +121,12 @@ pub struct AeroConfig {
     /// working directory for `--set`. Default: unset.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub table: Option<PathBuf>,
-    /// Drag on the nut as a spheroid (MODEL §11.1). Default false.
-    pub nut_drag: bool,
-    /// Drag coefficient of the nut on its projected area. Default 0.5.
-    pub nut_cd: f64,
-    /// Cross-flow drag on the leading-edge rod (MODEL §11.2). Default false.
-    pub rod_drag: bool,
-    /// Drag coefficient of the rod on `D_LER` × length. Default 1.2.
-    pub rod_cd: f64,
-    /// Skin friction of the spanwise flow on both wing faces (MODEL §11.3).
-    /// Default false.
-    pub spanwise_friction: bool,
-    /// Skin-friction coefficient. Default 0.02.
-    pub spanwise_cf: f64,
+    /// The switches and coefficients the optional terms declare
+    /// (`nut_drag`, `nut_cd`, `rod_drag`, `rod_cd`, `spanwise_friction`,
+    /// `spanwise_cf`, …; MODEL §11), each term's in its own file in
+    /// `model/terms/`: all off by default. Written among the other keys.
+    #[serde(flatten)]
+    pub terms: TermValues,
     /// `"none"` (default) or `"momentum"` (MODEL §11.4).
     pub inflow: InflowKind,
     /// Prandtl's tip-loss factor on every strip; needs `inflow =
@@ -196,12 +192,7 @@ impl Default for AeroConfig {
             cm: -0.01,
             sinusoidal: SinusoidalConfig::default(),
             table: None,
-            nut_drag: false,
-            nut_cd: 0.5,
-            rod_drag: false,
-            rod_cd: 1.2,
-            spanwise_friction: false,
-            spanwise_cf: 0.02,
+            terms: TermValues::default(),
             inflow: InflowKind::None,
             tip_loss: false,
             drag_scale: 1.0,

@@ -240,8 +240,8 @@ impl AeroConfig {
                 format!("must be in 1..={MAX_STRIPS}"),
             ));
         }
-        for (k, v) in TERM_SWITCHES.iter().flat_map(|t| t.coefficients) {
-            non_negative(k, v(self))?;
+        for (k, v) in self.terms.coefficients() {
+            non_negative(k, v)?;
         }
         if self.tip_loss && self.inflow != InflowKind::Momentum {
             return Err(Error::invalid(

@@ -260,7 +260,7 @@ impl Aero {
     /// The one load evaluation, for one wing and a rotor alike (MODEL §5,
     /// §11, §14.3): the wings' strips (each rigid piece in its own frame,
     /// summed about G in B), at the wind of the solved momentum inflow when
-    /// it is on, then the additive terms ([`crate::model::terms::ADDED`];
+    /// it is on, then the additive terms ([`crate::model::terms::added_kinds`];
     /// on a rotor only those laid out for one). What each strip sees goes
     /// to `details` (cleared first; a rotor's are wing 0's), in one more
     /// pass at the solved inflow.

@@ -372,7 +372,10 @@ impl Rotor {
                 ),
             ))
         };
-        for k in crate::model::terms::ADDED.iter().filter(|k| !k.rotor) {
+        for k in crate::model::terms::added_kinds()
+            .iter()
+            .filter(|k| !k.rotor)
+        {
             if (k.on)(aero, geo) {
                 return refuse(k.key, "true".into());
             }

@@ -7,7 +7,8 @@
 
 use super::validation::PALETTE;
 use super::*;
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::studies::dataset::compare::InSample;
 use plotters::coord::Shift;
 use std::path::Path;
 
@@ -23,65 +24,37 @@ struct Case {
 /// Draws `dataset-<name>.svg`/`.png` for every data set in
 /// `validation.json` in `dir`.
 pub fn dataset_figures(dir: &Path) -> Result<Vec<FigureInfo>> {
-    let path = dir.join("validation.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| Error::Request(format!("validation.json: {e}")))?;
-    v["datasets"]
-        .as_array()
-        .cloned()
-        .unwrap_or_default()
-        .iter()
-        .map(|d| figure(dir, d))
-        .collect()
+    let v = crate::studies::validation::read(dir)?;
+    v.datasets.iter().map(|d| figure(dir, d)).collect()
 }
 
-fn figure(dir: &Path, d: &serde_json::Value) -> Result<FigureInfo> {
-    let f = |x: &serde_json::Value| x.as_f64().unwrap_or(f64::NAN);
-    let ds = d["name"].as_str().unwrap_or("dataset");
-    let series_col = d["series"].as_u64().unwrap_or(0) as usize;
-    let along_col = d["along"].as_u64().unwrap_or(0) as usize;
-    let columns: Vec<String> = d["columns"]
-        .as_array()
-        .map(|a| {
-            a.iter()
-                .map(|c| c.as_str().unwrap_or("").to_string())
-                .collect()
-        })
-        .unwrap_or_default();
-    let xs = d["x"].as_array().cloned().unwrap_or_default();
-    let cases: Vec<Case> = d["cases"]
-        .as_array()
-        .cloned()
-        .unwrap_or_default()
+fn figure(dir: &Path, d: &InSample) -> Result<FigureInfo> {
+    let at = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(f64::NAN);
+    let ds: &str = &d.name;
+    let (series_col, along_col) = (d.series, d.along);
+    let columns: Vec<String> = d.columns.iter().map(|c| c.to_string()).collect();
+    let cases: Vec<Case> = d
+        .cases
         .iter()
-        .zip(&xs)
+        .zip(&d.x)
         .map(|(c, x)| Case {
-            x: f(x),
-            series: f(&c["values"][series_col]),
-            along: f(&c["values"][along_col]),
+            x: *x,
+            series: at(&c.values, series_col),
+            along: at(&c.values, along_col),
             measured: [
-                (f(&c["descent_measured"]), f(&c["descent_sd"])),
-                (f(&c["rotation_measured"]), f(&c["rotation_sd"])),
+                (c.descent_measured, c.descent_sd),
+                (c.rotation_measured, c.rotation_sd),
             ],
-            predicted: [f(&c["descent_predicted"]), f(&c["rotation_predicted"])],
+            predicted: [c.descent_predicted, c.rotation_predicted],
         })
         .collect();
     let mut series: Vec<f64> = cases.iter().map(|c| c.series).collect();
     series.sort_by(f64::total_cmp);
     series.dedup();
-    let optima: Vec<(f64, f64, f64)> = d["optima"]
-        .as_array()
-        .cloned()
-        .unwrap_or_default()
+    let optima: Vec<(f64, f64, f64)> = d
+        .optima
         .iter()
-        .map(|o| {
-            (
-                f(&o["series"][series_col]),
-                f(&o["measured"]),
-                f(&o["predicted"]),
-            )
-        })
+        .map(|o| (at(&o.series, series_col), o.measured, o.predicted))
         .collect();
     let finite = |v: &[f64]| {
         v.iter()
@@ -117,7 +90,7 @@ fn figure(dir: &Path, d: &serde_json::Value) -> Result<FigureInfo> {
         span(v, true)
     };
     let ranges = [yr(0), yr(1)];
-    let x_label = d["x_label"].as_str().unwrap_or("x").to_string();
+    let x_label = d.x_label.to_string();
     let name = format!("dataset-{ds}");
     let color = |s: f64| {
         let i = series.iter().position(|v| *v == s).unwrap_or(0);

@@ -97,6 +97,12 @@ pub(crate) enum Drawn {
     Seed,
 }
 
+/// Whether `dir` is a result folder that figures and a report are drawn
+/// for (what `samara plot` draws, rather than looking inside it).
+pub fn is_drawn(dir: &Path) -> bool {
+    drawn_kind(dir).is_ok()
+}
+
 pub(crate) fn drawn_kind(dir: &Path) -> Result<Drawn> {
     use crate::folder::FolderKind as K;
     let has = |f: &str| dir.join(f).exists();

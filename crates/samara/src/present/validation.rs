@@ -3,7 +3,7 @@
 //! and `(β, |θ|)`, with the maples' range.
 
 use super::*;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use plotters::coord::Shift;
 use std::path::Path;
 
@@ -29,59 +29,38 @@ struct Point {
 
 /// Draws `validation.svg`/`.png` from `validation.json` in `dir`.
 pub fn validation_figure(dir: &Path) -> Result<FigureInfo> {
-    let path = dir.join("validation.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| Error::Request(format!("validation.json: {e}")))?;
-    let f = |x: &serde_json::Value| x.as_f64();
+    let v = crate::studies::validation::read(dir)?;
+    // An open end of the maples' range (written as null) draws as 0.
     let env: Vec<(f64, f64)> = (0..4)
         .map(|k| {
-            (
-                f(&v["envelope"][k][0]).unwrap_or(0.0),
-                f(&v["envelope"][k][1]).unwrap_or(0.0),
-            )
+            let (lo, hi) = v.envelope.get(k).copied().unwrap_or((0.0, 0.0));
+            let or0 = |x: f64| if x.is_nan() { 0.0 } else { x };
+            (or0(lo), or0(hi))
         })
         .collect();
     // Measured: (λ, w_d Ω) and (β, |θ|) (λ and |θ| may be missing).
     let mut maples = Vec::new();
     let mut others = Vec::new();
-    for m in v["measured"].as_array().cloned().unwrap_or_default() {
-        let a = (
-            f(&m["lambda"]).unwrap_or(f64::NAN),
-            f(&m["w_d_omega"]).unwrap_or(f64::NAN),
-        );
-        let b = (
-            f(&m["beta_deg"]).unwrap_or(f64::NAN),
-            f(&m["theta_abs_deg"]).unwrap_or(f64::NAN),
-        );
-        let p = Point { xy: [a, b] };
-        if m["maple"].as_bool() == Some(true) {
+    for m in &v.measured {
+        let x = m.values().map(|x| x.unwrap_or(f64::NAN));
+        let p = Point {
+            xy: [(x[2], x[5]), (x[3], x[4])],
+        };
+        if m.maple() {
             maples.push(p);
         } else {
             others.push(p);
         }
     }
     let mut variants = Vec::new();
-    for (i, j) in v["variants"]
-        .as_array()
-        .cloned()
-        .unwrap_or_default()
-        .iter()
-        .enumerate()
-    {
-        let name = j["name"].as_str().unwrap_or("").to_string();
+    for (i, j) in v.variants.iter().enumerate() {
+        let name = j.name.clone();
         let color = PALETTE[i % PALETTE.len()];
-        let vals = j["groups"].as_array().map(|a| {
-            a.iter()
-                .map(|x| x.as_f64().unwrap_or(f64::NAN))
-                .collect::<Vec<_>>()
-        });
-        let label = match &vals {
-            Some(_) if j["in_envelope"].as_bool() == Some(true) => format!("{name} (inside)"),
-            Some(_) => name.clone(),
-            None => name.clone(),
+        let label = match &j.groups {
+            Some(_) if j.in_envelope => format!("{name} (inside)"),
+            _ => name.clone(),
         };
-        let pt = vals.map(|x| Point {
+        let pt = j.groups.map(|x| Point {
             xy: [(x[0], x[3]), (x[1], x[2])],
         });
         variants.push((label, color, pt));

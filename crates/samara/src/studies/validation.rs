@@ -14,9 +14,10 @@ use crate::model::library::{LibrarySeed, Observed};
 use crate::model::measured::{self, Envelope, Measured, GROUPS, QUANTITIES, SI_ROWS, TABLE_3_1};
 use crate::model::seed::Seed;
 use crate::stability::steady;
+use crate::table::json::Text;
 use crate::table::{fmt_opt, Table};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// One physics variant: a name, what it is, and the configuration.
@@ -35,9 +36,9 @@ pub struct Variant {
 }
 
 /// What `samara-plus` sets on top of `thesis-geometry`: every declared
-/// term switch (`config::TERM_SWITCHES`) on, and the smooth polar.
+/// term switch (`config::term_switches`) on, and the smooth polar.
 fn plus() -> Vec<String> {
-    crate::config::TERM_SWITCHES
+    crate::config::term_switches()
         .iter()
         .map(|t| t.set_on())
         .chain(std::iter::once(
@@ -80,7 +81,7 @@ pub fn variants() -> Result<Vec<Variant>> {
         variant("thesis-geometry", "exact inertia", "thesis-geometry", &[])?,
     ];
     // Each declared term alone on the exact-inertia seed.
-    for t in crate::config::TERM_SWITCHES {
+    for t in crate::config::term_switches() {
         v.push(variant(
             &format!("+{}", t.name),
             &format!("thesis-geometry + {}", t.described()),
@@ -124,30 +125,34 @@ pub fn variants() -> Result<Vec<Variant>> {
 }
 
 /// The equilibrium of a variant.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct EquilibriumVerdict {
     /// `"stable"` or `"unstable"`.
-    pub stability: &'static str,
+    pub stability: Text,
     /// `w_d, Ω, λ, β, |θ|` of the equilibrium.
+    #[serde(deserialize_with = "crate::table::json::array")]
     pub values: [f64; 5],
 }
 
 /// How one variant flies.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Judged {
     /// Variant name.
     pub name: String,
     /// What it is.
     pub about: String,
     /// Outcome of the flight from rest.
-    pub outcome: &'static str,
+    pub outcome: Text,
     /// Why not autorotating, when not.
     pub reason: Option<String>,
     /// Steady `w_d, Ω, λ, β, |θ|` of the flight, when autorotating.
+    #[serde(deserialize_with = "crate::table::json::maybe_array")]
     pub values: Option<[f64; 5]>,
     /// Its length-free groups `λ, β, |θ|, w_d Ω` ([`GROUPS`]).
+    #[serde(deserialize_with = "crate::table::json::maybe_array")]
     pub groups: Option<[f64; 4]>,
     /// Miss of each group from the maples' range (0 inside).
+    #[serde(deserialize_with = "crate::table::json::maybe_array")]
     pub misses: Option<[f64; 4]>,
     /// Whether every group lies inside the maples' range.
     pub in_envelope: bool,
@@ -177,7 +182,7 @@ fn fly(cfg: &Config) -> Result<(Seed, Flown)> {
         let q = eq.quantities(&seed);
         let st = steady::stability(&seed, &eq);
         EquilibriumVerdict {
-            stability: if st.stable { "stable" } else { "unstable" },
+            stability: if st.stable { "stable" } else { "unstable" }.into(),
             values: [q.w_d, q.omega, q.lambda, q.beta_deg, q.theta_deg.abs()],
         }
     });
@@ -200,7 +205,7 @@ pub fn judge(v: &Variant, env: &Envelope) -> Result<Judged> {
     Ok(Judged {
         name: v.name.clone(),
         about: v.about.clone(),
-        outcome: f.outcome,
+        outcome: f.outcome.into(),
         reason: f.reason,
         values: f.values,
         groups,
@@ -211,36 +216,41 @@ pub fn judge(v: &Variant, env: &Envelope) -> Result<Judged> {
 }
 
 /// A steady descent of a library seed in SI with its descent factor.
-#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 pub struct SiDescent {
     /// Descent speed [m/s].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub w_m_s: f64,
     /// Spin rate [rad/s].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub omega_rad_s: f64,
     /// Coning [deg].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub beta_deg: f64,
     /// Pitch magnitude [deg].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub theta_abs_deg: f64,
     /// Descent factor `F` with `L` the overall length, nut end to tip.
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub descent_factor: f64,
 }
 
 /// A library seed predicted under one physics variant, from its morphology
 /// alone.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct Prediction {
     /// Library seed.
     pub seed: String,
     /// Variant.
     pub variant: String,
     /// Outcome of the drop from rest.
-    pub outcome: &'static str,
+    pub outcome: Text,
     /// Why not autorotating, when not.
     pub reason: Option<String>,
     /// The flight's steady descent, when it autorotates.
     pub flight: Option<SiDescent>,
     /// The equilibrium, when one was found, and its stability.
-    pub equilibrium: Option<(SiDescent, &'static str)>,
+    pub equilibrium: Option<(SiDescent, Text)>,
 }
 
 fn si_of(seed: &Seed, cfg: &Config, v: &[f64; 5]) -> SiDescent {
@@ -265,7 +275,7 @@ pub fn predict(s: &LibrarySeed, v: &Variant) -> Result<Option<Prediction>> {
     Ok(Some(Prediction {
         seed: s.name.into(),
         variant: v.name.clone(),
-        outcome: f.outcome,
+        outcome: f.outcome.into(),
         reason: f.reason,
         flight: f.values.map(|x| si_of(&seed, &cfg, &x)),
         equilibrium: f
@@ -275,10 +285,10 @@ pub fn predict(s: &LibrarySeed, v: &Variant) -> Result<Option<Prediction>> {
 }
 
 /// What was observed of a seed, with its descent factor.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct Measurement {
     /// Source and how obtained.
-    pub source: &'static str,
+    pub source: Text,
     /// Descent speed [m/s].
     pub w_m_s: Option<f64>,
     /// Spin rate [rad/s].
@@ -293,7 +303,7 @@ pub struct Measurement {
 
 /// A library seed: its predictions under every variant that can fly it,
 /// and what was observed, side by side.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct SeedComparison {
     /// Library seed.
     pub seed: String,
@@ -312,7 +322,7 @@ fn measurement(s: &LibrarySeed, o: &Observed) -> Result<Measurement> {
     let seed = Seed::from_config(&cfg)?;
     let u = cfg.units.clone().unwrap_or_default();
     Ok(Measurement {
-        source: o.source,
+        source: o.source.into(),
         w_m_s: o.w_m_s,
         omega_rad_s: o.omega_rad_s,
         beta_deg: o.beta_deg,
@@ -448,11 +458,11 @@ fn judged_row(j: &Judged) -> Vec<String> {
     row.extend((0..5).map(|k| opt(j.values, k)));
     row.push(fmt_opt(j.groups.map(|g| g[3])));
     row.push(String::new());
-    row.push(j.outcome.into());
+    row.push(j.outcome.to_string());
     row.push(
         j.equilibrium
             .as_ref()
-            .map_or("none", |e| e.stability)
+            .map_or("none", |e| &e.stability)
             .into(),
     );
     row.push(j.in_envelope.to_string());
@@ -500,23 +510,233 @@ fn prediction_rows(c: &SeedComparison) -> Vec<Vec<String>> {
             vec![
                 c.seed.clone(),
                 p.variant.clone(),
-                p.outcome.into(),
+                p.outcome.to_string(),
                 f(&|d| d.w_m_s),
                 f(&|d| d.omega_rad_s),
                 f(&|d| d.beta_deg),
                 f(&|d| d.theta_abs_deg),
                 f(&|d| d.descent_factor),
-                p.equilibrium.as_ref().map_or("none", |e| e.1).into(),
+                p.equilibrium.as_ref().map_or("none", |e| &e.1).into(),
                 e(&|d| d.w_m_s),
                 e(&|d| d.omega_rad_s),
                 e(&|d| d.descent_factor),
                 fmt_opt(mw),
                 fmt_opt(mf),
                 fmt_opt(relative_error(p.flight.map(|d| d.w_m_s), mw)),
-                c.measured.as_ref().map_or("", |m| m.source).into(),
+                c.measured.as_ref().map_or("", |m| &m.source).into(),
             ]
         })
         .collect()
+}
+
+/// `validation.json`, written by [`write`] and read back by the figures
+/// and the report page ([`read`]): its fields are named here alone.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ValidationFile {
+    /// The command that wrote it.
+    pub command: String,
+    /// What the variants are judged on.
+    pub basis: Text,
+    /// The steady quantities of a flight ([`QUANTITIES`]).
+    pub quantities: Vec<Text>,
+    /// The length-free groups judged ([`GROUPS`]).
+    pub groups: Vec<Text>,
+    /// The maples' range of each group.
+    #[serde(deserialize_with = "crate::table::json::pairs")]
+    pub envelope: Vec<(f64, f64)>,
+    /// The measured samaras.
+    pub measured: Vec<MeasuredRow>,
+    /// The physics variants, flown and solved.
+    pub variants: Vec<Judged>,
+    /// The library seeds, predicted beside what was observed.
+    pub seeds: Vec<SeedComparison>,
+    /// The data sets of measured flights, case by case.
+    pub datasets: Vec<crate::studies::dataset::compare::InSample>,
+    /// Wall time [s].
+    #[serde(deserialize_with = "crate::table::json::number")]
+    pub wall_s: f64,
+}
+
+/// Reads `validation.json` of the folder `dir`.
+pub fn read(dir: &Path) -> Result<ValidationFile> {
+    let path = dir.join("validation.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    serde_json::from_str(&text).map_err(|e| {
+        Error::Request(format!(
+            "{}: {e}",
+            crate::folder::public_paths(&path.display().to_string())
+        ))
+    })
+}
+
+/// A measured samara of `validation.json`: a row of the thesis's Table
+/// 3.1 (in its source's own reference length), or one measured in SI.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum MeasuredRow {
+    /// A row of Table 3.1.
+    Table31 {
+        /// Who measured it.
+        source: Text,
+        /// Species.
+        species: Text,
+        /// Reynolds number, when given.
+        re: Option<f64>,
+        /// `w_d` in the source's reference length.
+        #[serde(deserialize_with = "crate::table::json::number")]
+        w_d: f64,
+        /// `Ω` in the same.
+        #[serde(deserialize_with = "crate::table::json::number")]
+        omega: f64,
+        /// `λ`, when given.
+        lambda: Option<f64>,
+        /// Coning [deg].
+        #[serde(deserialize_with = "crate::table::json::number")]
+        beta_deg: f64,
+        /// Pitch magnitude [deg], when given.
+        theta_abs_deg: Option<f64>,
+        /// `w_d Ω`.
+        #[serde(deserialize_with = "crate::table::json::number")]
+        w_d_omega: f64,
+        /// `r_t/c = λ w_d/Ω`, when `λ` is given.
+        r_t_over_c: Option<f64>,
+        /// How it was obtained.
+        how: Text,
+        /// Whether it is a maple.
+        maple: bool,
+    },
+    /// A samara measured in SI (no reference length).
+    Si {
+        /// Who measured it.
+        source: Text,
+        /// Species.
+        species: Text,
+        /// Descent speed [m/s].
+        #[serde(deserialize_with = "crate::table::json::number")]
+        w_m_s: f64,
+        /// Spin rate [rad/s].
+        #[serde(deserialize_with = "crate::table::json::number")]
+        omega_rad_s: f64,
+        /// Coning [deg].
+        #[serde(deserialize_with = "crate::table::json::number")]
+        beta_deg: f64,
+        /// Pitch magnitude [deg].
+        #[serde(deserialize_with = "crate::table::json::number")]
+        theta_abs_deg: f64,
+        /// `w Ω / g`.
+        #[serde(deserialize_with = "crate::table::json::number")]
+        w_d_omega: f64,
+        /// How it was obtained.
+        how: Text,
+        /// Whether it is a maple.
+        maple: bool,
+    },
+}
+
+impl MeasuredRow {
+    fn table_3_1(m: &Measured) -> MeasuredRow {
+        MeasuredRow::Table31 {
+            source: m.source.into(),
+            species: m.species.into(),
+            re: m.re,
+            w_d: m.w_d,
+            omega: m.omega,
+            lambda: m.lambda,
+            beta_deg: m.beta_deg,
+            theta_abs_deg: m.theta_deg,
+            w_d_omega: m.w_d * m.omega,
+            r_t_over_c: measured::tip_over_reference(m),
+            how: "Table 3.1 of the thesis (as printed there)".into(),
+            maple: m.is_maple(),
+        }
+    }
+
+    fn si(m: &measured::MeasuredSi) -> MeasuredRow {
+        MeasuredRow::Si {
+            source: m.source.into(),
+            species: m.species.into(),
+            w_m_s: m.w_m_s,
+            omega_rad_s: m.omega_rad_s,
+            beta_deg: m.beta_deg,
+            theta_abs_deg: m.theta_deg,
+            w_d_omega: m.w_d_omega(),
+            how: "read from the source (SI; no reference length)".into(),
+            maple: m.species.starts_with("Acer "),
+        }
+    }
+
+    /// Who measured it, the species, and how it was obtained.
+    pub fn about(&self) -> (&str, &str, &str) {
+        match self {
+            MeasuredRow::Table31 {
+                source,
+                species,
+                how,
+                ..
+            }
+            | MeasuredRow::Si {
+                source,
+                species,
+                how,
+                ..
+            } => (source, species, how),
+        }
+    }
+
+    /// Whether it is a maple.
+    pub fn maple(&self) -> bool {
+        match self {
+            MeasuredRow::Table31 { maple, .. } | MeasuredRow::Si { maple, .. } => *maple,
+        }
+    }
+
+    /// Its Reynolds number, when given.
+    pub fn re(&self) -> Option<f64> {
+        match self {
+            MeasuredRow::Table31 { re, .. } => *re,
+            MeasuredRow::Si { .. } => None,
+        }
+    }
+
+    /// `w_d, Ω, λ, β, |θ|, w_d Ω, r_t/c`: `w_d`, `Ω` and `r_t/c` in the
+    /// source's own reference length (none of them, nor `λ`, for a seed
+    /// measured in SI).
+    pub fn values(&self) -> [Option<f64>; 7] {
+        match self {
+            MeasuredRow::Table31 {
+                w_d,
+                omega,
+                lambda,
+                beta_deg,
+                theta_abs_deg,
+                w_d_omega,
+                r_t_over_c,
+                ..
+            } => [
+                Some(*w_d),
+                Some(*omega),
+                *lambda,
+                Some(*beta_deg),
+                *theta_abs_deg,
+                Some(*w_d_omega),
+                *r_t_over_c,
+            ],
+            MeasuredRow::Si {
+                beta_deg,
+                theta_abs_deg,
+                w_d_omega,
+                ..
+            } => [
+                None,
+                None,
+                None,
+                Some(*beta_deg),
+                Some(*theta_abs_deg),
+                Some(*w_d_omega),
+                None,
+            ],
+        }
+    }
 }
 
 /// Writes `validation.csv`, `predictions.csv` and `validation.json` into
@@ -546,40 +766,24 @@ pub fn write(
         rows: seeds.iter().flat_map(prediction_rows).collect(),
     }
     .write(&dir.join("predictions.csv"))?;
-    let mut measured: Vec<serde_json::Value> = TABLE_3_1
-        .iter()
-        .map(|m| {
-            serde_json::json!({
-                "source": m.source, "species": m.species, "re": m.re, "w_d": m.w_d,
-                "omega": m.omega, "lambda": m.lambda, "beta_deg": m.beta_deg,
-                "theta_abs_deg": m.theta_deg, "w_d_omega": m.w_d * m.omega,
-                "r_t_over_c": measured::tip_over_reference(m),
-                "how": "Table 3.1 of the thesis (as printed there)",
-                "maple": m.is_maple(),
-            })
-        })
-        .collect();
-    measured.extend(SI_ROWS.iter().map(|m| {
-        serde_json::json!({
-            "source": m.source, "species": m.species, "w_m_s": m.w_m_s,
-            "omega_rad_s": m.omega_rad_s, "beta_deg": m.beta_deg,
-            "theta_abs_deg": m.theta_deg, "w_d_omega": m.w_d_omega(),
-            "how": "read from the source (SI; no reference length)",
-            "maple": m.species.starts_with("Acer "),
-        })
-    }));
-    let v = serde_json::json!({
-        "command": command,
-        "basis": "length-free groups (MODEL 11.2); w_d and omega are in each source's own reference length and are not judged",
-        "quantities": QUANTITIES,
-        "groups": GROUPS,
-        "envelope": env.ranges.iter().map(|r| [r.0, r.1]).collect::<Vec<_>>(),
-        "measured": measured,
-        "variants": judged,
-        "seeds": seeds,
-        "datasets": datasets,
-        "wall_s": wall_s,
-    });
+    let file = ValidationFile {
+        command: command.to_string(),
+        basis: "length-free groups (MODEL 11.2); w_d and omega are in each source's own reference length and are not judged".into(),
+        quantities: QUANTITIES.iter().map(|q| Text::from(*q)).collect(),
+        groups: GROUPS.iter().map(|g| Text::from(*g)).collect(),
+        envelope: env.ranges.to_vec(),
+        measured: TABLE_3_1
+            .iter()
+            .map(MeasuredRow::table_3_1)
+            .chain(SI_ROWS.iter().map(MeasuredRow::si))
+            .collect(),
+        variants: judged.to_vec(),
+        seeds: seeds.to_vec(),
+        datasets: datasets.to_vec(),
+        wall_s,
+    };
+    // Through a JSON value, whose keys are sorted: the file's layout.
+    let v = serde_json::to_value(&file).expect("json");
     let path = dir.join("validation.json");
     crate::folder::write_file(
         &path,

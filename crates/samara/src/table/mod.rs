@@ -1,7 +1,8 @@
 //! Tables of results: a header and rows of text cells, as every sweep,
 //! branch and frontier writes them to CSV, read back bounded and by
 //! column; the number format of their cells is in [`format`]; input
-//! tables as people write them (outlines, polars) in [`records`].
+//! tables as people write them (outlines, polars) in [`records`]; the
+//! numbers and words of JSON files read back in [`json`].
 //!
 //! Foundation: used by every layer; uses only [`crate::error`].
 
@@ -9,6 +10,7 @@ use crate::error::{Error, Result};
 use std::path::Path;
 
 mod format;
+pub mod json;
 pub mod records;
 pub use format::*;
 

@@ -17,7 +17,11 @@ pub mod rod;
 use crate::config::{AeroConfig, InflowKind};
 use crate::model::geometry::Geometry;
 use crate::model::strips::{Loads, Strips};
+use linkme::distributed_slice;
 use nalgebra::Vector3;
+use std::any::Any;
+use std::fmt::Debug;
+use std::sync::{Arc, OnceLock};
 
 pub use friction::SpanwiseFriction;
 pub use inflow::{InflowState, Momentum, TipLoss};
@@ -25,34 +29,30 @@ pub use nut::NutDrag;
 pub use rod::RodDrag;
 
 /// An optional term that adds loads of its own to the wing's (every term
-/// but the inflow, which changes the wind the wing sees).
-#[derive(Debug, Clone, PartialEq)]
-pub enum Added {
-    /// Spanwise skin friction (MODEL §11.3), on the wind the wing sees.
-    Friction(SpanwiseFriction),
-    /// Nut drag (MODEL §11.1).
-    Nut(NutDrag),
-    /// Rod cross-flow drag (MODEL §11.2).
-    Rod(RodDrag),
-}
-
-impl Added {
+/// but the inflow, which changes the wind the wing sees): part of the
+/// immutable seed, its coefficients and points laid out once.
+pub trait AddedTerm: Comparable + Debug + Send + Sync {
     /// Adds the term's loads for G's velocity `u` relative to the ambient
     /// air, `u_wing` relative to the air the wing sees (with the inflow)
     /// and the spin `omega`, all in B.
-    #[inline]
-    pub fn add(
-        &self,
-        u: &Vector3<f64>,
-        u_wing: &Vector3<f64>,
-        omega: &Vector3<f64>,
-        loads: &mut Loads,
-    ) {
-        match self {
-            Added::Friction(f) => f.add(u_wing, omega, loads),
-            Added::Nut(n) => n.add(u, omega, loads),
-            Added::Rod(r) => r.add(u, omega, loads),
-        }
+    fn add(&self, u: &Vector3<f64>, u_wing: &Vector3<f64>, omega: &Vector3<f64>, loads: &mut Loads);
+}
+
+/// What lets two seeds' terms be compared, for every term whose type
+/// compares (nothing to write for it).
+pub trait Comparable {
+    /// The term as `Any`.
+    fn as_any(&self) -> &dyn Any;
+    /// Whether `other` is of the same type, with the same data.
+    fn same(&self, other: &dyn Any) -> bool;
+}
+
+impl<T: PartialEq + 'static> Comparable for T {
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+    fn same(&self, other: &dyn Any) -> bool {
+        other.downcast_ref::<T>() == Some(self)
     }
 }
 
@@ -69,54 +69,47 @@ pub struct Build<'a> {
     pub cfg: &'a AeroConfig,
 }
 
-/// One additive term, declared once: its `[aero]` switch (as in
-/// [`crate::config::TERM_SWITCHES`]), whether a rotor of several wings can
-/// have it, whether a seed has it on, and how it is built.
+/// One additive term, declared once in its own file beside this one (with
+/// its switch, a [`crate::config::TermSwitch`] in
+/// [`crate::config::TERMS`]): whether a rotor of several wings can have
+/// it, whether a seed has it on, and how it is built.
 pub struct AddedKind {
-    /// Its switch.
+    /// Its switch (`aero.nut_drag`).
     pub key: &'static str,
     /// Whether it is laid out for rotors too ([`crate::model::rotor::Rotor::check_fit`]
     /// refuses the others on a rotor).
     pub rotor: bool,
+    /// Its place in the sum of the loads: the terms are added in this
+    /// order, so that a sum does not depend on how the program was linked.
+    pub summed: u8,
     /// Whether the seed `geo` has it on under `cfg`.
     pub on: fn(&AeroConfig, &Geometry) -> bool,
     /// The term of a seed that has it on.
-    pub build: fn(&Build) -> Added,
+    pub build: fn(&Build) -> Arc<dyn AddedTerm>,
 }
 
-/// Every additive term, in the order their loads are summed. A new term is
-/// its file beside this one, a variant of [`Added`] and a line here (and
-/// its keys in `config/`).
-pub const ADDED: [AddedKind; 3] = [
-    AddedKind {
-        key: "aero.spanwise_friction",
-        rotor: false,
-        on: |c, _| c.spanwise_friction,
-        build: |b| Added::Friction(SpanwiseFriction::new(b.cg_c, b.strips, b.cfg.spanwise_cf)),
-    },
-    AddedKind {
-        key: "aero.nut_drag",
-        rotor: true,
-        on: |c, _| c.nut_drag,
-        build: |b| Added::Nut(NutDrag::new(b.geo, b.cg_c, b.cfg.nut_cd)),
-    },
-    AddedKind {
-        key: "aero.rod_drag",
-        rotor: false,
-        on: |c, g| c.rod_drag && g.rod.is_some(),
-        build: |b| {
-            let rod = b.geo.rod.as_ref().expect("on only with a rod");
-            Added::Rod(RodDrag::new(rod, b.cg_c, b.strips, b.cfg.rod_cd))
-        },
-    },
-];
+/// Every additive term, filled by the files that declare them. A new term
+/// is its file beside this one (its physics, its `TermSwitch` and its
+/// `AddedKind`) and its `mod` line here.
+#[distributed_slice]
+pub static ADDED: [AddedKind];
+
+/// The additive terms in the order their loads are summed.
+pub fn added_kinds() -> &'static [&'static AddedKind] {
+    static SORTED: OnceLock<Vec<&'static AddedKind>> = OnceLock::new();
+    SORTED.get_or_init(|| {
+        let mut v: Vec<&'static AddedKind> = ADDED.iter().collect();
+        v.sort_by_key(|k| (k.summed, k.key));
+        v
+    })
+}
 
 /// The optional terms of one seed, laid out once.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct Terms {
-    /// The additive terms that are on, in the order of [`ADDED`], each
-    /// with whether a rotor has it.
-    pub added: Vec<(Added, bool)>,
+    /// The additive terms that are on, in the order of [`added_kinds`],
+    /// each with whether a rotor has it.
+    pub added: Vec<(Arc<dyn AddedTerm>, bool)>,
     /// Momentum inflow, when on.
     pub inflow: Option<Momentum>,
 }
@@ -140,7 +133,7 @@ impl Terms {
             cfg,
         };
         Terms {
-            added: ADDED
+            added: added_kinds()
                 .iter()
                 .filter(|k| (k.on)(cfg, geo))
                 .map(|k| ((k.build)(&b), k.rotor))
@@ -158,18 +151,29 @@ impl Terms {
     }
 }
 
+impl PartialEq for Terms {
+    fn eq(&self, other: &Terms) -> bool {
+        self.inflow == other.inflow
+            && self.added.len() == other.added.len()
+            && self
+                .added
+                .iter()
+                .zip(&other.added)
+                .all(|((a, ra), (b, rb))| ra == rb && a.same(b.as_any()))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn every_added_term_has_its_switch_declared() {
-        for k in &ADDED {
-            assert!(
-                crate::config::TERM_SWITCHES.iter().any(|s| s.key == k.key),
-                "{} is not in TERM_SWITCHES",
-                k.key
-            );
+        for k in added_kinds() {
+            let s = crate::config::term_switches()
+                .iter()
+                .find(|s| s.key == k.key);
+            assert!(s.is_some_and(|s| s.is_flag()), "{} has no switch", k.key);
         }
     }
 }

@@ -1,10 +1,45 @@
 //! Drag on the nut (MODEL §11.1): a quadratic drag on the oblate spheroid's
 //! area projected normal to its relative wind, applied at its centre.
 
+use super::{AddedKind, AddedTerm, ADDED};
+use crate::config::{Coefficient, TermSwitch, TERMS};
 use crate::model::geometry::Geometry;
 use crate::model::strips::Loads;
+use linkme::distributed_slice;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
+use std::sync::Arc;
+
+/// The switch and coefficient of the nut's drag under `[aero]`.
+#[distributed_slice(TERMS)]
+static SWITCH: TermSwitch = TermSwitch {
+    key: "aero.nut_drag",
+    on: "true",
+    off: "false",
+    name: "nut drag",
+    column: ("nut", 4),
+    coefficients: &[Coefficient {
+        key: "aero.nut_cd",
+        default: 0.5,
+    }],
+    shown: 0,
+};
+
+/// The term, for one wing and a rotor alike (the nut is the rotor's hub).
+#[distributed_slice(ADDED)]
+static KIND: AddedKind = AddedKind {
+    key: "aero.nut_drag",
+    rotor: true,
+    summed: 1,
+    on: |c, _| c.terms.is_on("aero.nut_drag"),
+    build: |b| {
+        Arc::new(NutDrag::new(
+            b.geo,
+            b.cg_c,
+            b.cfg.terms.coefficient("aero.nut_cd"),
+        ))
+    },
+};
 
 /// The nut as a bluff body.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,11 +70,19 @@ impl NutDrag {
         let [a, b, c] = self.axes;
         PI * ((b * c * n.x).powi(2) + (a * c * n.y).powi(2) + (a * b * n.z).powi(2)).sqrt()
     }
+}
 
+impl AddedTerm for NutDrag {
     /// Adds the drag for the CG velocity `u` (relative to the air) and spin
     /// `omega`, both in B.
     #[inline]
-    pub fn add(&self, u: &Vector3<f64>, omega: &Vector3<f64>, loads: &mut Loads) {
+    fn add(
+        &self,
+        u: &Vector3<f64>,
+        _u_wing: &Vector3<f64>,
+        omega: &Vector3<f64>,
+        loads: &mut Loads,
+    ) {
         let wind = -(u + omega.cross(&self.r));
         let w2 = wind.norm_squared();
         if w2 == 0.0 {

@@ -59,7 +59,14 @@ fn figures_html(dir: &Path, figs: &[FigureInfo]) -> Result<String> {
 }
 
 fn num(v: &serde_json::Value) -> String {
-    match v.as_f64() {
+    number(v.as_f64())
+}
+
+/// A number of a page: four decimals, or four significant figures in
+/// scientific notation when large or small; `–` when missing (JSON's
+/// `null`, or NaN as it is read back).
+fn number(x: Option<f64>) -> String {
+    match x.filter(|x| x.is_finite()) {
         Some(x) if x.abs() >= 1e4 || (x != 0.0 && x.abs() < 1e-3) => format!("{x:.4e}"),
         Some(x) => format!("{x:.4}"),
         None => "–".into(),

@@ -2,22 +2,35 @@
 //! variants on the length-free groups, the seeds of known morphology, the
 //! measured table, and every data set of measured flights case by case.
 
-use super::{esc, figures_html, num, page, write};
+use super::{esc, figures_html, number, page, write};
 use crate::error::Result;
 use crate::present::FigureInfo;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 /// A fraction as a percentage to one decimal (`–` when missing).
-fn pct1(v: &serde_json::Value) -> String {
-    v.as_f64()
-        .filter(|x| x.is_finite())
-        .map_or("–".to_string(), |x| format!("{:.1}", 100.0 * x))
+fn pct1(x: f64) -> String {
+    if x.is_finite() {
+        format!("{:.1}", 100.0 * x)
+    } else {
+        "–".to_string()
+    }
 }
 
-/// Writes `report.html` for a validation folder (`samara validate`).
+/// A signed fraction as a percentage (`–` when missing).
+fn pct(x: f64) -> String {
+    if x.is_finite() {
+        format!("{:+.1} %", 100.0 * x)
+    } else {
+        "–".to_string()
+    }
+}
+
+/// Writes `report.html` for a validation folder (`samara validate`), from
+/// the types that wrote its `validation.json`.
 pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
-    let v = crate::present::read_json(&dir.join("validation.json"))?;
+    let v = crate::studies::validation::read(dir)?;
+    let n = |x: f64| number(Some(x));
     let mut b = String::new();
     let _ = writeln!(
         b,
@@ -30,7 +43,7 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
          table). A miss is the distance outside the maples' range (0 inside). Data: \
          <a href=\"validation.csv\">validation.csv</a>, \
          <a href=\"predictions.csv\">predictions.csv</a>.</p>",
-        esc(v["command"].as_str().unwrap_or(""))
+        esc(&v.command)
     );
     let q = ["λ", "β [deg]", "|θ| [deg]", "w<sub>d</sub>Ω"];
     let _ = write!(
@@ -41,36 +54,31 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
         let _ = write!(b, "<th>{h}</th>");
     }
     let _ = writeln!(b, "<th>equilibrium</th><th>inside</th></tr>");
-    for j in v["variants"].as_array().cloned().unwrap_or_default() {
+    for j in &v.variants {
         let _ = write!(
             b,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
-            esc(j["name"].as_str().unwrap_or("")),
-            esc(j["outcome"].as_str().unwrap_or("")),
-            num(&j["values"][0]),
-            num(&j["values"][1])
+            esc(&j.name),
+            esc(&j.outcome),
+            number(j.values.map(|x| x[0])),
+            number(j.values.map(|x| x[1]))
         );
         for k in 0..4 {
-            let val = &j["groups"][k];
-            let miss = j["misses"][k].as_f64().unwrap_or(0.0);
-            let cell = if val.is_null() {
-                "–".to_string()
-            } else if miss != 0.0 {
-                format!("{} <small>({:+.3})</small>", num(val), miss)
-            } else {
-                num(val)
+            let miss = j.misses.map_or(0.0, |m| m[k]);
+            let cell = match j.groups.map(|g| g[k]) {
+                None => "–".to_string(),
+                Some(g) if miss != 0.0 && !miss.is_nan() => {
+                    format!("{} <small>({:+.3})</small>", n(g), miss)
+                }
+                Some(g) => n(g),
             };
             let _ = write!(b, "<td>{cell}</td>");
         }
         let _ = writeln!(
             b,
             "<td>{}</td><td>{}</td></tr>",
-            esc(j["equilibrium"]["stability"].as_str().unwrap_or("none")),
-            if j["in_envelope"].as_bool() == Some(true) {
-                "yes"
-            } else {
-                "no"
-            }
+            esc(j.equilibrium.as_ref().map_or("none", |e| &e.stability)),
+            if j.in_envelope { "yes" } else { "no" }
         );
     }
     let _ = writeln!(
@@ -80,33 +88,32 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
          <th>Ω [rad/s]</th><th>F</th><th>equilibrium (w [m/s], F)</th>\
          <th>measured w [m/s]</th><th>measured F</th><th>source</th></tr>"
     );
-    for s in v["seeds"].as_array().cloned().unwrap_or_default() {
-        for p in s["predictions"].as_array().cloned().unwrap_or_default() {
-            let eq = &p["equilibrium"];
-            let eqs = if eq.is_null() {
-                "none".to_string()
-            } else {
-                format!(
+    for s in &v.seeds {
+        for p in &s.predictions {
+            let eqs = match &p.equilibrium {
+                None => "none".to_string(),
+                Some((e, stability)) => format!(
                     "{} ({}, {})",
-                    esc(eq[1].as_str().unwrap_or("")),
-                    num(&eq[0]["w_m_s"]),
-                    num(&eq[0]["descent_factor"])
-                )
+                    esc(stability),
+                    n(e.w_m_s),
+                    n(e.descent_factor)
+                ),
             };
+            let m = s.measured.as_ref();
             let _ = writeln!(
                 b,
                 "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
                  <td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-                esc(s["seed"].as_str().unwrap_or("")),
-                esc(p["variant"].as_str().unwrap_or("")),
-                esc(p["outcome"].as_str().unwrap_or("")),
-                num(&p["flight"]["w_m_s"]),
-                num(&p["flight"]["omega_rad_s"]),
-                num(&p["flight"]["descent_factor"]),
+                esc(&s.seed),
+                esc(&p.variant),
+                esc(&p.outcome),
+                number(p.flight.map(|f| f.w_m_s)),
+                number(p.flight.map(|f| f.omega_rad_s)),
+                number(p.flight.map(|f| f.descent_factor)),
                 eqs,
-                num(&s["measured"]["w_m_s"]),
-                num(&s["measured"]["descent_factor"]),
-                esc(s["measured"]["source"].as_str().unwrap_or(""))
+                number(m.and_then(|m| m.w_m_s)),
+                number(m.and_then(|m| m.descent_factor)),
+                esc(m.map_or("", |m| &m.source))
             );
         }
     }
@@ -119,30 +126,22 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
         let _ = write!(b, "<th>{h}</th>");
     }
     let _ = writeln!(b, "<th>r<sub>t</sub>/c</th><th>how</th></tr>");
-    for m in v["measured"].as_array().cloned().unwrap_or_default() {
+    for m in &v.measured {
+        let (source, species, how) = m.about();
         let _ = write!(
             b,
             "<tr><td>{}</td><td><i>{}</i></td><td>{}</td>",
-            esc(m["source"].as_str().unwrap_or("")),
-            esc(m["species"].as_str().unwrap_or("")),
-            num(&m["re"])
+            esc(source),
+            esc(species),
+            number(m.re())
         );
-        for k in [
-            "w_d",
-            "omega",
-            "lambda",
-            "beta_deg",
-            "theta_abs_deg",
-            "w_d_omega",
-            "r_t_over_c",
-        ] {
-            let _ = write!(b, "<td>{}</td>", num(&m[k]));
+        for x in m.values() {
+            let _ = write!(b, "<td>{}</td>", number(x));
         }
-        let _ = writeln!(b, "<td>{}</td></tr>", esc(m["how"].as_str().unwrap_or("")));
+        let _ = writeln!(b, "<td>{}</td></tr>", esc(how));
     }
     let _ = writeln!(b, "</table>");
-    for d in v["datasets"].as_array().cloned().unwrap_or_default() {
-        let name = d["name"].as_str().unwrap_or("");
+    for d in &v.datasets {
         let _ = writeln!(
             b,
             "<h2>Data set {}: {}</h2><p>Every case predicted from its geometry with the \
@@ -150,50 +149,43 @@ pub fn validation_report(dir: &Path, figs: &[FigureInfo]) -> Result<PathBuf> {
              <a href=\"dataset-{0}.csv\">dataset-{0}.csv</a>.</p>\
              <table><tr><th>case</th><th>descent measured [m/s]</th><th>model</th>\
              <th>error</th><th>rotation measured [Hz]</th><th>model</th><th>error</th></tr>",
-            esc(name),
-            esc(d["title"].as_str().unwrap_or("")),
-            esc(&d["calibration"]["params"]
-                .as_array()
-                .cloned()
-                .unwrap_or_default()
+            esc(&d.name),
+            esc(&d.title),
+            esc(&d
+                .calibration
+                .params
                 .iter()
-                .map(|p| format!(
-                    "{} = {} ± {}",
-                    p[0].as_str().unwrap_or(""),
-                    num(&p[1]),
-                    num(&p[2])
-                ))
+                .map(|(name, x, se)| format!("{name} = {} ± {}", n(*x), n(*se)))
                 .collect::<Vec<_>>()
                 .join(", ")),
-            pct1(&d["median_errors"][0]),
-            pct1(&d["median_errors"][1])
+            pct1(d.median_errors.0),
+            pct1(d.median_errors.1)
         );
-        for c in d["cases"].as_array().cloned().unwrap_or_default() {
-            let case = c["values"]
-                .as_array()
-                .cloned()
-                .unwrap_or_default()
+        for c in &d.cases {
+            let case = c
+                .values
                 .iter()
-                .map(|x| x.as_f64().map_or("–".into(), crate::table::fmt_f64))
+                .map(|x| {
+                    if x.is_finite() {
+                        crate::table::fmt_f64(*x)
+                    } else {
+                        "–".into()
+                    }
+                })
                 .collect::<Vec<_>>()
                 .join(", ");
-            let pct = |e: &serde_json::Value| {
-                e.as_f64()
-                    .filter(|x| x.is_finite())
-                    .map_or("–".to_string(), |x| format!("{:+.1} %", 100.0 * x))
-            };
             let _ = writeln!(
                 b,
                 "<tr><td>{case}</td><td>{} ± {}</td><td>{}</td><td>{}</td><td>{} ± {}</td>\
                  <td>{}</td><td>{}</td></tr>",
-                num(&c["descent_measured"]),
-                num(&c["descent_sd"]),
-                num(&c["descent_predicted"]),
-                pct(&c["descent_error"]),
-                num(&c["rotation_measured"]),
-                num(&c["rotation_sd"]),
-                num(&c["rotation_predicted"]),
-                pct(&c["rotation_error"])
+                n(c.descent_measured),
+                n(c.descent_sd),
+                n(c.descent_predicted),
+                pct(c.descent_error),
+                n(c.rotation_measured),
+                n(c.rotation_sd),
+                n(c.rotation_predicted),
+                pct(c.rotation_error)
             );
         }
         let _ = writeln!(b, "</table>");

@@ -319,7 +319,7 @@ fn run_inner(
             axes.pop();
             let s2 = sweep("physics/tip-loss", tip, axes);
             let o2 = s2.run(&sim, &dir.join("tip-loss"), opts, progress)?;
-            let names: Vec<&str> = crate::config::TERM_SWITCHES
+            let names: Vec<&str> = crate::config::term_switches()
                 .iter()
                 .map(|t| t.name)
                 .collect();
@@ -417,10 +417,10 @@ pub fn physics_axes() -> Vec<Axis> {
             toml::Value::Boolean(true),
         ]),
     };
-    // Each declared switch (config::TERM_SWITCHES) off, then on: a choice
+    // Each declared switch (config::term_switches) off, then on: a choice
     // of words by its words, a switch as false and true.
     std::iter::once(Axis::words("preset", &["thesis", "thesis-geometry"]))
-        .chain(crate::config::TERM_SWITCHES.iter().map(|t| {
+        .chain(crate::config::term_switches().iter().map(|t| {
             let word = |v: &str| v.trim_matches('"').to_string();
             if t.on.starts_with('"') {
                 Axis::words(t.key, &[&word(t.off), &word(t.on)])

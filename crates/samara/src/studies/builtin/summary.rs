@@ -289,10 +289,10 @@ pub fn summarize_physics(t: &Table) -> String {
     use crate::model::measured::Envelope;
     let env = Envelope::maples();
     let mut s = counts(t) + "\n";
-    use crate::config::TERM_SWITCHES;
+    let term_switches = crate::config::term_switches();
     // One column per declared term switch, then tip loss (on when the
     // inflow is, in the study's tip-loss half).
-    let term_header: String = TERM_SWITCHES
+    let term_header: String = term_switches
         .iter()
         .map(|t| format!(" {:>w$}", t.column.0, w = t.column.1))
         .collect();
@@ -336,10 +336,10 @@ pub fn summarize_physics(t: &Table) -> String {
         let eq = equilibrium(t, r);
         // A switch reads `on` or `-`, a choice its word; a key the row
         // does not vary (the tip-loss half fixes the inflow on) its `on`.
-        let terms: String = TERM_SWITCHES
+        let terms: String = term_switches
             .iter()
             .map(|t| {
-                let switch = t.on == "true";
+                let switch = t.is_flag();
                 let cell = match text(t.key) {
                     v if v.is_empty() && switch => "on".to_string(),
                     v if v.is_empty() => t.on.trim_matches('"').to_string(),

@@ -6,31 +6,34 @@
 
 use super::{predict_rows, Calibration, DataSet, MeasuredCase, Prediction, RowCase};
 use crate::error::Result;
-use serde::Serialize;
+use crate::table::json::Text;
+use serde::{Deserialize, Serialize};
 
 /// A data set's shipped cases beside the model with its shipped
 /// calibration: what `samara validate` shows.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct InSample {
     /// The data set's name.
-    pub name: &'static str,
+    pub name: Text,
     /// Its title.
-    pub title: &'static str,
+    pub title: Text,
     /// Its case columns.
-    pub columns: &'static [&'static str],
+    pub columns: Vec<Text>,
     /// The column of the curves' optimum ([`DataSet::along`]).
     pub along: usize,
     /// The column of the series ([`DataSet::series`]).
     pub series: usize,
     /// The figure's abscissa label.
-    pub x_label: &'static str,
+    pub x_label: Text,
     /// Each case's abscissa.
+    #[serde(deserialize_with = "crate::table::json::numbers")]
     pub x: Vec<f64>,
     /// The cases.
     pub cases: Vec<CaseError>,
     /// The optimum of each series.
     pub optima: Vec<Optimum>,
     /// Median `|error|` of descent and of rotation.
+    #[serde(deserialize_with = "crate::table::json::pair")]
     pub median_errors: (f64, f64),
     /// The calibration used.
     pub calibration: Calibration,
@@ -42,12 +45,12 @@ pub fn in_sample(ds: &DataSet) -> Result<InSample> {
     let cal = (ds.calibration)();
     let cases = case_errors(ds, &measured, &cal)?;
     Ok(InSample {
-        name: ds.name,
-        title: ds.title,
-        columns: ds.columns,
+        name: ds.name.into(),
+        title: ds.title.into(),
+        columns: ds.columns.iter().map(|c| Text::from(*c)).collect(),
         along: ds.along,
         series: ds.series,
-        x_label: ds.curve_x_label,
+        x_label: ds.curve_x_label.into(),
         x: cases.iter().map(|c| (ds.curve_x)(&c.values)).collect(),
         optima: optima(&cases, ds.along),
         median_errors: median_errors(&cases),
@@ -57,28 +60,37 @@ pub fn in_sample(ds: &DataSet) -> Result<InSample> {
 }
 
 /// One measured case beside its prediction.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CaseError {
     /// The case values, in the data set's column order.
+    #[serde(deserialize_with = "crate::table::json::numbers")]
     pub values: Vec<f64>,
     /// Measured mean descent speed [m/s].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub descent_measured: f64,
     /// Its flights' standard deviation [m/s].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub descent_sd: f64,
     /// Predicted [m/s] (NaN: none).
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub descent_predicted: f64,
     /// `predicted / measured − 1`.
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub descent_error: f64,
     /// Measured mean rotation frequency [Hz].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub rotation_measured: f64,
     /// Its flights' standard deviation [Hz].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub rotation_sd: f64,
     /// Predicted [Hz].
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub rotation_predicted: f64,
     /// `predicted / measured − 1`.
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub rotation_error: f64,
     /// The prediction's outcome.
-    pub outcome: &'static str,
+    pub outcome: Text,
 }
 
 /// The cases beside predictions already made (in the same order).
@@ -96,7 +108,7 @@ pub fn errors_of(cases: &[MeasuredCase], preds: Vec<Prediction>) -> Vec<CaseErro
             rotation_sd: c.rotation.1,
             rotation_predicted: p.rotation_hz,
             rotation_error: p.rotation_hz / c.rotation.0 - 1.0,
-            outcome: p.outcome,
+            outcome: p.outcome.into(),
         })
         .collect()
 }
@@ -142,14 +154,17 @@ pub fn median_errors(cases: &[CaseError]) -> (f64, f64) {
 
 /// Where one series of cases (the same values but in `along`) descends
 /// slowest, measured and predicted.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Optimum {
     /// The case values with the `along` column set to NaN: the series.
+    #[serde(deserialize_with = "crate::table::json::numbers")]
     pub series: Vec<f64>,
     /// The `along` value of the slowest measured mean descent.
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub measured: f64,
     /// The `along` value of the slowest predicted descent (NaN: no case of
     /// the series was predicted).
+    #[serde(deserialize_with = "crate::table::json::number")]
     pub predicted: f64,
     /// How many steps of the series' sorted `along` values apart the two
     /// are.
@@ -220,7 +235,7 @@ mod tests {
             rotation_sd: 0.0,
             rotation_predicted: 1.0,
             rotation_error: 0.0,
-            outcome: "autorotating",
+            outcome: "autorotating".into(),
         }
     }
 

@@ -73,9 +73,10 @@ pub fn find(name: &str) -> Result<&'static DataSet> {
 
 /// The parameters a data set's seeds take from a fit rather than from
 /// their geometry, with their values and standard errors.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Calibration {
     /// `(name, value, standard error)`; the names are the data set's own.
+    #[serde(deserialize_with = "crate::table::json::named_pairs")]
     pub params: Vec<(String, f64, f64)>,
 }
 
