@@ -16,13 +16,13 @@ pub fn run(case: &CaseArgs, json: bool) -> anyhow::Result<()> {
         return Ok(());
     }
     // A measured seed's mass properties in SI too.
-    let si = seed.geometry.specimen.as_ref().map(|sp| {
+    let si = seed.geometry.specimen().map(|sp| {
         let u = cfg.units.clone().unwrap_or_default();
         sp.morphology(u.fluid_density, u.g)
     });
     print!("{}", table(&cfg, &seed));
     let rotor = &seed.geometry.rotor;
-    if let (Some(sp), false) = (&seed.geometry.specimen, rotor.is_single()) {
+    if let (Some(sp), false) = (seed.geometry.specimen(), rotor.is_single()) {
         // [measured] weighs one wing and the nut; the rotor has the nut and
         // every wing.
         let (rho, c) = (sp.density(), sp.chord_m);
@@ -65,7 +65,7 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
         s,
         "Mass properties of `{}` (masses in rho_s c^3, inertia in rho_s c^5, lengths in c{})",
         cfg.case_name(),
-        if seed.geometry.specimen.is_some() {
+        if seed.geometry.specimen().is_some() {
             ", rho_s the seed's mean density"
         } else {
             ""
@@ -113,7 +113,7 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
     } else {
         let _ = writeln!(s, "  {:<22} {:>12}", "quantity", "samara");
     }
-    if seed.geometry.specimen.is_some() {
+    if seed.geometry.specimen().is_some() {
         row(&mut s, "m_w (wing lamina)", m.m_wing_quarter, None);
         row(&mut s, "m_nut", m.m_nut, None);
         row(&mut s, "m_vein", m.m_rod, None);
@@ -164,7 +164,7 @@ pub fn table(cfg: &samara::Config, seed: &Seed) -> String {
         m.principal.gamma_deg,
         Some(table_2_2::GAMMA_DEG),
     );
-    if seed.geometry.specimen.is_none() && rotor.is_single() {
+    if seed.geometry.specimen().is_none() && rotor.is_single() {
         row(
             &mut s,
             "Norberg (x_G + r_n)/c",

@@ -102,7 +102,7 @@ fn by_triangles(cfg: &Config, seed: &Seed) -> (f64, Vector3<f64>, Matrix3<f64>) 
         ..cfg.clone()
     })
     .unwrap();
-    let sp = seed.geometry.specimen.as_ref().unwrap();
+    let sp = seed.geometry.specimen().unwrap();
     let mp = &one.mass;
     let (m_lam, m_vein) = (mp.m_wing_quarter, mp.m_rod);
     let area = |poly: &[[f64; 2]]| {

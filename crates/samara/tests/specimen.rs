@@ -493,7 +493,7 @@ fn the_viewer_draws_a_measured_seeds_own_outline_and_nut() {
     let (m, _) = thesis_measured(16);
     let seed = Seed::from_config(&config(&m, "")).unwrap();
     let g = samara::present::viewer::seed_geometry(&seed.geometry, [0.0; 3]);
-    let sp = seed.geometry.specimen.as_ref().unwrap();
+    let sp = seed.geometry.specimen().unwrap();
     let drawn = g["planform"].as_array().unwrap();
     assert_eq!(drawn.len(), sp.outline.len());
     assert_eq!(drawn[3][0].as_f64().unwrap(), sp.outline[3][0]);

@@ -59,12 +59,23 @@ pub struct Geometry {
     pub nut_density_ratio: f64,
     /// The rod, if the seed has one (a measured seed's vein).
     pub rod: Option<Rod>,
-    /// The measured seed whose outline this planform is, if it is one
-    /// (MODEL §13); the fields above are then its nut, span and vein.
-    pub specimen: Option<std::sync::Arc<Specimen>>,
+    /// Which planform this is: the parametric one above, or a measured
+    /// seed's outline (MODEL §13), whose nut, span and vein the fields
+    /// above then hold. What depends on it is answered in `planform.rs`.
+    pub planform: PlanformKind,
     /// How many copies of this wing the seed has and where each sits
     /// (MODEL §14); one flat wing unless `[rotor]` says otherwise.
     pub rotor: crate::model::rotor::Rotor,
+}
+
+/// The kind of a wing's planform; what depends on it is answered in
+/// `planform.rs`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlanformKind {
+    /// The parametric planform of the thesis (MODEL §3).
+    Parametric,
+    /// A measured seed's outline (MODEL §13), with its measurements.
+    Measured(std::sync::Arc<Specimen>),
 }
 
 fn check_finite(key: &str, v: f64) -> Result<()> {
@@ -143,7 +154,7 @@ impl Geometry {
             h: 1.0 - 2.0 * r_n,
             nut_density_ratio: cfg.nut_density_ratio,
             rod: None,
-            specimen: None,
+            planform: PlanformKind::Parametric,
             rotor: Default::default(),
         };
         let rc = &cfg.rod;
@@ -207,25 +218,8 @@ impl Geometry {
             h: 1.0 - 2.0 * ax,
             nut_density_ratio: sp.masses_kg[1] / nut_volume / rho_s,
             rod,
-            specimen: Some(std::sync::Arc::new(sp)),
+            planform: PlanformKind::Measured(std::sync::Arc::new(sp)),
             rotor: Default::default(),
-        }
-    }
-
-    /// The wing's span range [c]: from its root end (0, or a measured
-    /// outline's nut end) to the tip.
-    pub fn span_range(&self) -> (f64, f64) {
-        match &self.specimen {
-            Some(sp) => sp.y_range,
-            None => (0.0, self.b),
-        }
-    }
-
-    /// The nut's semi-axes: chordwise, spanwise, normal [c].
-    pub fn nut_axes(&self) -> [f64; 3] {
-        match &self.specimen {
-            Some(sp) => sp.nut_axes,
-            None => [self.r_n, self.r_n, self.h_n],
         }
     }
 
@@ -314,15 +308,6 @@ impl Geometry {
         (2.0 * self.r_n + 1.0) * self.y_star / 2.0
     }
 
-    /// Wing area `S = A_1 + A_2`, the reference area of the force
-    /// coefficients [c²].
-    pub fn wing_area(&self) -> f64 {
-        match &self.specimen {
-            Some(sp) => sp.wing.a,
-            None => self.area_quarter() + self.area_trapezium_wing(),
-        }
-    }
-
     /// Planform area including the nut's half disk, `∫ c(y) dy` [c²].
     pub fn planform_area(&self) -> f64 {
         self.area_quarter() + self.area_trapezium()
@@ -342,23 +327,6 @@ impl Geometry {
     /// Rod volume [c³] (0 without a rod).
     pub fn volume_rod(&self) -> f64 {
         self.rod.map_or(0.0, |r| r.volume())
-    }
-
-    /// Total volume `V_s` for buoyancy (parts superposed) [c³].
-    pub fn volume(&self) -> f64 {
-        match &self.specimen {
-            // MODEL §13.5: the nut and the wing at its mean thickness.
-            Some(_) => self.volume_wing() + self.volume_nut(),
-            None => self.volume_wing() + self.volume_nut() + self.volume_rod(),
-        }
-    }
-
-    /// The wing tip `(−r_n, b)` in C [c].
-    pub fn tip(&self) -> (f64, f64) {
-        match &self.specimen {
-            Some(sp) => (sp.tip[0], sp.tip[1]),
-            None => (-self.r_n, self.b),
-        }
     }
 }
 

@@ -15,7 +15,7 @@
 use crate::config::{AeroConfig, RotorConfig};
 use crate::error::{Error, Result};
 use crate::model::geometry::Geometry;
-use crate::model::mass::{parallel_axis, MassProperties, Part, PlaneMoments, Principal};
+use crate::model::mass::{parallel_axis, MassProperties, Part, Principal};
 use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::PI;
 
@@ -147,7 +147,7 @@ impl Rotor {
         let raise = about_x(d);
         let (y0, y1) = geo.span_range();
         let nut = geo.nut_axes()[1];
-        let measured = geo.specimen.is_some();
+        let anywhere = geo.cuts_anywhere();
         // (station [c], angle [rad], the key that put it there, its value)
         let mut stations: Vec<(f64, f64, String, f64)> = Vec::new();
         if cfg.fold_deg != 0.0 {
@@ -217,7 +217,7 @@ impl Rotor {
             // The parametric wing's pieces are cut beyond its nut's half disk
             // (MODEL §14); a measured outline is cut anywhere, its part under
             // the nut taken out.
-            if !measured && *y <= nut {
+            if !anywhere && *y <= nut {
                 return Err(Error::invalid(
                     key.as_str(),
                     *value,
@@ -453,11 +453,9 @@ impl Rotor {
             // A given volume (a flooded nut's shell) is the nut's and one
             // wing's: each further wing adds its plate. Otherwise the seed's
             // material is uniform in density: its volume grows with its mass.
-            volume: match &geo.specimen {
-                Some(sp) if sp.volume_given => {
-                    one.volume + (n - 1.0) * sp.wing.a * sp.wing_thickness
-                }
-                _ => one.volume * m_total / one.m_total,
+            volume: match geo.given_plate() {
+                Some((area, thickness)) => one.volume + (n - 1.0) * area * thickness,
+                None => one.volume * m_total / one.m_total,
             },
             m_total,
             cg_c: cg,
@@ -480,29 +478,7 @@ impl Rotor {
 /// and the piece of its rod or vein there, exactly.
 fn between(geo: &Geometry, one: &MassProperties, y: f64, hi: Option<f64>) -> Part {
     let top = hi.unwrap_or(f64::MAX);
-    let lamina = match &geo.specimen {
-        Some(sp) => {
-            let piece = crate::plane::clip_slab(&sp.outline, y, top);
-            let mut w = PlaneMoments::of_polygon(&piece);
-            if y < sp.nut_axes[1] {
-                w = w - PlaneMoments::of_polygon(&crate::plane::clip_slab(&sp.nut_part, y, top));
-            }
-            // The lamina's areal density; it has no thickness (MODEL §13.3).
-            let sigma = one.m_wing_quarter / sp.wing.a;
-            let j = Matrix3::new(w.sxx, w.sxy, 0.0, w.sxy, w.syy, 0.0, 0.0, 0.0, 0.0) * sigma;
-            Part {
-                mass: sigma * w.a,
-                first: Vector3::new(sigma * w.sx, sigma * w.sy, 0.0),
-                inertia_o: Matrix3::identity() * j.trace() - j,
-            }
-        }
-        None => match hi {
-            None => parametric_beyond(geo, y).plate(geo.t_w),
-            Some(h) => {
-                (parametric_beyond(geo, y) - parametric_beyond(geo, h.min(geo.b))).plate(geo.t_w)
-            }
-        },
-    };
+    let lamina = geo.lamina_between(one, y, hi);
     match geo.rod {
         Some(r) if one.m_rod > 0.0 => {
             let (lo, rod_hi) = (r.y - 0.5 * r.length, r.y + 0.5 * r.length);
@@ -518,59 +494,13 @@ fn between(geo: &Geometry, one: &MassProperties, y: f64, hi: Option<f64>) -> Par
     }
 }
 
-/// Area moments of the parametric planform beyond `y` (`y > r_n`, so the
-/// nut's half disk is behind it): Gauss–Legendre in `y` on the trapezium's
-/// piece (polynomial: exact) and on the quarter circle's in `s` with
-/// `y = b − s²`, where its chord `s √(2 − s²)` is smooth — rounding-exact.
-fn parametric_beyond(geo: &Geometry, y: f64) -> PlaneMoments {
-    let (nodes, weights) = crate::model::strips::gauss_legendre(24);
-    let mut pts: Vec<(f64, f64)> = Vec::new();
-    if y < geo.y_star {
-        for (u, w) in nodes.iter().zip(&weights) {
-            let h = geo.y_star - y;
-            pts.push((y + 0.5 * h * (u + 1.0), 0.5 * h * w));
-        }
-    }
-    let top = (geo.b - y.max(geo.y_star)).max(0.0).sqrt();
-    for (u, w) in nodes.iter().zip(&weights) {
-        let sv = 0.5 * top * (u + 1.0);
-        pts.push((geo.b - sv * sv, 0.5 * top * w * 2.0 * sv));
-    }
-    let x0 = geo.x_le();
-    let mut m = PlaneMoments::default();
-    for (yy, w) in pts {
-        let x1 = geo.x_te(yy);
-        let (c, sx, sxx) = (
-            x1 - x0,
-            0.5 * (x1 * x1 - x0 * x0),
-            (x1.powi(3) - x0.powi(3)) / 3.0,
-        );
-        m.a += w * c;
-        m.sx += w * sx;
-        m.sy += w * yy * c;
-        m.sxx += w * sxx;
-        m.syy += w * yy * yy * c;
-        m.sxy += w * yy * sx;
-    }
-    m
-}
-
 /// The angle one wing spans about the nut's axis outside the nut (the
 /// box of its in-plane semi-axes): on each straight edge of the outline the
 /// azimuth is monotonic, so its extremes are at the ends of the parts of
 /// the edge outside the box.
 fn angular_width(geo: &Geometry) -> f64 {
     let [a, b, _] = geo.nut_axes();
-    let outline: Vec<[f64; 2]> = match &geo.specimen {
-        Some(sp) => sp.outline.clone(),
-        None => {
-            let k = 400;
-            let ys = (0..=k).map(|i| geo.b * i as f64 / k as f64);
-            let le = ys.clone().map(|y| [geo.x_le(), y]);
-            let te: Vec<[f64; 2]> = ys.map(|y| [geo.x_te(y), y]).collect();
-            le.chain(te.into_iter().rev()).collect()
-        }
-    };
+    let outline = geo.outline_sampled(400);
     // The box's own edges belong to the nut (an outline traced round it).
     let inside = |x: f64, y: f64| x.abs() <= a * (1.0 + 1e-12) && y.abs() <= b * (1.0 + 1e-12);
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -656,33 +586,6 @@ mod tests {
         let cos = (s0.x * s1.x + s0.y * s1.y) / (s0.xy().norm() * s1.xy().norm());
         assert!((cos - (2.0 * PI / 3.0).cos()).abs() < 1e-14);
         assert!(Rotor::single().is_single());
-    }
-
-    #[test]
-    fn the_planform_beyond_the_maximum_chord_is_the_quarter_disk() {
-        let geo = Geometry::new(&Default::default()).unwrap();
-        let got = parametric_beyond(&geo, geo.y_star);
-        let want = PlaneMoments::quarter_disk(1.0, geo.x_le(), geo.y_star);
-        for (g, w) in [
-            (got.a, want.a),
-            (got.sx, want.sx),
-            (got.sy, want.sy),
-            (got.sxx, want.sxx),
-            (got.syy, want.syy),
-            (got.sxy, want.sxy),
-        ] {
-            assert!((g - w).abs() < 1e-14 * w.abs().max(1.0), "{g} vs {w}");
-        }
-        // And beyond y = r_n it is the whole wing less the trapezium's first
-        // r_n of span (closed forms of MODEL §3.2, the nut's half disk lying
-        // wholly before it).
-        let y = geo.r_n;
-        let whole = PlaneMoments::quarter_disk(1.0, geo.x_le(), geo.y_star)
-            + PlaneMoments::trapezium(geo.r_n, geo.h / geo.y_star, geo.y_star)
-            - PlaneMoments::trapezium(geo.r_n, geo.h / geo.y_star, y);
-        let got = parametric_beyond(&geo, y);
-        assert!((got.a - whole.a).abs() < 1e-14 && (got.syy - whole.syy).abs() < 1e-13);
-        assert!((got.sxy - whole.sxy).abs() < 1e-14 && (got.sxx - whole.sxx).abs() < 1e-14);
     }
 
     #[test]

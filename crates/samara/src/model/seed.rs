@@ -87,10 +87,9 @@ impl Seed {
         let mut geometry = geometry;
         // A spine given in mm needs the length unit: a measured seed's
         // chord, or [units] chord_m.
-        let chord_mm = match &geometry.specimen {
-            Some(sp) => Some(sp.chord_m * 1e3),
-            None => cfg.units.as_ref().map(|u| u.chord_m * 1e3),
-        };
+        let chord_mm = geometry
+            .own_chord_mm()
+            .or_else(|| cfg.units.as_ref().map(|u| u.chord_m * 1e3));
         geometry.rotor = crate::model::rotor::Rotor::with_chord(&cfg.rotor, &geometry, chord_mm)?;
         geometry.rotor.check_fit(&geometry, &cfg.aero)?;
         let mass = geometry.rotor.mass(&geometry, mass)?;
@@ -114,11 +113,11 @@ impl Seed {
         // of it sits at the nut centre and each wing's plate at its wing's
         // centroid, so B lies on the line from the nut centre through G:
         // `Σ_k c_k = m cg / m_w` (the nut's mass centred on the origin).
-        let arm = match &geometry.specimen {
-            Some(sp) if sp.volume_given && cfg.fluid.buoyancy => {
+        let arm = match geometry.given_plate() {
+            Some((area, thickness)) if cfg.fluid.buoyancy => {
                 let n = geometry.rotor.wings as f64;
                 let m_w = (mass.m_total - mass.m_nut) / n;
-                let v_plate = sp.wing.a * sp.wing_thickness;
+                let v_plate = area * thickness;
                 (m_w > 0.0 && mass.volume > 0.0)
                     .then(|| mass.cg_c * (v_plate * mass.m_total / (m_w * mass.volume) - 1.0))
             }
@@ -303,10 +302,9 @@ impl Seed {
                 "incidence_deg": r.pitch.map_or(0.0, |p| p[(2, 0)].atan2(p[(0, 0)]).to_degrees()),
             });
         }
-        if let Some(sp) = &self.geometry.specimen {
-            let u = cfg.units.clone().unwrap_or_default();
-            v["si"] = serde_json::to_value(sp.morphology(u.fluid_density, u.g))
-                .expect("the morphology serialises");
+        let u = cfg.units.clone().unwrap_or_default();
+        if let Some(m) = self.geometry.morphology(u.fluid_density, u.g) {
+            v["si"] = serde_json::to_value(m).expect("the morphology serialises");
         }
         v
     }
@@ -314,10 +312,7 @@ impl Seed {
     /// The overall length, nut end to wing tip, as a botanist measures it
     /// [c]: the measured outline's, or `r_n + b` for the parametric seed.
     pub fn overall_length(&self) -> f64 {
-        match &self.geometry.specimen {
-            Some(sp) => sp.length(),
-            None => self.geometry.r_n + self.geometry.b,
-        }
+        self.geometry.overall_length()
     }
 
     /// The descent factor `F = w_d / sqrt(2 W / (ρ_f π L²))` of a descent

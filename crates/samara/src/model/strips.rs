@@ -8,6 +8,7 @@ use crate::config::StripRule;
 use crate::error::{Error, Result};
 use crate::model::geometry::Geometry;
 use crate::model::lanes::LANES;
+pub use crate::model::quadrature::gauss_legendre;
 use nalgebra::Vector3;
 
 /// Largest strip count accepted.
@@ -79,27 +80,14 @@ impl Strips {
             ));
         }
         let (points, dy): (Vec<LoadPoint>, f64) = match rule {
-            StripRule::Midpoint => match &geo.specimen {
-                Some(sp) => {
-                    let (cuts, dy) = sp.strips(n);
-                    let p = cuts
-                        .into_iter()
-                        .map(|(y, c, x)| (y, c, x, c * dy, c * c * dy))
-                        .collect();
-                    (p, dy)
-                }
-                None => {
-                    let dy = geo.b / n as f64;
-                    let p = (0..n)
-                        .map(|j| {
-                            let y = (j as f64 + 0.5) * dy;
-                            let c = geo.chord(y);
-                            (y, c, geo.x_le(), c * dy, c * c * dy)
-                        })
-                        .collect();
-                    (p, dy)
-                }
-            },
+            StripRule::Midpoint => {
+                let (cuts, dy) = geo.midpoint_cuts(n);
+                let p = cuts
+                    .into_iter()
+                    .map(|(y, c, x)| (y, c, x, c * dy, c * c * dy))
+                    .collect();
+                (p, dy)
+            }
             StripRule::Gauss => gauss_points(geo, n),
         };
         let count = n;
@@ -213,42 +201,6 @@ type LoadPoint = (f64, f64, f64, f64, f64);
 /// Sub-samples of a strip for its moments.
 const STRIP_SAMPLES: usize = 16;
 
-/// Quadrature nodes and weights for `∫ f dy` over `[a, b]` of the
-/// parametric planform: Gauss–Legendre on each piece between the chord's
-/// kink at `y*`, and on the piece that ends at the tip in `s` with
-/// `y = b_tip − s²`, which makes the quarter circle's `sqrt(b_tip − y)`
-/// smooth. Exact to rounding for the chord's own integrals.
-fn parametric_nodes(
-    geo: &Geometry,
-    a: f64,
-    b: f64,
-    nodes: &[f64],
-    weights: &[f64],
-) -> Vec<(f64, f64)> {
-    let mut cuts = vec![a];
-    if geo.y_star > a && geo.y_star < b {
-        cuts.push(geo.y_star);
-    }
-    cuts.push(b);
-    let mut out = Vec::new();
-    for p in cuts.windows(2) {
-        let (lo, hi) = (p[0], p[1]);
-        if hi >= geo.b * (1.0 - 1e-12) && lo >= geo.y_star {
-            // s from 0 (the tip) to sqrt(b_tip − lo).
-            let top = (geo.b - lo).max(0.0).sqrt();
-            for (u, w) in nodes.iter().zip(weights) {
-                let sv = 0.5 * top * (u + 1.0);
-                out.push((geo.b - sv * sv, 0.5 * top * w * 2.0 * sv));
-            }
-        } else {
-            for (u, w) in nodes.iter().zip(weights) {
-                out.push((0.5 * (lo + hi) + 0.5 * (hi - lo) * u, 0.5 * (hi - lo) * w));
-            }
-        }
-    }
-    out
-}
-
 /// The load points of the Gauss rule: two per strip, at the nodes and
 /// with the weights of the two-point Gauss rule of the measure `c(y) dy`
 /// on the strip, so that `∫ c(y) h(y) dy` over the strip is exact for
@@ -259,52 +211,16 @@ fn gauss_points(geo: &Geometry, n: usize) -> (Vec<LoadPoint>, f64) {
     let (y0, y1) = geo.span_range();
     let dy = (y1 - y0) / n as f64;
     let (nodes, weights) = gauss_legendre(STRIP_SAMPLES);
-    // Strip edges: equal widths, except that the parametric planform's
-    // kink at y* is an edge (the load per unit chord has a kink there, which
-    // inside a strip would hold the rule to second order).
-    let edges: Vec<f64> = match &geo.specimen {
-        None if n >= 2 && geo.y_star > 0.0 && geo.y_star < geo.b => {
-            let n1 = ((n as f64 * geo.y_star / geo.b).round() as usize).clamp(1, n - 1);
-            let n2 = n - n1;
-            (0..=n1)
-                .map(|i| geo.y_star * i as f64 / n1 as f64)
-                .chain((1..=n2).map(|i| geo.y_star + (geo.b - geo.y_star) * i as f64 / n2 as f64))
-                .collect()
-        }
-        _ => (0..=n).map(|i| y0 + dy * i as f64).collect(),
-    };
+    let edges = geo.strip_edges(n);
     let mut out = Vec::with_capacity(2 * n);
     for e in edges.windows(2) {
         let (lo, hi) = (e[0], e[1]);
         let (mid, dy) = (0.5 * (lo + hi), hi - lo);
         // (t in −1..1, area, chord, leading edge) of each sub-sample.
-        let samples: Vec<(f64, f64, f64, f64)> = match &geo.specimen {
-            None => parametric_nodes(geo, lo, hi, &nodes, &weights)
-                .into_iter()
-                .map(|(y, w)| {
-                    let c = geo.chord(y).max(0.0);
-                    ((y - mid) / (0.5 * dy), w * c, c, geo.x_le())
-                })
-                .collect(),
-            Some(sp) => {
-                let (cuts, h) = sp.slabs(lo, hi, STRIP_SAMPLES);
-                cuts.into_iter()
-                    .map(|(y, c, x)| ((y - mid) / (0.5 * dy), c * h, c, x))
-                    .collect()
-            }
-        };
+        let samples = geo.strip_samples(lo, hi, STRIP_SAMPLES, &nodes, &weights);
         let m = |k: i32| samples.iter().map(|s| s.1 * s.0.powi(k)).sum::<f64>();
         let (m0, m1, m2, m3) = (m(0), m(1), m(2), m(3));
-        let near = |t: f64| {
-            samples
-                .iter()
-                .min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs()))
-                .map_or((0.0, 0.0), |s| (s.2, s.3))
-        };
-        let chord_at = |t: f64| match &geo.specimen {
-            None => (geo.chord(mid + 0.5 * dy * t).max(0.0), geo.x_le()),
-            Some(_) => near(t),
-        };
+        let chord_at = |t: f64| geo.chord_across(lo, hi, t, &samples);
         let cc = samples.iter().map(|s| s.1 * s.2).sum::<f64>();
         let det = m0 * m2 - m1 * m1;
         let nodes2 = (m0 > 1e-14 * dy && det > 1e-14 * m0 * m0)
@@ -349,37 +265,6 @@ impl Strips {
     pub fn middle(&self, j: usize) -> f64 {
         self.y0 + (j as f64 + 0.5) * self.dy
     }
-}
-
-/// The `n`-point Gauss–Legendre rule on `[−1, 1]`: nodes and weights, by
-/// Newton's method on the Legendre polynomial (Golub & Welsch's values to
-/// rounding).
-pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
-    let mut x = vec![0.0; n];
-    let mut w = vec![0.0; n];
-    for i in 0..n {
-        let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-        let mut dp = 1.0;
-        for _ in 0..100 {
-            // P_n(z) and its derivative by the three-term recurrence.
-            let (mut p0, mut p1) = (1.0, z);
-            for k in 2..=n {
-                let k = k as f64;
-                let p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-                p0 = p1;
-                p1 = p2;
-            }
-            dp = n as f64 * (z * p1 - p0) / (z * z - 1.0);
-            let dz = p1 / dp;
-            z -= dz;
-            if dz.abs() < 1e-16 {
-                break;
-            }
-        }
-        x[i] = z;
-        w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-    }
-    (x, w)
 }
 
 /// Total aerodynamic force and moment about G, in B

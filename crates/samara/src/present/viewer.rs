@@ -63,7 +63,7 @@ const EXACT: &[&str] = &["t", "w_d", "omega", "beta_deg", "theta_deg"];
 /// root), the nut's centre and semi-axes, the rod, the CG, and for a
 /// rotor the rotation of each wing.
 pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
-    let outline = planform(g);
+    let outline = g.outline_drawn(ARC_POINTS);
     let mut v = json!({
         "planform": outline,
         "thickness": g.t_w,
@@ -141,24 +141,6 @@ pub fn seed_geometry(g: &Geometry, cg_c: [f64; 3]) -> Value {
         }
     }
     v
-}
-
-/// The outline the page draws: a measured seed's own (nut included), or
-/// the parametric planform with its tip arc in [`ARC_POINTS`] pieces.
-fn planform(g: &Geometry) -> Vec<[f64; 2]> {
-    if let Some(sp) = &g.specimen {
-        return sp.outline.clone();
-    }
-    let mut outline = vec![[g.x_le(), 0.0], [g.x_le(), g.b]];
-    // The tip quarter circle about (−r_n, y*) of radius c = 1, from the
-    // tip back to the maximum chord, then the straight trailing edge.
-    for k in 1..ARC_POINTS {
-        let phi = std::f64::consts::FRAC_PI_2 * (1.0 - k as f64 / ARC_POINTS as f64);
-        outline.push([g.x_le() + phi.cos(), g.y_star + phi.sin()]);
-    }
-    outline.push([g.x_te(g.y_star), g.y_star]);
-    outline.push([g.x_te(0.0), 0.0]);
-    outline
 }
 
 fn num(v: f64, exact: bool) -> Value {
