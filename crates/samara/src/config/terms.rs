@@ -259,13 +259,36 @@ mod tests {
 
     #[test]
     fn the_switches_are_listed_once_each_in_their_order() {
-        let keys: Vec<&str> = term_switches().iter().map(|t| t.key).collect();
-        let mut distinct = keys.clone();
-        distinct.dedup();
-        assert_eq!(keys, distinct);
-        assert_eq!(keys.last(), Some(&"aero.inflow"));
+        // Every key, switch or coefficient, is declared once in all.
+        let keys: Vec<&str> = term_switches()
+            .iter()
+            .flat_map(|t| std::iter::once(t.key).chain(t.coefficients.iter().map(|c| c.key)))
+            .collect();
+        let distinct: std::collections::BTreeSet<&str> = keys.iter().copied().collect();
+        assert_eq!(keys.len(), distinct.len(), "{keys:?}");
+        assert!(keys.iter().all(|k| k.starts_with("aero.")), "{keys:?}");
+        assert_eq!(term_switches().last().map(|t| t.key), Some("aero.inflow"));
         let shown: Vec<u8> = term_switches().iter().map(|t| t.shown).collect();
         assert!(shown.windows(2).all(|w| w[0] <= w[1]));
+    }
+
+    #[test]
+    fn every_declared_key_is_read_from_a_configuration() {
+        // A key that another field of `[aero]` also had would never reach
+        // the term: each is set through the file's path and read back.
+        for t in term_switches().iter().filter(|t| t.is_flag()) {
+            let c = crate::config::Config::default()
+                .with_overrides(&[&t.set_on()])
+                .unwrap();
+            assert!(c.aero.terms.is_on(t.key), "{}", t.key);
+            for k in t.coefficients {
+                let x = k.default + 0.5;
+                let c = crate::config::Config::default()
+                    .with_overrides(&[&format!("{}={x:?}", k.key)])
+                    .unwrap();
+                assert_eq!(c.aero.terms.coefficient(k.key), x, "{}", k.key);
+            }
+        }
     }
 
     #[test]
