@@ -188,7 +188,7 @@ fn plot(dir: &std::path::Path, quiet: bool, json: bool) -> anyhow::Result<()> {
     let mut dirs = vec![dir.to_path_buf()];
     // A folder of results (`out`, or a fixed-cg study with one sweep per
     // subfolder) is drawn folder by folder.
-    let is_result = |d: &std::path::Path| samara::present::is_drawn(d);
+    let is_result = samara::present::is_drawn;
     if !is_result(dir) {
         if let Ok(rd) = std::fs::read_dir(dir) {
             let mut subs: Vec<_> = rd
