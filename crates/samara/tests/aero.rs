@@ -275,7 +275,7 @@ fn the_gauss_rule_converges_at_fourth_order_and_beats_100_midpoint_strips_with_1
 
 /// Strip loads from MODEL §5 steps 3–8 written out through α.
 fn reference_loads(a: &Aero, u: &Vector3<f64>, w: &Vector3<f64>) -> Loads {
-    let s = &a.strips;
+    let s = a.wings.single().unwrap();
     let mut total = Loads::default();
     for j in 0..s.n {
         let r = s.r(j);
@@ -334,7 +334,7 @@ proptest! {
         prop_assert!((l.moment - r.moment).norm() <= 1e-12 * scale);
         let mut m = Vector3::zeros();
         for (j, s) in d.iter().enumerate() {
-            m += a.strips.r(j).cross(&s.force) + s.pitch_moment * Vector3::y();
+            m += a.wings.single().unwrap().r(j).cross(&s.force) + s.pitch_moment * Vector3::y();
         }
         prop_assert!((m - l.moment).norm() <= 1e-12 * scale);
         prop_assert!(l.force.iter().chain(l.moment.iter()).all(|x| x.is_finite()));

@@ -261,7 +261,7 @@ fn one_wing_through_the_rotor_transform_carries_the_single_wing_loads() {
         cfg.aero.strip_rule,
     )
     .unwrap();
-    rotor.wings = Some(Wings {
+    rotor.wings = Wings {
         panels: vec![WingPanel {
             wing: 0,
             axes: Matrix3::identity(),
@@ -270,11 +270,13 @@ fn one_wing_through_the_rotor_transform_carries_the_single_wing_loads() {
         }],
         parts: vec![rotor.strips.clone()],
         flat: None,
-    });
-    assert!(Aero::new(&seed.geometry, &cg, &cfg.aero)
-        .unwrap()
-        .wings
-        .is_none());
+        at_g: false,
+    };
+    // The seed's own wing is one piece at G, its strips those laid out
+    // from the nut centre measured again from G.
+    let own = Aero::new(&seed.geometry, &cg, &cfg.aero).unwrap();
+    assert!(own.wings.at_g && own.wings.panels.len() == 1);
+    assert_eq!(own.strips, rotor.strips);
     for (u, w) in [
         (Vector3::new(0.3, -0.2, -2.6), Vector3::new(0.4, -0.3, 3.2)),
         (Vector3::new(-1.0, 0.5, 1.0), Vector3::new(0.0, 0.0, -1.5)),
@@ -562,7 +564,7 @@ fn a_one_winged_rotor_has_the_inflow_and_tip_loss_of_the_single_wing() {
         .unwrap(),
     )
     .unwrap();
-    assert!(rotor.aero.wings.is_some() && single.aero.wings.is_none());
+    assert!(!rotor.aero.wings.at_g && single.aero.wings.at_g);
     let down = steady::gravity(0.29711, -0.29894);
     let omega = -3.54054 * down;
     let u = Vector3::new(-0.87175, -0.78482, -2.53600);

@@ -113,7 +113,7 @@ fn the_three_quarter_chord_rule_is_thin_aerofoil_theory() {
     let mut cfg = lift_slope_two_pi();
     cfg.aero.kinematics = Kinematics::ThreeQuarterChord;
     let seed = Seed::from_config(&cfg).unwrap();
-    let s = &seed.aero.strips;
+    let s = seed.aero.wings.single().unwrap();
     // The stream comes along +x (the plate moves leading edge first, −x)
     // and from below at α; the plate pitches nose up about the quarter
     // chord of each strip: the body rotates about y through G, and the
@@ -138,7 +138,7 @@ fn the_three_quarter_chord_rule_is_thin_aerofoil_theory() {
     // The quarter-chord rule sees α alone.
     cfg.aero.kinematics = Kinematics::QuarterChord;
     let seed = Seed::from_config(&cfg).unwrap();
-    let rx = seed.aero.strips.rx[10];
+    let rx = seed.aero.wings.single().unwrap().rx[10];
     let u = Vector3::new(-big_u, 0.0, -big_u * alpha.tan() + q * rx);
     seed.aero
         .loads_detailed(&u, &Vector3::new(0.0, q, 0.0), &Vector3::z(), &mut d);
@@ -158,7 +158,7 @@ fn the_three_quarter_chord_force_is_normal_to_the_quarter_chords_wind() {
     let mut cfg = lift_slope_two_pi();
     cfg.aero.kinematics = Kinematics::ThreeQuarterChord;
     let seed = Seed::from_config(&cfg).unwrap();
-    let s = &seed.aero.strips;
+    let s = seed.aero.wings.single().unwrap();
     let (big_u, alpha): (f64, f64) = (1.0, 0.15);
     let mut d = Vec::new();
     let mut checked = 0;
@@ -229,7 +229,7 @@ fn a_flat_spine_gives_the_pieces_own_loads() {
     for kinematics in [Kinematics::ThreeQuarterChord, Kinematics::QuarterChord] {
         cfg.aero.kinematics = kinematics;
         let seed = Seed::from_config(&cfg).unwrap();
-        let wings = seed.aero.wings.as_ref().unwrap();
+        let wings = &seed.aero.wings;
         assert!(wings.flat.is_some(), "32 hinges are laid out flat");
         let (u, w) = (
             Vector3::new(0.03, -0.02, -0.25),
@@ -246,7 +246,7 @@ fn a_flat_spine_gives_the_pieces_own_loads() {
     }
     // A single fold keeps its pieces' own loop (bit for bit as before).
     let one = rotor_with(&["rotor.wings=2", "rotor.hinges=[{station=0.5,angle_deg=10}]"]);
-    assert!(one.aero.wings.as_ref().unwrap().flat.is_none());
+    assert!(one.aero.wings.flat.is_none());
 }
 
 /// MODEL §15.4: with `aero.alpha_shift_deg` every strip's coefficients

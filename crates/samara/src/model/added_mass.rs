@@ -125,23 +125,18 @@ fn row(p: &Vector3<f64>, n: &Vector3<f64>) -> Vector6 {
 pub fn for_each_strip(aero: &Aero, mut f: impl FnMut(Vector3<f64>, Vector3<f64>, f64)) {
     // `km = ½ c² Δs`, so `m_a = (π/2) km`.
     let weight = std::f64::consts::FRAC_PI_2;
-    match &aero.wings {
-        None => {
-            let s = &aero.strips;
-            for j in 0..s.n {
-                let p = Vector3::new(s.rx[j] + 0.25 * s.chord[j], s.ry[j], 0.0);
-                f(p, Vector3::z(), weight * s.km[j]);
-            }
-        }
-        Some(w) => {
-            for pn in &w.panels {
-                let s = &w.parts[pn.part];
-                let n = pn.axes.column(2).into_owned();
-                for j in 0..s.n {
-                    let local = Vector3::new(s.rx[j] + 0.25 * s.chord[j], s.ry[j], 0.0);
-                    f(pn.origin + pn.axes * local, n, weight * s.km[j]);
-                }
-            }
+    let wings = &aero.wings;
+    for (pn, s, j) in wings.points() {
+        let local = Vector3::new(s.rx[j] + 0.25 * s.chord[j], s.ry[j], 0.0);
+        let weight = weight * s.km[j];
+        if wings.at_g {
+            f(local, Vector3::z(), weight);
+        } else {
+            f(
+                pn.origin + pn.axes * local,
+                pn.axes.column(2).into_owned(),
+                weight,
+            );
         }
     }
 }

@@ -3,6 +3,15 @@
 //! The strips are laid out once per seed; a load evaluation is one pass over
 //! flat arrays with no allocation. All vectors are in the body frame B
 //! (origin at G, axes parallel to C).
+//!
+//! One frame convention holds whatever the number of wings: the wing's
+//! strips ([`Aero::strips`]) are laid out in C, from the nut centre; the
+//! loads are taken on rigid pieces ([`Wings`]), each with its own strips
+//! measured from its own origin in its own axes, and each piece's origin
+//! and axes given relative to G in B. One flat wing is one piece whose
+//! origin is G and whose axes are B's; a rotor's pieces are its wings and
+//! their parts beyond a fold, with origins at the nut centre or a hinge.
+//! A term that needs the CG is given it explicitly (`TermBuild::cg_c`).
 
 use crate::config::AeroConfig;
 use crate::error::Result;
@@ -21,7 +30,9 @@ pub use crate::model::strip_detail::{DetailSink, NoDetails, StripDetail};
 /// The aerodynamic model of a seed: strips, polar and the optional terms.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Aero {
-    /// The strips.
+    /// The wing's strips in C, measured from the nut centre (the C origin):
+    /// its stations, chords and areas, which the terms and the details
+    /// read. The loads are taken on [`Aero::wings`].
     pub strips: Strips,
     /// The polar.
     pub polar: Polar,
@@ -32,9 +43,9 @@ pub struct Aero {
     pub wing: bool,
     /// The optional terms of MODEL §11.
     pub terms: Terms,
-    /// A rotor's wings (MODEL §14), whose strips are then measured from the
-    /// nut centre in each wing's own frame; `None` for one flat wing.
-    pub wings: Option<Wings>,
+    /// The rigid pieces the loads are taken on: one at G for one flat wing,
+    /// a rotor's wings and their folded parts (MODEL §14).
+    pub wings: Wings,
     /// The polar's drag scale and angle shift, when not the identity.
     pub adjust: Option<Adjust>,
 }
@@ -53,6 +64,41 @@ pub struct Wings {
     /// groups one by one would cost more than a quarter more strips (a
     /// spine of many short pieces): the grouped loop then runs over it.
     pub flat: Option<FlatStrips>,
+    /// True for one flat wing: a single piece whose origin is G and whose
+    /// axes are B's, so the loads take its strips with no transform.
+    pub at_g: bool,
+}
+
+impl Wings {
+    /// One flat wing: its `strips`, measured from G, as the one piece.
+    pub fn at_g(strips: Strips) -> Wings {
+        Wings {
+            panels: vec![WingPanel {
+                wing: 0,
+                axes: Matrix3::identity(),
+                origin: Vector3::zeros(),
+                part: 0,
+            }],
+            parts: vec![strips],
+            flat: None,
+            at_g: true,
+        }
+    }
+
+    /// Every load point of every piece, piece by piece: the piece, its
+    /// strips and the point's index in them (its quarter chord, relative
+    /// to G in B, is `origin + axes · strips.r(j)`).
+    pub fn points(&self) -> impl Iterator<Item = (&WingPanel, &Strips, usize)> {
+        self.panels.iter().flat_map(move |pn| {
+            let s = &self.parts[pn.part];
+            (0..s.n).map(move |j| (pn, s, j))
+        })
+    }
+
+    /// The one flat wing's strips, measured from G (`None` on a rotor).
+    pub fn single(&self) -> Option<&Strips> {
+        self.at_g.then(|| &self.parts[0])
+    }
 }
 
 /// One rigid piece of a rotor as the loads see it.
@@ -166,16 +212,14 @@ impl Aero {
     /// Builds strips, polar and terms from the configuration.
     pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, cfg: &AeroConfig) -> Result<Aero> {
         let rotor = &geo.rotor;
-        let origin = if rotor.is_single() {
-            *cg_c
-        } else {
-            Vector3::zeros()
-        };
-        let mut strips = Strips::with_rule(geo, &origin, cfg.strips, cfg.strip_rule)?;
+        let mut strips = Strips::with_rule(geo, &Vector3::zeros(), cfg.strips, cfg.strip_rule)?;
         if cfg.kinematics == crate::config::Kinematics::ThreeQuarterChord {
             strips.at_three_quarter_chord();
         }
-        let wings = (!rotor.is_single()).then(|| {
+        let wings = if rotor.is_single() {
+            // One piece whose origin is G itself, with B's axes.
+            Wings::at_g(strips.measured_from(cg_c))
+        } else {
             let parts = strips.split_at_stations(&rotor.stations());
             let panels = rotor
                 .panels()
@@ -194,23 +238,19 @@ impl Aero {
                 panels,
                 parts,
                 flat,
+                at_g: false,
             }
-        });
+        };
         // A rotor's inflow disk is swept by the outermost of its strips:
         // the disk radius is the largest distance from the spin axis of
         // their load points and of the wing tips (the one wing's disk).
-        let rotor_points = wings.as_ref().map(|w| {
+        let rotor_points = (!wings.at_g).then(|| {
             let (tx, ty) = geo.tip();
             let tips = (0..rotor.wings).map(|k| rotor.place(k, Vector3::new(tx, ty, 0.0)) - cg_c);
-            w.panels
-                .iter()
-                .flat_map(|pn| {
-                    let s = &w.parts[pn.part];
-                    (0..s.n)
-                        .filter(|&j| s.chord[j] > 0.0)
-                        .map(|j| pn.origin + pn.axes * s.r(j))
-                        .collect::<Vec<_>>()
-                })
+            wings
+                .points()
+                .filter(|(_, s, j)| s.chord[*j] > 0.0)
+                .map(|(pn, s, j)| pn.origin + pn.axes * s.r(j))
                 .chain(tips)
                 .collect()
         });
@@ -238,7 +278,7 @@ impl Aero {
         omega_b: &Vector3<f64>,
         down_b: &Vector3<f64>,
     ) -> Loads {
-        if self.enabled && self.wings.is_none() && !self.terms.any() {
+        if self.enabled && self.wings.at_g && !self.terms.any() {
             return self.wing_pass(u_b, omega_b, None, &mut NoDetails);
         }
         self.evaluate(u_b, omega_b, down_b, &mut NoDetails).0
@@ -296,7 +336,7 @@ impl Aero {
                 (l, (st.omega > 0.0).then_some(st), u_wing)
             }
         };
-        let rotor = self.wings.is_some();
+        let rotor = !self.wings.at_g;
         for (term, for_rotors) in &self.terms.added {
             if !rotor || *for_rotors {
                 term.add(u, &u_wing, w, &mut loads);
@@ -320,12 +360,10 @@ impl Aero {
             self.blank_details(details);
             return Loads::default();
         }
-        match &self.wings {
-            Some(wings) => self.rotor_wings(wings, u, w, tip, details),
-            None if D::WANTED => {
-                with_polar!(self, p => accumulate(&self.strips, p, u, w, tip, details))
-            }
-            None => self.wing_loads(u, w, tip),
+        match self.wings.single() {
+            None => self.rotor_wings(&self.wings, u, w, tip, details),
+            Some(s) if D::WANTED => with_polar!(self, p => accumulate(s, p, u, w, tip, details)),
+            Some(s) => self.wing_loads(s, u, w, tip),
         }
     }
 
@@ -383,15 +421,20 @@ impl Aero {
         }
     }
 
-    /// One flat wing's strips alone at the CG velocity `u` relative to the
-    /// air the wing sees, with an optional tip loss.
+    /// One flat wing's strips `s` (measured from G) alone at the CG
+    /// velocity `u` relative to the air the wing sees, with an optional
+    /// tip loss.
     #[inline]
-    fn wing_loads(&self, u: &Vector3<f64>, w: &Vector3<f64>, tip: Option<&TipLoss>) -> Loads {
+    fn wing_loads(
+        &self,
+        s: &Strips,
+        u: &Vector3<f64>,
+        w: &Vector3<f64>,
+        tip: Option<&TipLoss>,
+    ) -> Loads {
         match tip {
-            None => with_polar!(self, p => accumulate_lanes(&self.strips, p, u, w)),
-            Some(t) => {
-                with_polar!(self, p => accumulate(&self.strips, p, u, w, Some(t), &mut NoDetails))
-            }
+            None => with_polar!(self, p => accumulate_lanes(s, p, u, w)),
+            Some(t) => with_polar!(self, p => accumulate(s, p, u, w, Some(t), &mut NoDetails)),
         }
     }
 }

@@ -33,11 +33,12 @@ pub struct Strips {
     /// seed, from the outline on a measured one).
     pub x_le: Vec<f64>,
     /// Quarter-chord point, x component [c], relative to the strips'
-    /// origin: G, in B, for one flat wing; for a part of a rotor
-    /// ([`crate::model::aero::Wings::parts`]) its piece's origin, in the
-    /// piece's own frame. (The stations `y_c` and `x_le` are in C either
-    /// way: a term built from them and the CG is right for one wing; the
-    /// rotor's placement of each copy is its own, `Rotor::check_fit`.)
+    /// origin in their piece's axes: the nut centre, in C, for the wing as
+    /// laid out ([`crate::model::aero::Aero::strips`]); a piece's own origin
+    /// for the strips the loads are taken on
+    /// ([`crate::model::aero::Wings::parts`]: G for one flat wing, the nut
+    /// centre or a hinge on a rotor). The stations `y_c` and `x_le` are in
+    /// C whatever the origin.
     pub rx: Vec<f64>,
     /// Quarter-chord point, y component [c], from the same origin as `rx`.
     pub ry: Vec<f64>,
@@ -59,16 +60,16 @@ pub struct Strips {
 
 impl Strips {
     /// Lays out `n` equal strips over `0 ≤ y ≤ b` with quarter-chord points
-    /// relative to the CG `cg_c` (C frame; its z component is 0 for this
-    /// planar-symmetric seed).
-    pub fn new(geo: &Geometry, cg_c: &Vector3<f64>, n: usize) -> Result<Strips> {
-        Strips::with_rule(geo, cg_c, n, StripRule::Midpoint)
+    /// relative to the point `origin` (C frame; its z component is 0 for
+    /// this planar-symmetric seed).
+    pub fn new(geo: &Geometry, origin: &Vector3<f64>, n: usize) -> Result<Strips> {
+        Strips::with_rule(geo, origin, n, StripRule::Midpoint)
     }
 
     /// The same, each strip taking its chord by `rule`.
     pub fn with_rule(
         geo: &Geometry,
-        cg_c: &Vector3<f64>,
+        origin: &Vector3<f64>,
         n: usize,
         rule: StripRule,
     ) -> Result<Strips> {
@@ -112,8 +113,8 @@ impl Strips {
             s.y_c.push(y);
             s.chord.push(c);
             s.x_le.push(x_le);
-            s.rx.push(x_le + 0.25 * c - cg_c.x);
-            s.ry.push(y - cg_c.y);
+            s.rx.push(x_le + 0.25 * c - origin.x);
+            s.ry.push(y - origin.y);
             s.kf.push(0.5 * area);
             s.km.push(0.5 * cc);
         }
@@ -174,6 +175,25 @@ impl Strips {
         out
     }
 
+    /// The same strips with their points measured from `o` (in the same
+    /// axes) instead: `r − o`, the angle-of-attack point kept on the same
+    /// chord point (`rx + c/2` at the three-quarter chord). From the nut
+    /// centre, this is the layout [`Strips::with_rule`] gives from `o`, to
+    /// the last bit.
+    pub fn measured_from(&self, o: &Vector3<f64>) -> Strips {
+        let mut t = self.clone();
+        for j in 0..self.n {
+            t.rx[j] = self.rx[j] - o.x;
+            t.ry[j] = self.ry[j] - o.y;
+        }
+        t.rk = t.rx.clone();
+        if self.split {
+            t.split = false;
+            t.at_three_quarter_chord();
+        }
+        t
+    }
+
     /// Takes each strip's normal velocity at the three-quarter chord
     /// (MODEL §15.3) instead of the quarter chord.
     pub fn at_three_quarter_chord(&mut self) {
@@ -183,7 +203,8 @@ impl Strips {
         self.split = true;
     }
 
-    /// Quarter-chord point of strip `j` relative to G in B [c].
+    /// Quarter-chord point of strip `j` relative to the strips' origin, in
+    /// their piece's axes [c] (relative to G in B for one flat wing).
     pub fn r(&self, j: usize) -> Vector3<f64> {
         Vector3::new(self.rx[j], self.ry[j], 0.0)
     }
