@@ -14,13 +14,14 @@
 
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::flight::output::scales_of;
+use crate::flight::output::{scales_of, timeseries_columns};
 use crate::model::geometry::Geometry;
 use crate::model::seed::Seed;
 use crate::table::{Columns, Selected};
 use serde::ser::{Serialize, SerializeMap, SerializeSeq, Serializer};
 use serde_json::{json, Number, Value};
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 const TEMPLATE: &str = include_str!("viewer.html");
 
@@ -32,29 +33,27 @@ pub const MAX_FRAMES: usize = 20_000;
 /// Points of the planform outline along the quarter-circle tip.
 const ARC_POINTS: usize = 96;
 
-/// The columns of `timeseries.csv` the page plays: a choice among the
-/// columns the run writes (`flight::output::COLUMNS`, where they are
-/// defined; the test below keeps this list inside that one).
-const FRAME_COLUMNS: &[&str] = &[
-    "t",
-    "x",
-    "y",
-    "z",
-    "qw",
-    "qx",
-    "qy",
-    "qz",
-    "p",
-    "q",
-    "r",
-    "w_d",
-    "omega",
-    "beta_deg",
-    "theta_deg",
-    "tip_x",
-    "tip_y",
-    "tip_z",
-];
+/// The columns of `timeseries.csv` the page plays: those declared for it
+/// (`Column::viewer` in `flight::output::TIMESERIES`), in the file's order.
+fn frame_columns() -> &'static [&'static str] {
+    static NAMES: OnceLock<Vec<&'static str>> = OnceLock::new();
+    NAMES.get_or_init(|| {
+        timeseries_columns()
+            .iter()
+            .filter(|c| c.viewer)
+            .map(|c| c.name)
+            .collect()
+    })
+}
+
+/// Where the column `name` stands among [`frame_columns`].
+fn frame_index(name: &str) -> usize {
+    frame_columns()
+        .iter()
+        .position(|c| *c == name)
+        .expect("a column the viewer plays")
+}
+
 /// Columns shown in the readout, kept to the last digit.
 const EXACT: &[&str] = &["t", "w_d", "omega", "beta_deg", "theta_deg"];
 
@@ -175,7 +174,7 @@ fn check_frames(path: &Path, cols: &[&[f64]], stride: usize) -> Result<()> {
             path.display()
         )))
     };
-    for (c, name) in cols.iter().zip(FRAME_COLUMNS) {
+    for (c, name) in cols.iter().zip(frame_columns()) {
         if let Some(i) = c.iter().position(|v| !(v.is_finite() && v.abs() <= 1e12)) {
             return bad(format!(
                 "{}: {name} = {} is not a value of a flight",
@@ -184,15 +183,16 @@ fn check_frames(path: &Path, cols: &[&[f64]], stride: usize) -> Result<()> {
             ));
         }
     }
-    if let Some(i) = cols[0].windows(2).position(|w| w[1] <= w[0]) {
+    let t = cols[frame_index("t")];
+    if let Some(i) = t.windows(2).position(|w| w[1] <= w[0]) {
         return bad(format!(
             "{}: t = {} does not increase",
             row(i + 1),
-            cols[0][i + 1]
+            t[i + 1]
         ));
     }
-    let quaternion = &cols[4..8];
-    for i in 0..cols[0].len() {
+    let quaternion = ["qw", "qx", "qy", "qz"].map(|q| cols[frame_index(q)]);
+    for i in 0..t.len() {
         let n = quaternion.iter().map(|c| c[i] * c[i]).sum::<f64>().sqrt();
         if (n - 1.0).abs() > 1e-3 {
             return bad(format!(
@@ -204,7 +204,7 @@ fn check_frames(path: &Path, cols: &[&[f64]], stride: usize) -> Result<()> {
     Ok(())
 }
 
-/// The frames a page plays: the columns [`FRAME_COLUMNS`] of a run's
+/// The frames a page plays: the columns [`frame_columns`] of a run's
 /// series (shared with the figures while the run still holds it), at the
 /// rows kept. Serialised straight to the page's JSON, as an object of
 /// columns in the order of their names (a `serde_json` object's order),
@@ -218,10 +218,7 @@ pub struct Frames {
 impl Frames {
     /// The first frame's value of the column `name`, as the page holds it.
     fn first(&self, name: &str) -> f64 {
-        let k = FRAME_COLUMNS
-            .iter()
-            .position(|c| *c == name)
-            .expect("a frame column");
+        let k = frame_index(name);
         frame_value(self.cols.col(k)[self.keep[0]], EXACT.contains(&name))
     }
 }
@@ -246,11 +243,12 @@ impl Serialize for FrameColumn<'_> {
 
 impl Serialize for Frames {
     fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        let mut order: Vec<usize> = (0..FRAME_COLUMNS.len()).collect();
-        order.sort_by_key(|&k| FRAME_COLUMNS[k]);
+        let names = frame_columns();
+        let mut order: Vec<usize> = (0..names.len()).collect();
+        order.sort_by_key(|&k| names[k]);
         let mut map = s.serialize_map(Some(order.len()))?;
         for k in order {
-            let name = FRAME_COLUMNS[k];
+            let name = names[k];
             map.serialize_entry(
                 name,
                 &FrameColumn {
@@ -275,8 +273,8 @@ fn frames(path: &Path) -> Result<Frames> {
             path.display()
         )));
     }
-    let read = Columns::read_selected_shared(path, FRAME_COLUMNS, MAX_FRAMES)?;
-    let t = read.col(0);
+    let read = Columns::read_selected_shared(path, frame_columns(), MAX_FRAMES)?;
+    let t = read.col(frame_index("t"));
     if t.is_empty() {
         return Err(Error::Request(format!(
             "{}: no samples to play",
@@ -474,11 +472,19 @@ pub fn viewer_page(dir: &Path) -> Result<(PathBuf, String)> {
 
 #[cfg(test)]
 mod tests {
-    /// The page plays only columns the run writes, by their one name.
+    /// The page plays the columns it moves the seed by and shows in its
+    /// readout, all of them columns every run writes.
     #[test]
     fn the_played_columns_are_the_runs_own() {
-        for c in super::FRAME_COLUMNS.iter().chain(super::EXACT) {
-            assert!(crate::flight::output::COLUMNS.contains(c), "{c}");
+        let plain = crate::flight::output::column_names(false);
+        let needed = [
+            "t", "x", "y", "z", "qw", "qx", "qy", "qz", "tip_x", "tip_y", "tip_z",
+        ];
+        for c in needed.iter().chain(super::EXACT) {
+            assert!(super::frame_columns().contains(c), "{c}");
+        }
+        for c in super::frame_columns() {
+            assert!(plain.contains(c), "{c}");
         }
     }
 

@@ -15,65 +15,10 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+mod columns;
 mod summary;
+pub use columns::*;
 pub use summary::*;
-
-/// Column names of `timeseries.csv` (non-dimensional; SI columns follow
-/// when `[units]` is given, see [`SI_COLUMNS`]).
-pub const COLUMNS: &[&str] = &[
-    "t",
-    "x",
-    "y",
-    "z",
-    "u",
-    "v",
-    "w",
-    "qw",
-    "qx",
-    "qy",
-    "qz",
-    "p",
-    "q",
-    "r",
-    "w_d",
-    "omega",
-    "omega_abs",
-    "beta_deg",
-    "theta_deg",
-    "psi_deg",
-    "lambda",
-    "icr_x",
-    "icr_y",
-    "icr_z",
-    "r_gyration",
-    "cf_x",
-    "cf_y",
-    "cf_z",
-    "cm_x",
-    "cm_y",
-    "cm_z",
-    "fx",
-    "fy",
-    "fz",
-    "mx",
-    "my",
-    "mz",
-    "tip_x",
-    "tip_y",
-    "tip_z",
-];
-
-/// SI columns appended when `[units]` is given.
-pub const SI_COLUMNS: &[&str] = &[
-    "t_s",
-    "x_m",
-    "y_m",
-    "z_m",
-    "w_d_m_s",
-    "omega_rad_s",
-    "omega_rev_s",
-    "r_gyration_m",
-];
 
 /// Dimensional scales from `[units]`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -130,51 +75,6 @@ pub struct RunWriter {
 /// (about 8 MB at 48 columns); a longer one is read back from the file.
 pub const REMEMBERED_ROWS: f64 = 20_000.0;
 
-/// The values of one `timeseries.csv` row ([`COLUMNS`], then
-/// [`SI_COLUMNS`] with `scales`) into `cells`; returns how many. A missing
-/// value is `None` (an empty cell).
-pub fn timeseries_values(
-    f: &Flight,
-    scales: Option<&Scales>,
-    cells: &mut [Option<f64>; 48],
-) -> usize {
-    let s = &f.state;
-    let deg = 180.0 / std::f64::consts::PI;
-    let mut n = 0;
-    let mut put = |v: Option<f64>| {
-        cells[n] = v;
-        n += 1;
-    };
-    put(Some(f.t));
-    s.x_lab.iter().for_each(|&v| put(Some(v)));
-    s.u_lab.iter().for_each(|&v| put(Some(v)));
-    s.q.iter().for_each(|&v| put(Some(v)));
-    s.omega_body.iter().for_each(|&v| put(Some(v)));
-    put(Some(f.w_d));
-    put(Some(f.omega));
-    put(Some(f.omega_abs));
-    put(Some(f.beta * deg));
-    put(Some(f.theta * deg));
-    put(Some(f.psi * deg));
-    put(f.lambda);
-    (0..3).for_each(|i| put(f.icr_lab.map(|v| v[i])));
-    put(f.r_g);
-    (0..3).for_each(|i| put(f.cf.map(|v| v[i])));
-    (0..3).for_each(|i| put(f.cm.map(|v| v[i])));
-    f.loads.force.iter().for_each(|&v| put(Some(v)));
-    f.loads.moment.iter().for_each(|&v| put(Some(v)));
-    f.tip_lab.iter().for_each(|&v| put(Some(v)));
-    if let Some(sc) = scales {
-        put(Some(f.t * sc.time_s));
-        s.x_lab.iter().for_each(|&v| put(Some(v * sc.length_m)));
-        put(Some(f.w_d * sc.velocity_m_s));
-        put(Some(f.omega * sc.rate_rad_s));
-        put(Some(f.omega * sc.rate_rad_s / std::f64::consts::TAU));
-        put(f.r_g.map(|r| r * sc.length_m));
-    }
-    n
-}
-
 /// The scales of a configuration's `[units]`, if it has them.
 pub fn scales_of(cfg: &Config) -> Result<Option<Scales>> {
     cfg.units
@@ -188,23 +88,22 @@ pub fn scales_of(cfg: &Config) -> Result<Option<Scales>> {
 /// arrays, not a file.
 #[derive(Debug, Clone)]
 pub struct TimeseriesColumns {
-    /// Column names ([`COLUMNS`], then [`SI_COLUMNS`] with units).
+    /// Column names ([`column_names`]: the SI ones with units).
     pub names: Vec<&'static str>,
     /// One vector per column.
     pub values: Vec<Vec<f64>>,
     scales: Option<Scales>,
+    cells: Vec<Option<f64>>,
 }
 
 impl TimeseriesColumns {
     /// Empty columns for a run of `cfg`.
     pub fn new(cfg: &Config) -> Result<TimeseriesColumns> {
         let scales = scales_of(cfg)?;
-        let mut names: Vec<&'static str> = COLUMNS.to_vec();
-        if scales.is_some() {
-            names.extend_from_slice(SI_COLUMNS);
-        }
+        let names = column_names(scales.is_some());
         Ok(TimeseriesColumns {
             values: vec![Vec::new(); names.len()],
+            cells: Vec::with_capacity(names.len()),
             names,
             scales,
         })
@@ -213,9 +112,8 @@ impl TimeseriesColumns {
 
 impl Observer for TimeseriesColumns {
     fn sample(&mut self, f: &Flight) {
-        let mut cells = [None; 48];
-        let n = timeseries_values(f, self.scales.as_ref(), &mut cells);
-        for (col, c) in self.values.iter_mut().zip(&cells[..n]) {
+        timeseries_values(f, self.scales.as_ref(), &mut self.cells);
+        for (col, c) in self.values.iter_mut().zip(&self.cells) {
             col.push(c.unwrap_or(f64::NAN));
         }
     }
@@ -223,12 +121,11 @@ impl Observer for TimeseriesColumns {
 
 impl Rows {
     fn row(&mut self, f: &Flight) -> &str {
-        let mut cells: [Option<f64>; 48] = [None; 48];
-        let n = timeseries_values(f, self.scales.as_ref(), &mut cells);
+        timeseries_values(f, self.scales.as_ref(), &mut self.cells);
         let l = &mut self.line;
         l.clear();
         let mut buf = zmij::Buffer::new();
-        for (i, c) in cells[..n].iter().enumerate() {
+        for (i, c) in self.cells.iter().enumerate() {
             if i > 0 {
                 l.push(',');
             }
@@ -257,17 +154,14 @@ impl CsvThread {
             1 << 20,
             File::create(&path).map_err(|e| Error::io(&path, e))?,
         );
-        let mut header = COLUMNS.join(",");
-        if scales.is_some() {
-            header.push(',');
-            header.push_str(&SI_COLUMNS.join(","));
-        }
+        let header = column_names(scales.is_some()).join(",");
         writeln!(w, "{header}").map_err(|e| Error::io(&path, e))?;
         let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Flight>>(16);
         let handle = std::thread::spawn(move || -> Result<()> {
             let mut rows = Rows {
                 scales,
                 line: String::with_capacity(1024),
+                cells: Vec::new(),
             };
             let mut failed: Option<Error> = None;
             // Keep draining after a failure so the simulation never blocks.
@@ -335,6 +229,7 @@ impl Drop for CsvThread {
 struct Rows {
     scales: Option<Scales>,
     line: String,
+    cells: Vec<Option<f64>>,
 }
 
 /// Bytes per cell assumed when estimating the size of `timeseries.csv`:
@@ -348,12 +243,7 @@ pub fn estimated_timeseries_bytes(cfg: &Config) -> f64 {
     if !cfg.output.timeseries {
         return 0.0;
     }
-    let cols = COLUMNS.len()
-        + if cfg.units.is_some() {
-            SI_COLUMNS.len()
-        } else {
-            0
-        };
+    let cols = written_columns(cfg.units.is_some()).count();
     cfg.integrator.output_samples() * cols as f64 * BYTES_PER_CELL
 }
 
