@@ -1,6 +1,9 @@
 //! `samara optimize` and `samara fit`: the best stable seed of a family,
 //! and the parameters that make the model fly like a measured seed.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::CaseArgs;
 use samara::folder::{FolderKind, Staged};
 use samara::studies::design::{self, Bound, Constraint, Design, Objective, Search};
@@ -333,6 +336,31 @@ pub fn significant(x: f64, digits: usize) -> String {
         s
     }
 }
+
+#[distributed_slice(COMMANDS)]
+static OPTIMIZE: CommandSpec = CommandSpec {
+    name: "optimize",
+    place: 110,
+    about: "Find the seed of a family with the best objective whose steady autorotation is stable",
+    args: <OptimizeArgs as clap::Args>::augment_args,
+    run: |m| {
+        let a: OptimizeArgs = typed(m)?;
+        crate::sweep::in_pool(a.jobs, || optimize(&a))
+    },
+};
+
+#[distributed_slice(COMMANDS)]
+static FIT: CommandSpec = CommandSpec {
+    name: "fit",
+    place: 120,
+    about:
+        "Fit parameters so that the equilibrium matches a measured seed (weighted least squares)",
+    args: <FitArgs as clap::Args>::augment_args,
+    run: |m| {
+        let a: FitArgs = typed(m)?;
+        crate::sweep::in_pool(a.jobs, || fit(&a))
+    },
+};
 
 #[cfg(test)]
 mod tests {

@@ -1,6 +1,9 @@
 //! `samara disperse`: an ensemble of flights from one release point, their
 //! landing points and dispersal kernels.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::progress::Progress;
 use crate::CaseArgs;
 use samara::error::Error;
@@ -325,6 +328,15 @@ pub fn summary_text(
     }
     out
 }
+
+#[distributed_slice(COMMANDS)]
+static DISPERSE: CommandSpec = CommandSpec {
+    name: "disperse",
+    place: 90,
+    about: "Fly an ensemble from a release height through wind and report where the seeds land",
+    args: <DisperseArgs as clap::Args>::augment_args,
+    run: |m| disperse(&typed(m)?),
+};
 
 #[cfg(test)]
 mod tests {

@@ -1,6 +1,8 @@
 //! `samara inertia`.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
 use crate::CaseArgs;
+use linkme::distributed_slice;
 use samara::config::GeometryConfig;
 use samara::model::thesis::{table_2_1, table_2_2};
 use samara::Seed;
@@ -207,3 +209,24 @@ fn source_name(s: samara::model::mass::Source) -> &'static str {
         samara::model::mass::Source::Override => "imposed (override)",
     }
 }
+
+/// Options of `samara inertia`.
+#[derive(clap::Args)]
+pub struct InertiaArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub print: crate::output_args::Printing,
+}
+
+#[distributed_slice(COMMANDS)]
+static INERTIA: CommandSpec = CommandSpec {
+    name: "inertia",
+    place: 180,
+    about: "Mass properties, CG, inertia tensor, principal axes",
+    args: <InertiaArgs as clap::Args>::augment_args,
+    run: |m| {
+        let a: InertiaArgs = typed(m)?;
+        run(&a.case, a.print.json)
+    },
+};

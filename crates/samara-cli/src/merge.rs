@@ -1,6 +1,9 @@
 //! `samara merge`: join the shard folders of one sweep, study or ensemble
 //! (run with `--shard K/N`, e.g. as a Slurm job array) into one folder.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use samara::studies::disperse::{self, Ensemble};
 use samara::studies::engine;
 use std::fmt::Write as _;
@@ -110,3 +113,12 @@ pub fn merge(args: &MergeArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+#[distributed_slice(COMMANDS)]
+static MERGE: CommandSpec = CommandSpec {
+    name: "merge",
+    place: 100,
+    about: "Join the shard folders of a `--shard K/N` sweep, study or ensemble into one folder (no --preset/--config/--set: the shards hold their case)",
+    args: <MergeArgs as clap::Args>::augment_args,
+    run: |m| merge(&typed(m)?),
+};

@@ -1,6 +1,9 @@
 //! `samara orbit`, `samara frontier`, `samara regime`, and the orbit part
 //! of `samara continue --orbits`.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::progress::Progress;
 use crate::CaseArgs;
 use samara::stability::continuation::{Branch, PointKind};
@@ -553,3 +556,30 @@ pub fn regime(args: &RegimeArgs) -> anyhow::Result<()> {
     );
     Ok(())
 }
+
+#[distributed_slice(COMMANDS)]
+static ORBIT: CommandSpec = CommandSpec {
+    name: "orbit",
+    place: 60,
+    about: "Find the periodic (wobbling) autorotation the simulated flight settles on, with its Floquet multipliers",
+    args: <OrbitArgs as clap::Args>::augment_args,
+    run: |m| orbit(&typed(m)?),
+};
+
+#[distributed_slice(COMMANDS)]
+static FRONTIER: CommandSpec = CommandSpec {
+    name: "frontier",
+    place: 70,
+    about: "Trace the two-parameter frontier where steady autorotation stops being stable",
+    args: <FrontierArgs as clap::Args>::augment_args,
+    run: |m| frontier(&typed(m)?),
+};
+
+#[distributed_slice(COMMANDS)]
+static REGIME: CommandSpec = CommandSpec {
+    name: "regime",
+    place: 80,
+    about: "Classify every point of a 2-D sweep as steady, oscillating, unresolved or none (no --preset/--config/--set: the sweep folder holds its case)",
+    args: <RegimeArgs as clap::Args>::augment_args,
+    run: |m| regime(&typed(m)?),
+};

@@ -2,6 +2,9 @@
 //! their geometry (`predictions.csv`), and the calibration of the data
 //! set's free parameters on its shipped flights (`--calibrate`).
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use samara::error::Error;
 use samara::folder::{FolderKind, Staged};
 use samara::studies::dataset::compare::{self, case_errors, errors_of, CaseError};
@@ -222,3 +225,15 @@ fn summary(
     );
     s
 }
+
+#[distributed_slice(COMMANDS)]
+static PREDICT: CommandSpec = CommandSpec {
+    name: "predict",
+    place: 140,
+    about: "Predict the rows of a measurement file of a data set from their geometry (`--dataset rabault2019`), or calibrate the data set's free parameters (no --preset/--config/--set: each row's seed is built by the data set)",
+    args: <PredictArgs as clap::Args>::augment_args,
+    run: |m| {
+        let a: PredictArgs = typed(m)?;
+        crate::sweep::in_pool(a.jobs, || predict(&a))
+    },
+};

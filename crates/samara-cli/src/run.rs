@@ -1,5 +1,8 @@
 //! `samara run`: drop a seed and tell the user how it flies.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::progress::Progress;
 use crate::CaseArgs;
 use samara::flight::analysis::Outcome;
@@ -276,3 +279,12 @@ fn fmt(v: f64) -> String {
         "-".into()
     }
 }
+
+#[distributed_slice(COMMANDS)]
+static RUN: CommandSpec = CommandSpec {
+    name: "run",
+    place: 10,
+    about: "Simulate the descent of a seed (default: the thesis case) and write an output folder",
+    args: <RunArgs as clap::Args>::augment_args,
+    run: |m| run(&typed(m)?),
+};

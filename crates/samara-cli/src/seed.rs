@@ -2,6 +2,9 @@
 //! photograph, and the weighings), its morphology in SI, its figure, and
 //! the configuration every other command flies.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::CaseArgs;
 use samara::config::MeasuredConfig;
 use samara::folder::{FolderKind, Staged};
@@ -597,3 +600,12 @@ pub fn seed(args: &SeedArgs) -> anyhow::Result<()> {
     );
     Ok(())
 }
+
+#[distributed_slice(COMMANDS)]
+static SEED: CommandSpec = CommandSpec {
+    name: "seed",
+    place: 170,
+    about: "Build a seed from its measurements (outline CSV or photograph, weighings) in SI",
+    args: <SeedArgs as clap::Args>::augment_args,
+    run: |m| seed(&typed(m)?),
+};

@@ -1,5 +1,8 @@
 //! `samara steady` and `samara continue`.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::CaseArgs;
 use samara::folder::{FolderKind, Staged};
 use samara::stability::continuation::{self, Options, Param, SeedProblem};
@@ -405,3 +408,21 @@ fn fmt_re(re: f64) -> String {
         _ => s,
     }
 }
+
+#[distributed_slice(COMMANDS)]
+static STEADY: CommandSpec = CommandSpec {
+    name: "steady",
+    place: 40,
+    about: "Solve the steady autorotation directly and report its stability eigenvalues",
+    args: <SteadyArgs as clap::Args>::augment_args,
+    run: |m| steady(&typed(m)?),
+};
+
+#[distributed_slice(COMMANDS)]
+static CONTINUE: CommandSpec = CommandSpec {
+    name: "continue",
+    place: 50,
+    about: "Follow the steady autorotation along a parameter, with fold and Hopf detection",
+    args: <ContinueArgs as clap::Args>::augment_args,
+    run: |m| continue_(&typed(m)?),
+};

@@ -1,5 +1,8 @@
 //! `samara sweep` and `samara study`.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::progress::Progress;
 use crate::CaseArgs;
 use samara::studies::builtin::{self, Study};
@@ -316,3 +319,21 @@ pub fn study(args: &StudyArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+#[distributed_slice(COMMANDS)]
+static SWEEP: CommandSpec = CommandSpec {
+    name: "sweep",
+    place: 20,
+    about: "Sweep any numeric configuration keys over a grid, in parallel and resumable (into out/sweep-<keys> unless --out says otherwise; -steady is added with --steady)",
+    args: <SweepArgs as clap::Args>::augment_args,
+    run: |m| sweep(&typed(m)?),
+};
+
+#[distributed_slice(COMMANDS)]
+static STUDY: CommandSpec = CommandSpec {
+    name: "study",
+    place: 30,
+    about: "Run a built-in study: timestep, strips, rod-position, rod-mass, fixed-cg, gamma, physics, robustness, rotor. Without --preset or --config, timestep, strips and physics start from `thesis`, the others from `thesis-geometry`. Writes out/study-<name>-<case> unless --out says otherwise (-steady is added with --steady)",
+    args: <StudyArgs as clap::Args>::augment_args,
+    run: |m| study(&typed(m)?),
+};

@@ -1,5 +1,8 @@
 //! `samara validate`: the model's physics variants beside measured samaras.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use crate::progress::Progress;
 use samara::folder::{FolderKind, Staged};
 use samara::studies::dataset::compare;
@@ -186,3 +189,15 @@ pub fn validate(args: &ValidateArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+#[distributed_slice(COMMANDS)]
+static VALIDATE: CommandSpec = CommandSpec {
+    name: "validate",
+    place: 130,
+    about: "Judge the physics variants against measured samaras (docs/MODEL.md §11.7; no --preset/--config/--set: it flies every variant and every library seed)",
+    args: <ValidateArgs as clap::Args>::augment_args,
+    run: |m| {
+        let a: ValidateArgs = typed(m)?;
+        crate::sweep::in_pool(a.jobs, || validate(&a))
+    },
+};

@@ -1,5 +1,8 @@
 //! `samara view`: the 3-D viewer page of a run or dispersal folder.
 
+use crate::commands::{typed, CommandSpec, COMMANDS};
+use linkme::distributed_slice;
+
 use std::path::PathBuf;
 
 /// Options of `samara view`.
@@ -29,3 +32,12 @@ pub fn view(args: &ViewArgs) -> anyhow::Result<()> {
     );
     Ok(())
 }
+
+#[distributed_slice(COMMANDS)]
+static VIEW: CommandSpec = CommandSpec {
+    name: "view",
+    place: 150,
+    about: "Write flight.html, the 3-D viewer of a run or dispersal folder (opens offline; no --preset/--config/--set: the folder holds its case)",
+    args: <ViewArgs as clap::Args>::augment_args,
+    run: |m| view(&typed(m)?),
+};
