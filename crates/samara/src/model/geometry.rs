@@ -5,8 +5,10 @@
 
 use crate::config::GeometryConfig;
 use crate::error::{Error, Result};
+use crate::model::planform::{Parametric, Planform};
 use crate::model::specimen::Specimen;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// Fraction of the span at which the rod centroid sits nominally (MODEL §3.1).
 pub const ROD_NOMINAL_Y_FRACTION: f64 = 0.4;
@@ -39,7 +41,7 @@ impl Rod {
 }
 
 /// The validated seed geometry with its derived planform quantities.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Geometry {
     /// Nut semi-major axis `r_n` [c].
     pub r_n: f64,
@@ -61,21 +63,52 @@ pub struct Geometry {
     pub rod: Option<Rod>,
     /// Which planform this is: the parametric one above, or a measured
     /// seed's outline (MODEL §13), whose nut, span and vein the fields
-    /// above then hold. What depends on it is answered in `planform.rs`.
-    pub planform: PlanformKind,
+    /// above then hold; any kind behind [`Planform`] (`planform.rs`).
+    pub planform: Arc<dyn Planform>,
     /// How many copies of this wing the seed has and where each sits
     /// (MODEL §14); one flat wing unless `[rotor]` says otherwise.
     pub rotor: crate::model::rotor::Rotor,
 }
 
-/// The kind of a wing's planform; what depends on it is answered in
-/// `planform.rs`.
-#[derive(Debug, Clone, PartialEq)]
-pub enum PlanformKind {
-    /// The parametric planform of the thesis (MODEL §3).
-    Parametric,
-    /// A measured seed's outline (MODEL §13), with its measurements.
-    Measured(std::sync::Arc<Specimen>),
+impl PartialEq for Geometry {
+    /// Field by field (the planform by its kind and data); every field is
+    /// named, so a new one cannot be forgotten here.
+    fn eq(&self, o: &Geometry) -> bool {
+        let Geometry {
+            r_n,
+            h_n,
+            big_r,
+            t_w,
+            b,
+            y_star,
+            h,
+            nut_density_ratio,
+            rod,
+            planform,
+            rotor,
+        } = self;
+        (
+            *r_n,
+            *h_n,
+            *big_r,
+            *t_w,
+            *b,
+            *y_star,
+            *h,
+            *nut_density_ratio,
+        ) == (
+            o.r_n,
+            o.h_n,
+            o.big_r,
+            o.t_w,
+            o.b,
+            o.y_star,
+            o.h,
+            o.nut_density_ratio,
+        ) && *rod == o.rod
+            && (**planform).same((*o.planform).as_any())
+            && *rotor == o.rotor
+    }
 }
 
 fn check_finite(key: &str, v: f64) -> Result<()> {
@@ -154,7 +187,7 @@ impl Geometry {
             h: 1.0 - 2.0 * r_n,
             nut_density_ratio: cfg.nut_density_ratio,
             rod: None,
-            planform: PlanformKind::Parametric,
+            planform: Arc::new(Parametric),
             rotor: Default::default(),
         };
         let rc = &cfg.rod;
@@ -218,7 +251,7 @@ impl Geometry {
             h: 1.0 - 2.0 * ax,
             nut_density_ratio: sp.masses_kg[1] / nut_volume / rho_s,
             rod,
-            planform: PlanformKind::Measured(std::sync::Arc::new(sp)),
+            planform: Arc::new(sp),
             rotor: Default::default(),
         }
     }

@@ -64,7 +64,7 @@ impl PlaneMoments {
 
     /// A thin plate of thickness `t` and unit density over this region,
     /// symmetric about `z = 0`: mass, first moment, inertia about the origin.
-    pub(crate) fn plate(&self, t: f64) -> Part {
+    pub fn plate(&self, t: f64) -> Part {
         let m = t * self.a;
         // Second-moment matrix J = ∫ r rᵀ dm; the z² term is t³/12 per area.
         let j = Matrix3::new(
@@ -88,10 +88,13 @@ impl PlaneMoments {
 
 /// A rigid part: mass, first moment `m r_c` and inertia about the C origin.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Part {
-    pub(crate) mass: f64,
-    pub(crate) first: Vector3<f64>,
-    pub(crate) inertia_o: Matrix3<f64>,
+pub struct Part {
+    /// Its mass.
+    pub mass: f64,
+    /// Its first moment `m r_c` in C.
+    pub first: Vector3<f64>,
+    /// Its inertia about the C origin, in C.
+    pub inertia_o: Matrix3<f64>,
 }
 
 impl Part {

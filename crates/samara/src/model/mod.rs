@@ -15,12 +15,15 @@
 
 pub mod added_mass;
 pub mod aero;
+pub mod comparable;
 pub mod dickinson;
 pub mod geometry;
 pub mod lanes;
 pub mod library;
 pub mod mass;
 pub mod measured;
+pub mod measured_planform;
+pub mod parametric;
 pub mod planform;
 pub mod polar;
 pub mod quadrature;

@@ -19,7 +19,6 @@ use crate::model::geometry::Geometry;
 use crate::model::strips::{Loads, Strips};
 use linkme::distributed_slice;
 use nalgebra::Vector3;
-use std::any::Any;
 use std::fmt::Debug;
 use std::sync::{Arc, OnceLock};
 
@@ -38,23 +37,7 @@ pub trait AddedTerm: Comparable + Debug + Send + Sync {
     fn add(&self, u: &Vector3<f64>, u_wing: &Vector3<f64>, omega: &Vector3<f64>, loads: &mut Loads);
 }
 
-/// What lets two seeds' terms be compared, for every term whose type
-/// compares (nothing to write for it).
-pub trait Comparable {
-    /// The term as `Any`.
-    fn as_any(&self) -> &dyn Any;
-    /// Whether `other` is of the same type, with the same data.
-    fn same(&self, other: &dyn Any) -> bool;
-}
-
-impl<T: PartialEq + 'static> Comparable for T {
-    fn as_any(&self) -> &dyn Any {
-        self
-    }
-    fn same(&self, other: &dyn Any) -> bool {
-        other.downcast_ref::<T>() == Some(self)
-    }
-}
+pub use crate::model::comparable::Comparable;
 
 /// What building a term may use: the seed, its CG (C frame), its strips and
 /// the `[aero]` section.
