@@ -68,10 +68,6 @@ impl Planform for Rectangle {
             .collect();
         (cuts, dy)
     }
-    fn strip_edges(&self, _: &Geometry, n: usize) -> Vec<f64> {
-        let dy = (self.y1 - self.y0) / n as f64;
-        (0..=n).map(|i| self.y0 + dy * i as f64).collect()
-    }
     fn strip_samples(
         &self,
         _: &Geometry,

@@ -130,18 +130,18 @@ impl Default for TermValues {
 }
 
 /// The field name of a key of `[aero]` (`aero.nut_drag` → `nut_drag`).
-fn field(key: &'static str) -> &'static str {
+fn field(key: &str) -> &str {
     key.strip_prefix("aero.").unwrap_or(key)
 }
 
 impl TermValues {
     fn get(&self, key: &str) -> Option<Value> {
-        let f = key.strip_prefix("aero.").unwrap_or(key);
+        let f = field(key);
         self.values.iter().find(|(k, _)| *k == f).map(|(_, v)| *v)
     }
 
     fn slot(&mut self, key: &str) -> &mut Value {
-        let f = key.strip_prefix("aero.").unwrap_or(key);
+        let f = field(key);
         match self.values.iter_mut().find(|(k, _)| *k == f) {
             Some((_, v)) => v,
             None => panic!("{key} is not a declared term key"),

@@ -129,15 +129,11 @@ pub fn for_each_strip(aero: &Aero, mut f: impl FnMut(Vector3<f64>, Vector3<f64>,
     for (pn, s, j) in wings.points() {
         let local = Vector3::new(s.rx[j] + 0.25 * s.chord[j], s.ry[j], 0.0);
         let weight = weight * s.km[j];
-        if wings.at_g {
-            f(local, Vector3::z(), weight);
-        } else {
-            f(
-                pn.origin + pn.axes * local,
-                pn.axes.column(2).into_owned(),
-                weight,
-            );
-        }
+        f(
+            pn.origin + pn.axes * local,
+            pn.axes.column(2).into_owned(),
+            weight,
+        );
     }
 }
 

@@ -6,7 +6,6 @@
 
 use crate::model::geometry::Geometry;
 use crate::model::mass::{MassProperties, Part, PlaneMoments};
-use crate::model::parametric::uniform_edges;
 use crate::model::planform::Planform;
 use crate::model::specimen::Specimen;
 use nalgebra::{Matrix3, Vector3};
@@ -56,10 +55,6 @@ impl Planform for Specimen {
 
     fn midpoint_cuts(&self, _: &Geometry, n: usize) -> (Vec<(f64, f64, f64)>, f64) {
         self.strips(n)
-    }
-
-    fn strip_edges(&self, g: &Geometry, n: usize) -> Vec<f64> {
-        uniform_edges(g, n)
     }
 
     fn strip_samples(

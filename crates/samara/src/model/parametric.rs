@@ -5,7 +5,7 @@
 
 use crate::model::geometry::Geometry;
 use crate::model::mass::{MassProperties, Part, PlaneMoments};
-use crate::model::planform::{Parametric, Planform};
+use crate::model::planform::{uniform_edges, Parametric, Planform};
 use crate::model::quadrature::gauss_legendre;
 
 impl Planform for Parametric {
@@ -116,13 +116,6 @@ impl Planform for Parametric {
         outline.push([g.x_te(0.0), 0.0]);
         outline
     }
-}
-
-/// `n` equal strip widths over the span.
-pub(crate) fn uniform_edges(g: &Geometry, n: usize) -> Vec<f64> {
-    let (y0, y1) = g.span_range();
-    let dy = (y1 - y0) / n as f64;
-    (0..=n).map(|i| y0 + dy * i as f64).collect()
 }
 
 /// Quadrature nodes and weights for `∫ f dy` over `[a, b]` of the

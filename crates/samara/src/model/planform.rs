@@ -60,8 +60,11 @@ pub trait Planform: Comparable + Debug + Send + Sync {
     /// `n` equal strips, each `(station, chord, leading edge)` at its
     /// middle, and their width.
     fn midpoint_cuts(&self, g: &Geometry, n: usize) -> (Vec<(f64, f64, f64)>, f64);
-    /// The Gauss rule's `n + 1` strip edges.
-    fn strip_edges(&self, g: &Geometry, n: usize) -> Vec<f64>;
+    /// The Gauss rule's `n + 1` strip edges: by default `n` equal widths
+    /// over the span.
+    fn strip_edges(&self, g: &Geometry, n: usize) -> Vec<f64> {
+        uniform_edges(g, n)
+    }
     /// The wing over the strip `(lo, hi)` sampled at `k` points (at the
     /// Gauss–Legendre `nodes` and `weights` of `k` points, or otherwise),
     /// each `(t, area, chord, leading edge)` with `t` in `−1..1`.
@@ -91,6 +94,13 @@ pub trait Planform: Comparable + Debug + Send + Sync {
     fn outline_sampled(&self, g: &Geometry, k: usize) -> Vec<[f64; 2]>;
     /// The outline as drawn (`arc` points along a curved edge).
     fn outline_drawn(&self, g: &Geometry, arc: usize) -> Vec<[f64; 2]>;
+}
+
+/// `n` equal strip widths over the span: `n + 1` edges.
+pub(crate) fn uniform_edges(g: &Geometry, n: usize) -> Vec<f64> {
+    let (y0, y1) = g.span_range();
+    let dy = (y1 - y0) / n as f64;
+    (0..=n).map(|i| y0 + dy * i as f64).collect()
 }
 
 impl Geometry {
